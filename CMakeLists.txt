@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.16)
+project(PhongShading VERSION 0.1.0 DESCRIPTION "Phong lighting for VTK and ParaView" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+# Two ways to find VTK, same sources: ParaView's bundled VTK (default, also builds the plugin)
+# or a standalone VTK >= 9.1 without ParaView.
+option(PHONGSHADING_USE_PARAVIEW "Build against ParaView (its VTK) and build the plugin" ON)
+option(PHONGSHADING_WRAP_PYTHON "Wrap the VTK modules for Python" ON)
+option(BUILD_TESTING "Build the tests" ON)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+find_package(OpenMesh REQUIRED)
+find_package(glm REQUIRED)
+find_package(TBB REQUIRED)
+
+set(phongshading_vtk_components
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
+  CommonComputationalGeometry FiltersCore FiltersSources FiltersGeneral
+  IOXML IOLegacy IOPLY IOGeometry IOImage
+  RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle)
+if (PHONGSHADING_USE_PARAVIEW)
+  # Without components ParaView looks for Qt; RemotingCore is enough for the module API.
+  find_package(ParaView REQUIRED COMPONENTS RemotingCore)
+endif ()
+# Resolves to ParaView's VTK when ParaView was found (needed for the X11/GLEW targets).
+find_package(VTK 9.1 REQUIRED COMPONENTS ${phongshading_vtk_components}
+  OPTIONAL_COMPONENTS WrappingPythonCore Python)
+message(STATUS "PhongShading: VTK ${VTK_VERSION} from ${VTK_DIR}")
+
+add_subdirectory(Filters/Core)
+
+set(BUILD_SHARED_LIBS ON) # VTK modules are shared so Python and the plugin can load them
+vtk_module_find_modules(phongshading_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
+vtk_module_scan(
+  MODULE_FILES ${phongshading_module_files}
+  REQUEST_MODULES PhongShading::Filters PhongShading::Rendering
+  PROVIDES_MODULES phongshading_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${phongshading_modules}
+  INSTALL_EXPORT PhongShading
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/PhongShading"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PhongShading"
+  BUILD_WITH_KITS OFF
+  ENABLE_WRAPPING ON
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION 1)
+
+if (PHONGSHADING_WRAP_PYTHON)
+  include(cmake/PhongShadingPython.cmake)
+endif ()
+
+add_subdirectory(Apps)
+
+if (BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif ()

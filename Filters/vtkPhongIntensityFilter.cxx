@@ -1,0 +1,468 @@
+#include "vtkPhongIntensityFilter.h"
+
+#include "MeshNormals.h"
+#include "PhongLighting.h"
+#include "vtkOpenMeshNormals.h"
+#include "vtkPhongFaceSet.h"
+#include "vtkPhongScene.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkPhongIntensityFilter);
+
+namespace
+{
+using Vec3 = phong::Vec3<double>;
+
+inline Vec3 Load(const double* a, vtkIdType i)
+{
+  return { a[3 * i], a[3 * i + 1], a[3 * i + 2] };
+}
+
+bool FiniteNonNegative(const double* v, int n)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(v[i]) || v[i] < 0.0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Everything the per-element kernel reads: built once per execution.
+struct ShadingSetup
+{
+  phong::Material<double> Material;
+  std::vector<phong::Light<double>> Lights;
+  phong::Scene<double> Scene;
+  bool VTKCompatible = false;
+  bool ParallelProjection = false;
+  Vec3 Ambient{ 0 }; ///< what an element without a normal gets
+
+  /// I at point p with normal n (zero: ambient only); VTK mode lights back faces flipped.
+  Vec3 Evaluate(const Vec3& p, Vec3 n) const
+  {
+    if (n.x == 0.0 && n.y == 0.0 && n.z == 0.0)
+    {
+      return this->Ambient;
+    }
+    if (this->VTKCompatible)
+    {
+      const Vec3 toEye =
+        this->ParallelProjection ? this->Scene.Eye.Direction : this->Scene.Eye.Position - p;
+      if (glm::dot(n, toEye) < 0.0)
+      {
+        n = -n; // gl_FrontFacing == false
+      }
+    }
+    return phong::evaluate(this->VTKCompatible, this->Material, this->Scene, p, n);
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+struct vtkPhongIntensityFilter::vtkInternals
+{
+  vtkNew<vtkLightCollection> Lights;
+  vtkSmartPointer<vtkCamera> Camera;
+  vtkNew<vtkCamera> DefaultCamera;
+  vtkNew<vtkLight> DefaultHeadlight;
+  vtkNew<vtkOpenMeshNormals> Normals;
+
+  // Geometry cache: what a relight reuses.
+  vtkSmartPointer<vtkPolyData> Structure; ///< output minus the intensity arrays
+  std::vector<double> PositionCopy;       ///< centroids (flat) or non-double points (Gouraud)
+  std::vector<double> NormalCopy;         ///< face normals (flat)
+  const double* Positions = nullptr;
+  const double* ElementNormals = nullptr;
+  vtkIdType FirstElement = 0;      ///< output tuples before the shaded ones (verts, lines)
+  vtkIdType NumberOfElements = 0;  ///< shaded tuples (faces or points)
+  vtkPolyData* Input = nullptr;
+  vtkMTimeType InputMTime = 0;
+  int Mode = -1, Weighting = -1;
+  bool Split = false;
+  double Angle = -1.0;
+
+  vtkCamera* ActiveCamera() { return this->Camera ? this->Camera.Get() : this->DefaultCamera.Get(); }
+};
+
+//------------------------------------------------------------------------------
+vtkPhongIntensityFilter::vtkPhongIntensityFilter()
+  : ShadingMode(FLAT)
+  , Ambient(0.1)
+  , Diffuse(0.7)
+  , Specular(0.2)
+  , SpecularPower(32.0)
+  , AmbientColor{ 1, 1, 1 }
+  , DiffuseColor{ 1, 1, 1 }
+  , SpecularColor{ 1, 1, 1 }
+  , AmbientLightColor{ 1, 1, 1 }
+  , LocalViewer(1)
+  , SpecularModel(PHONG)
+  , VTKCompatible(0)
+  , VertexNormalWeighting(0)
+  , Splitting(0)
+  , FeatureAngle(30.0)
+  , Internals(new vtkInternals)
+{
+  this->Internals->DefaultHeadlight->SetLightTypeToHeadlight();
+  // The inner normals filter reports into the first 70% of this filter's progress.
+  vtkNew<vtkCallbackCommand> forward;
+  forward->SetClientData(this);
+  forward->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
+    auto* inner = static_cast<vtkAlgorithm*>(caller);
+    static_cast<vtkPhongIntensityFilter*>(self)->UpdateProgress(0.7 * inner->GetProgress());
+  });
+  this->Internals->Normals->AddObserver(vtkCommand::ProgressEvent, forward);
+}
+
+vtkPhongIntensityFilter::~vtkPhongIntensityFilter() = default;
+
+void vtkPhongIntensityFilter::AddLight(vtkLight* light)
+{
+  if (light && !this->Internals->Lights->IsItemPresent(light))
+  {
+    this->Internals->Lights->AddItem(light);
+    this->Modified();
+  }
+}
+
+void vtkPhongIntensityFilter::RemoveLight(vtkLight* light)
+{
+  this->Internals->Lights->RemoveItem(light);
+  this->Modified();
+}
+
+void vtkPhongIntensityFilter::RemoveAllLights()
+{
+  this->Internals->Lights->RemoveAllItems();
+  this->Modified();
+}
+
+vtkLightCollection* vtkPhongIntensityFilter::GetLights()
+{
+  return this->Internals->Lights;
+}
+
+void vtkPhongIntensityFilter::SetCamera(vtkCamera* camera)
+{
+  if (this->Internals->Camera != camera)
+  {
+    this->Internals->Camera = camera;
+    this->Modified();
+  }
+}
+
+vtkCamera* vtkPhongIntensityFilter::GetCamera()
+{
+  return this->Internals->Camera;
+}
+
+vtkMTimeType vtkPhongIntensityFilter::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  t = std::max(t, this->Internals->Lights->GetMTime());
+  vtkCollectionSimpleIterator it;
+  this->Internals->Lights->InitTraversal(it);
+  while (vtkLight* light = this->Internals->Lights->GetNextLight(it))
+  {
+    t = std::max(t, light->GetMTime());
+  }
+  if (this->Internals->Camera)
+  {
+    t = std::max(t, this->Internals->Camera->GetMTime());
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPhongIntensityFilter::ValidateParameters()
+{
+  const double coefficients[4] = { this->Ambient, this->Diffuse, this->Specular,
+    this->SpecularPower };
+  if (!FiniteNonNegative(coefficients, 4))
+  {
+    vtkErrorMacro("Ambient, Diffuse, Specular and SpecularPower must be finite and >= 0 (got "
+      << this->Ambient << ", " << this->Diffuse << ", " << this->Specular << ", "
+      << this->SpecularPower << ").");
+    return false;
+  }
+  if (!FiniteNonNegative(this->AmbientColor, 3) || !FiniteNonNegative(this->DiffuseColor, 3) ||
+    !FiniteNonNegative(this->SpecularColor, 3) || !FiniteNonNegative(this->AmbientLightColor, 3))
+  {
+    vtkErrorMacro("Colours must be finite and >= 0.");
+    return false;
+  }
+  vtkCollectionSimpleIterator it;
+  this->Internals->Lights->InitTraversal(it);
+  int index = 0;
+  while (vtkLight* light = this->Internals->Lights->GetNextLight(it))
+  {
+    std::string error;
+    if (!vtkPhongScene::Validate(light, error))
+    {
+      vtkErrorMacro("Light " << index << ": " << error << ".");
+      return false;
+    }
+    ++index;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Normals and topology: recomputed only when the input or a normals parameter changed.
+bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input)
+{
+  vtkInternals& in = *this->Internals;
+  const bool split = this->Splitting != 0;
+  if (in.Structure && in.Input == input && in.InputMTime == input->GetMTime() &&
+    in.Mode == this->ShadingMode &&
+    (this->ShadingMode == FLAT ||
+      (in.Weighting == this->VertexNormalWeighting && in.Split == split &&
+        (!split || in.Angle == this->FeatureAngle))))
+  {
+    return true;
+  }
+  in.Structure = nullptr;
+  in.PositionCopy.clear();
+  in.NormalCopy.clear();
+  if (this->ShadingMode == FLAT)
+  {
+    // Flat needs face normals and centroids only: no halfedge mesh, no vertex normals.
+    vtkPhongFaceSet faces;
+    std::string error;
+    if (!faces.Extract(input, error))
+    {
+      vtkErrorMacro("Cannot shade: " << error << ".");
+      return false;
+    }
+    phong::FaceGeometry geometry;
+    phong::computeFaceGeometry(faces.View(), true, geometry);
+    in.Structure = vtkSmartPointer<vtkPolyData>::New();
+    faces.CopyStructureAndData(input, in.Structure);
+    vtkNew<vtkDoubleArray> normals;
+    normals->SetName("Normals");
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(faces.GetFirstFaceCell() + faces.GetNumberOfFaces());
+    std::fill_n(normals->GetPointer(0), 3 * faces.GetFirstFaceCell(), 0.0);
+    std::copy(geometry.Normals.begin(), geometry.Normals.end(),
+      normals->GetPointer(3 * faces.GetFirstFaceCell()));
+    in.Structure->GetCellData()->SetNormals(normals);
+    in.PositionCopy = std::move(geometry.Centroids);
+    in.Positions = in.PositionCopy.data();
+    in.ElementNormals = normals->GetPointer(3 * faces.GetFirstFaceCell());
+    in.FirstElement = faces.GetFirstFaceCell();
+    in.NumberOfElements = faces.GetNumberOfFaces();
+  }
+  else
+  {
+    vtkOpenMeshNormals* normals = in.Normals;
+    normals->SetVertexNormalWeighting(this->VertexNormalWeighting);
+    normals->SetSplitting(split);
+    normals->SetFeatureAngle(this->FeatureAngle);
+    normals->SetComputePointNormals(true);
+    normals->SetComputeCellNormals(false);
+    normals->SetContainerAlgorithm(this);
+    normals->SetInputData(input);
+    normals->Update();
+    normals->SetInputData(nullptr);
+    vtkPolyData* out = normals->GetOutput();
+    auto* pointNormals = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetNormals());
+    if (!pointNormals || normals->GetErrorCode() || out->GetNumberOfPoints() == 0)
+    {
+      vtkErrorMacro("Cannot shade: vertex normals could not be computed (see the error above).");
+      return false;
+    }
+    in.Structure = vtkSmartPointer<vtkPolyData>::New();
+    in.Structure->ShallowCopy(out);
+    vtkDataArray* points = in.Structure->GetPoints()->GetData();
+    if (auto* d = vtkDoubleArray::FastDownCast(points))
+    {
+      in.Positions = d->GetPointer(0);
+    }
+    else
+    {
+      const auto range = vtk::DataArrayValueRange<3>(points);
+      in.PositionCopy.assign(range.begin(), range.end());
+      in.Positions = in.PositionCopy.data();
+    }
+    in.ElementNormals = pointNormals->GetPointer(0);
+    in.FirstElement = 0;
+    in.NumberOfElements = in.Structure->GetNumberOfPoints();
+  }
+  ++this->NumberOfNormalComputations;
+  in.Input = input;
+  in.InputMTime = input->GetMTime();
+  in.Mode = this->ShadingMode;
+  in.Weighting = this->VertexNormalWeighting;
+  in.Split = split;
+  in.Angle = this->FeatureAngle;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkPhongIntensityFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    vtkDebugMacro("Empty input: nothing to shade.");
+    return 1;
+  }
+  if (!this->ValidateParameters())
+  {
+    return 0;
+  }
+  this->UpdateProgress(0.0);
+  if (!this->UpdateGeometryCache(input))
+  {
+    this->Internals->Structure = nullptr;
+    return 0;
+  }
+  this->UpdateProgress(0.7);
+  vtkInternals& in = *this->Internals;
+
+  // The scene, once.
+  vtkCamera* camera = in.ActiveCamera();
+  ShadingSetup setup;
+  setup.Material.Ambient = this->Ambient;
+  setup.Material.Diffuse = this->Diffuse;
+  setup.Material.Specular = this->Specular;
+  setup.Material.SpecularPower = this->SpecularPower;
+  setup.Material.AmbientColor = Load(this->AmbientColor, 0);
+  setup.Material.DiffuseColor = Load(this->DiffuseColor, 0);
+  setup.Material.SpecularColor = Load(this->SpecularColor, 0);
+  std::vector<vtkLight*> on;
+  vtkCollectionSimpleIterator it;
+  in.Lights->InitTraversal(it);
+  while (vtkLight* light = in.Lights->GetNextLight(it))
+  {
+    if (light->GetSwitch())
+    {
+      on.push_back(light);
+    }
+  }
+  if (in.Lights->GetNumberOfItems() == 0)
+  {
+    on.push_back(in.DefaultHeadlight);
+  }
+  for (vtkLight* light : on)
+  {
+    setup.Lights.push_back(vtkPhongScene::ConvertLight(light, camera));
+  }
+  setup.Scene.Lights = setup.Lights.data();
+  setup.Scene.NumberOfLights = setup.Lights.size();
+  setup.Scene.AmbientLight = Load(this->AmbientLightColor, 0);
+  setup.Scene.Eye = vtkPhongScene::ConvertCamera(camera, this->LocalViewer != 0);
+  setup.Scene.Model =
+    this->SpecularModel == PHONG ? phong::SpecularModel::Phong : phong::SpecularModel::BlinnPhong;
+  setup.VTKCompatible = this->VTKCompatible != 0;
+  setup.Scene.VTKHeadlightOnly =
+    setup.VTKCompatible && vtkPhongScene::IsHeadlightOnly(on.data(), static_cast<int>(on.size()));
+  setup.ParallelProjection = camera->GetParallelProjection() != 0;
+  setup.Ambient = setup.VTKCompatible
+    ? setup.Material.Ambient * setup.Material.AmbientColor
+    : setup.Material.Ambient * setup.Scene.AmbientLight * setup.Material.AmbientColor;
+
+  // Output arrays; the shaded elements follow FirstElement unshaded ones (verts, lines).
+  const vtkIdType first = in.FirstElement, n = in.NumberOfElements;
+  vtkNew<vtkDoubleArray> intensity;
+  intensity->SetName("PhongIntensity");
+  intensity->SetNumberOfComponents(3);
+  intensity->SetNumberOfTuples(first + n);
+  vtkNew<vtkUnsignedCharArray> color;
+  color->SetName("PhongColor");
+  color->SetNumberOfComponents(3);
+  color->SetNumberOfTuples(first + n);
+  double* I = intensity->GetPointer(0);
+  unsigned char* C = color->GetPointer(0);
+  auto write = [&](vtkIdType t, const Vec3& v) {
+    for (int c = 0; c < 3; ++c)
+    {
+      I[3 * t + c] = v[c];
+      C[3 * t + c] = phong::toByte(v[c]);
+    }
+  };
+  for (vtkIdType t = 0; t < first; ++t)
+  {
+    write(t, setup.Ambient);
+  }
+
+  // The kernel, in ten slices so progress and abort are honoured on long runs.
+  const double* P = in.Positions;
+  const double* N = in.ElementNormals;
+  const vtkIdType slices = n > 100000 ? 10 : 1;
+  for (vtkIdType s = 0; s < slices && !this->GetAbortExecute(); ++s)
+  {
+    const vtkIdType b = n * s / slices, e = n * (s + 1) / slices;
+    tbb::parallel_for(tbb::blocked_range<vtkIdType>(b, e, 1024),
+      [&](const tbb::blocked_range<vtkIdType>& r) {
+        for (vtkIdType i = r.begin(); i != r.end(); ++i)
+        {
+          write(first + i, setup.Evaluate(Load(P, i), Load(N, i)));
+        }
+      });
+    this->UpdateProgress(0.7 + 0.3 * double(s + 1) / double(slices));
+  }
+
+  output->ShallowCopy(in.Structure);
+  vtkDataSetAttributes* attributes = this->ShadingMode == FLAT
+    ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
+    : static_cast<vtkDataSetAttributes*>(output->GetPointData());
+  attributes->AddArray(intensity);
+  attributes->AddArray(color);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkPhongIntensityFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  auto rgb = [&](const char* name, const double* c) {
+    os << indent << name << ": (" << c[0] << ", " << c[1] << ", " << c[2] << ")\n";
+  };
+  static const char* weightings[] = { "Unweighted", "Area", "Angle" };
+  os << indent << "ShadingMode: " << (this->ShadingMode == FLAT ? "Flat" : "Gouraud") << "\n";
+  os << indent << "Ambient: " << this->Ambient << "\n";
+  os << indent << "Diffuse: " << this->Diffuse << "\n";
+  os << indent << "Specular: " << this->Specular << "\n";
+  os << indent << "SpecularPower: " << this->SpecularPower << "\n";
+  rgb("AmbientColor", this->AmbientColor);
+  rgb("DiffuseColor", this->DiffuseColor);
+  rgb("SpecularColor", this->SpecularColor);
+  rgb("AmbientLightColor", this->AmbientLightColor);
+  os << indent << "Lights: " << this->Internals->Lights->GetNumberOfItems() << "\n";
+  os << indent << "Camera: " << this->Internals->Camera.Get() << "\n";
+  os << indent << "LocalViewer: " << (this->LocalViewer ? "On" : "Off") << "\n";
+  os << indent << "SpecularModel: " << (this->SpecularModel == PHONG ? "Phong" : "BlinnPhong")
+     << "\n";
+  os << indent << "VTKCompatible: " << (this->VTKCompatible ? "On" : "Off") << "\n";
+  os << indent << "VertexNormalWeighting: " << weightings[this->VertexNormalWeighting] << "\n";
+  os << indent << "Splitting: " << (this->Splitting ? "On" : "Off") << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "NumberOfNormalComputations: " << this->NumberOfNormalComputations << "\n";
+}

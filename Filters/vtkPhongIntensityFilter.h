@@ -1,0 +1,191 @@
+/**
+ * @class   vtkPhongIntensityFilter
+ * @brief   Phong lighting intensities per face (flat) or per vertex (Gouraud) of polygonal data.
+ *
+ * Evaluates I = ka·Ia·Ca + Σ_lights att·Ip·(kd·Cd·max(N·L,0) + ks·Cs·spec) (see PhongLighting.h)
+ * - Flat: once per face, at its centroid (vertex average) with its Newell face normal; the
+ *   arrays go on cell data.
+ * - Gouraud: at every point with its vertex normal (vtkOpenMeshNormals: weighting and optional
+ *   crease splitting); the arrays go on point data.
+ * Output arrays: "PhongIntensity" (double RGB, unclamped) and "PhongColor" (unsigned char RGB,
+ * clamped and rounded as an 8-bit framebuffer does), plus the "Normals" used. Every input array
+ * passes through; strips become triangles as in vtkOpenMeshNormals.
+ *
+ * Lights use vtkLight semantics (Headlight and CameraLight are resolved with the camera); with no
+ * light added, one default headlight is used, like vtkRenderer's automatic light. With no camera
+ * set, a default vtkCamera is used (position (0,0,1) looking at the origin).
+ * VTKCompatible switches to the equation of VTK 9.2's OpenGL2 shader (no Ia, headlight-only
+ * shortcut, back faces lit with the flipped normal), for comparisons with VTK renders.
+ *
+ * Elements without a normal (vertices and lines in Flat mode, points used by no face, zero-area
+ * faces) get the ambient term only.
+ *
+ * Changing only lighting parameters (material, lights, camera, viewer, model) reuses the normals
+ * and topology of the previous execution; GetNumberOfNormalComputations() counts the
+ * executions that had to compute them.
+ *
+ * @warning Errors (RequestData returns 0): NaN/Inf points, no polygons or strips, negative or
+ * non-finite coefficients, colours or shininess, invalid lights (see vtkPhongScene::Validate).
+ *
+ * @sa vtkOpenMeshNormals vtkLight vtkCamera vtkProperty
+ */
+#ifndef vtkPhongIntensityFilter_h
+#define vtkPhongIntensityFilter_h
+
+#include "phongshadingFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+
+class vtkCamera;
+class vtkLight;
+class vtkLightCollection;
+class vtkOpenMeshNormals;
+
+class PHONGSHADINGFILTERS_EXPORT vtkPhongIntensityFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkPhongIntensityFilter* New();
+  vtkTypeMacro(vtkPhongIntensityFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ShadingModes
+  {
+    FLAT = 0,
+    GOURAUD = 1
+  };
+  enum SpecularModels
+  {
+    PHONG = 0,
+    BLINN_PHONG = 1
+  };
+
+  ///@{
+  /// Flat (per face) or Gouraud (per vertex). The default value is FLAT.
+  vtkSetClampMacro(ShadingMode, int, FLAT, GOURAUD);
+  vtkGetMacro(ShadingMode, int);
+  void SetShadingModeToFlat() { this->SetShadingMode(FLAT); }
+  void SetShadingModeToGouraud() { this->SetShadingMode(GOURAUD); }
+  ///@}
+
+  ///@{
+  /// ka, kd, ks (≥ 0) and the shininess n (≥ 0). The default values are 0.1, 0.7, 0.2 and 32.
+  vtkSetMacro(Ambient, double);
+  vtkGetMacro(Ambient, double);
+  vtkSetMacro(Diffuse, double);
+  vtkGetMacro(Diffuse, double);
+  vtkSetMacro(Specular, double);
+  vtkGetMacro(Specular, double);
+  vtkSetMacro(SpecularPower, double);
+  vtkGetMacro(SpecularPower, double);
+  ///@}
+
+  ///@{
+  /// Surface colours Ca, Cd, Cs (RGB, ≥ 0). The default values are white.
+  vtkSetVector3Macro(AmbientColor, double);
+  vtkGetVector3Macro(AmbientColor, double);
+  vtkSetVector3Macro(DiffuseColor, double);
+  vtkGetVector3Macro(DiffuseColor, double);
+  vtkSetVector3Macro(SpecularColor, double);
+  vtkGetVector3Macro(SpecularColor, double);
+  ///@}
+
+  ///@{
+  /// The ambient light Ia (RGB, ≥ 0; ignored in VTKCompatible mode). The default value is (1,1,1).
+  vtkSetVector3Macro(AmbientLightColor, double);
+  vtkGetVector3Macro(AmbientLightColor, double);
+  ///@}
+
+  ///@{
+  /// Lights, with vtkLight semantics. Switched-off lights are ignored. Modifying an added light
+  /// re-executes the filter. The default is no light, meaning one headlight.
+  void AddLight(vtkLight* light);
+  void RemoveLight(vtkLight* light);
+  void RemoveAllLights();
+  vtkLightCollection* GetLights();
+  ///@}
+
+  ///@{
+  /// The camera: viewer position and the frame of headlights and camera lights.
+  /// The default is none, meaning a default vtkCamera.
+  void SetCamera(vtkCamera* camera);
+  vtkCamera* GetCamera();
+  ///@}
+
+  ///@{
+  /// Local viewer (V from each point to the eye) or viewer at infinity (V constant, along the
+  /// camera's view axis). The default value is On.
+  vtkSetMacro(LocalViewer, vtkTypeBool);
+  vtkGetMacro(LocalViewer, vtkTypeBool);
+  vtkBooleanMacro(LocalViewer, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Phong (R·V) or Blinn-Phong (N·H) specular. The default value is PHONG.
+  vtkSetClampMacro(SpecularModel, int, PHONG, BLINN_PHONG);
+  vtkGetMacro(SpecularModel, int);
+  void SetSpecularModelToPhong() { this->SetSpecularModel(PHONG); }
+  void SetSpecularModelToBlinnPhong() { this->SetSpecularModel(BLINN_PHONG); }
+  ///@}
+
+  ///@{
+  /// Evaluate VTK 9.2 OpenGL2's equation instead of the textbook one. The default value is Off.
+  vtkSetMacro(VTKCompatible, vtkTypeBool);
+  vtkGetMacro(VTKCompatible, vtkTypeBool);
+  vtkBooleanMacro(VTKCompatible, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Vertex normals (Gouraud): weighting as vtkOpenMeshNormals. The default value is UNWEIGHTED.
+  vtkSetClampMacro(VertexNormalWeighting, int, 0, 2);
+  vtkGetMacro(VertexNormalWeighting, int);
+  void SetVertexNormalWeightingToUnweighted() { this->SetVertexNormalWeighting(0); }
+  void SetVertexNormalWeightingToArea() { this->SetVertexNormalWeighting(1); }
+  void SetVertexNormalWeightingToAngle() { this->SetVertexNormalWeighting(2); }
+  ///@}
+
+  ///@{
+  /// Crease splitting for Gouraud (duplicates points, so the output has more points than the
+  /// input). The default values are Off and 30 degrees.
+  vtkSetMacro(Splitting, vtkTypeBool);
+  vtkGetMacro(Splitting, vtkTypeBool);
+  vtkBooleanMacro(Splitting, vtkTypeBool);
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  /// Executions that computed normals and topology (the others only relit). Starts at 0.
+  vtkGetMacro(NumberOfNormalComputations, vtkIdType);
+
+  /// Includes the lights' and the camera's modification times.
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkPhongIntensityFilter();
+  ~vtkPhongIntensityFilter() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int ShadingMode;
+  double Ambient, Diffuse, Specular, SpecularPower;
+  double AmbientColor[3], DiffuseColor[3], SpecularColor[3], AmbientLightColor[3];
+  vtkTypeBool LocalViewer;
+  int SpecularModel;
+  vtkTypeBool VTKCompatible;
+  int VertexNormalWeighting;
+  vtkTypeBool Splitting;
+  double FeatureAngle;
+  vtkIdType NumberOfNormalComputations = 0;
+
+private:
+  vtkPhongIntensityFilter(const vtkPhongIntensityFilter&) = delete;
+  void operator=(const vtkPhongIntensityFilter&) = delete;
+
+  bool ValidateParameters();
+  bool UpdateGeometryCache(vtkPolyData* input);
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,124 @@
+#include "vtkPhongScene.h"
+
+#include "vtkCamera.h"
+#include "vtkLight.h"
+#include "vtkMatrix4x4.h"
+
+#include <cmath>
+
+namespace
+{
+phong::Vec3<double> ToVec(const double v[3])
+{
+  return { v[0], v[1], v[2] };
+}
+
+phong::Vec3<double> TransformPoint(vtkMatrix4x4* m, const double p[3])
+{
+  const double in[4] = { p[0], p[1], p[2], 1.0 };
+  double out[4];
+  m->MultiplyPoint(in, out);
+  const double w = out[3] != 0.0 ? out[3] : 1.0;
+  return { out[0] / w, out[1] / w, out[2] / w };
+}
+
+bool FiniteNonNegative(const double* v, int n)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(v[i]) || v[i] < 0.0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+phong::Light<double> vtkPhongScene::ConvertLight(vtkLight* light, vtkCamera* camera)
+{
+  phong::Vec3<double> position, focal;
+  if (light->LightTypeIsHeadlight())
+  {
+    position = ToVec(camera->GetPosition());
+    focal = ToVec(camera->GetFocalPoint());
+  }
+  else if (light->LightTypeIsCameraLight())
+  {
+    vtkMatrix4x4* m = camera->GetCameraLightTransformMatrix();
+    position = TransformPoint(m, light->GetPosition());
+    focal = TransformPoint(m, light->GetFocalPoint());
+  }
+  else
+  {
+    double p[3], f[3];
+    light->GetTransformedPosition(p);
+    light->GetTransformedFocalPoint(f);
+    position = ToVec(p);
+    focal = ToVec(f);
+  }
+  phong::Light<double> out;
+  out.Positional = light->GetPositional() != 0;
+  out.Position = position;
+  out.Direction = phong::safeNormalize(focal - position);
+  out.Color = ToVec(light->GetDiffuseColor()) * light->GetIntensity();
+  out.Attenuation = ToVec(light->GetAttenuationValues());
+  out.ConeAngle = light->GetConeAngle();
+  out.Exponent = light->GetExponent();
+  return out;
+}
+
+phong::Viewer<double> vtkPhongScene::ConvertCamera(vtkCamera* camera, bool localViewer)
+{
+  phong::Viewer<double> eye;
+  eye.Local = localViewer;
+  eye.Position = ToVec(camera->GetPosition());
+  eye.Direction = -ToVec(camera->GetDirectionOfProjection());
+  return eye;
+}
+
+bool vtkPhongScene::IsHeadlightOnly(vtkLight* const* lights, int count)
+{
+  int on = 0;
+  vtkLight* only = nullptr;
+  for (int i = 0; i < count; ++i)
+  {
+    if (lights[i]->GetSwitch())
+    {
+      ++on;
+      only = lights[i];
+    }
+  }
+  return on == 1 && only->LightTypeIsHeadlight() && !only->GetPositional();
+}
+
+bool vtkPhongScene::Validate(vtkLight* light, std::string& error)
+{
+  const double intensity = light->GetIntensity();
+  if (!FiniteNonNegative(&intensity, 1) || !FiniteNonNegative(light->GetDiffuseColor(), 3))
+  {
+    error = "light intensity and colour must be finite and non-negative";
+    return false;
+  }
+  const double exponent = light->GetExponent(), cone = light->GetConeAngle();
+  if (!FiniteNonNegative(light->GetAttenuationValues(), 3) ||
+    !FiniteNonNegative(&exponent, 1) || !std::isfinite(cone))
+  {
+    error = "light attenuation values, cone angle and exponent must be finite and non-negative";
+    return false;
+  }
+  const double* a = light->GetAttenuationValues();
+  if (light->GetPositional() && a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0)
+  {
+    error = "a positional light needs a non-zero attenuation (a0, a1, a2); (0, 0, 1) is 1/R^2";
+    return false;
+  }
+  const double* p = light->GetPosition();
+  const double* f = light->GetFocalPoint();
+  if (!light->LightTypeIsHeadlight() && p[0] == f[0] && p[1] == f[1] && p[2] == f[2])
+  {
+    error = "light position equals its focal point, so it has no direction";
+    return false;
+  }
+  return true;
+}

@@ -1,0 +1,43 @@
+/**
+ * @class   vtkPhongScene
+ * @brief   Converts VTK's vtkLight / vtkCamera into the VTK-free core's phong::Light / Viewer.
+ *
+ * Not a vtkObject: a few static functions shared by vtkPhongIntensityFilter and the software
+ * render pass, so that both resolve lights exactly as vtkRenderer does:
+ * - Headlight: at the camera position, pointing at the camera's focal point;
+ * - CameraLight: Position and FocalPoint in camera coordinates, moved by the camera's
+ *   GetCameraLightTransformMatrix();
+ * - SceneLight: world coordinates (GetTransformedPosition / GetTransformedFocalPoint).
+ * The light's colour is DiffuseColor × Intensity; a positional light with ConeAngle < 90 is a
+ * spot light (VTK semantics: hard cone, pow(cos, Exponent) inside).
+ */
+#ifndef vtkPhongScene_h
+#define vtkPhongScene_h
+
+#include "PhongLighting.h"             // for phong::Light
+#include "phongshadingFiltersModule.h" // for export macro
+
+#include <string> // for error text
+
+class vtkCamera;
+class vtkLight;
+
+class PHONGSHADINGFILTERS_EXPORT vtkPhongScene
+{
+public:
+  /// World-space light as the renderer would place it for `camera`.
+  static phong::Light<double> ConvertLight(vtkLight* light, vtkCamera* camera);
+
+  /// Eye at the camera position; Direction = towards the viewer (−direction of projection).
+  static phong::Viewer<double> ConvertCamera(vtkCamera* camera, bool localViewer);
+
+  /// VTK's "light complexity 1": exactly one switched-on light, a non-positional headlight.
+  static bool IsHeadlightOnly(vtkLight* const* lights, int count);
+
+  /// False (with a reason) for parameters the equation cannot use: negative or non-finite
+  /// intensity, colour, attenuation, cone exponent; all-zero attenuation of a positional light;
+  /// position equal to focal point.
+  static bool Validate(vtkLight* light, std::string& error);
+};
+
+#endif
