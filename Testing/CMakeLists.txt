@@ -1,1 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Core tests link no VTK (TTK's examples/c++ spirit): the equation and the kernels alone.
+add_executable(TestCore Cxx/TestPhongLighting.cxx Cxx/TestMeshNormals.cxx)
+target_link_libraries(TestCore PRIVATE PhongShading::Core OpenMeshCore TBB::tbb GTest::gtest_main)
+gtest_discover_tests(TestCore TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
+
+add_executable(TestFilters Cxx/TestFilters.cxx)
+target_link_libraries(TestFilters PRIVATE PhongShading::Filters PhongShading::Core
+  VTK::FiltersSources VTK::FiltersCore VTK::FiltersGeneral VTK::CommonComputationalGeometry
+  GTest::gtest_main)
+gtest_discover_tests(TestFilters TEST_PREFIX "filters." DISCOVERY_TIMEOUT 60)
+
+if (PHONGSHADING_WRAP_PYTHON)
+  find_program(PHONGSHADING_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  add_test(NAME python.filters
+    COMMAND ${PHONGSHADING_SYSTEM_PYTHON} -m unittest -v test_filters
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/Python)
+  set_tests_properties(python.filters PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PHONGSHADING_PYTHON_DIR};PHONGSHADING_DATA=${PROJECT_SOURCE_DIR}/Data")
+endif ()
+
+add_subdirectory(Benchmark)
