@@ -89,6 +89,7 @@ struct vtkPhongIntensityFilter::vtkInternals
   vtkNew<vtkCamera> DefaultCamera;
   vtkNew<vtkLight> DefaultHeadlight;
   vtkNew<vtkOpenMeshNormals> Normals;
+  std::string NormalsError; ///< the inner filter's last error, repeated in ours
 
   // Geometry cache: what a relight reuses.
   vtkSmartPointer<vtkPolyData> Structure; ///< output minus the intensity arrays
@@ -135,6 +136,16 @@ vtkPhongIntensityFilter::vtkPhongIntensityFilter()
     static_cast<vtkPhongIntensityFilter*>(self)->UpdateProgress(0.7 * inner->GetProgress());
   });
   this->Internals->Normals->AddObserver(vtkCommand::ProgressEvent, forward);
+  // Its errors become ours, so observers of this filter (and ParaView) see the reason.
+  vtkNew<vtkCallbackCommand> keep;
+  keep->SetClientData(this->Internals.get());
+  keep->SetCallback([](vtkObject*, unsigned long, void* internals, void* text) {
+    std::string message = text ? static_cast<const char*>(text) : "";
+    const auto at = message.rfind("): ");
+    static_cast<vtkInternals*>(internals)->NormalsError =
+      at == std::string::npos ? message : message.substr(at + 3);
+  });
+  this->Internals->Normals->AddObserver(vtkCommand::ErrorEvent, keep);
 }
 
 vtkPhongIntensityFilter::~vtkPhongIntensityFilter() = default;
@@ -285,13 +296,15 @@ bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input)
     normals->SetComputeCellNormals(false);
     normals->SetContainerAlgorithm(this);
     normals->SetInputData(input);
+    in.NormalsError.clear();
     normals->Update();
     normals->SetInputData(nullptr);
     vtkPolyData* out = normals->GetOutput();
     auto* pointNormals = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetNormals());
     if (!pointNormals || normals->GetErrorCode() || out->GetNumberOfPoints() == 0)
     {
-      vtkErrorMacro("Cannot shade: vertex normals could not be computed (see the error above).");
+      vtkErrorMacro("Cannot shade: " << (in.NormalsError.empty() ? std::string("no vertex normals")
+                                                              : in.NormalsError));
       return false;
     }
     in.Structure = vtkSmartPointer<vtkPolyData>::New();

@@ -1,1 +1,585 @@
-int main(){}
+// vtkOpenMeshNormals and vtkPhongIntensityFilter against analytic values, VTK's own geometry
+// routines and the core evaluated independently.
+#include "PhongLighting.h"
+#include "vtkOpenMeshNormals.h"
+#include "vtkPhongIntensityFilter.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCubeSource.h"
+#include "vtkDoubleArray.h"
+#include "vtkIntArray.h"
+#include "vtkLight.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolygon.h"
+#include "vtkSphereSource.h"
+#include "vtkStripper.h"
+#include "vtkTriangleFilter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace
+{
+using V = phong::Vec3<double>;
+
+/// Counts error and warning events of one algorithm (and keeps them off the console).
+struct Messages
+{
+  int errors = 0, warnings = 0;
+  std::string last;
+  vtkNew<vtkCallbackCommand> cb;
+  explicit Messages(vtkObject* o)
+  {
+    cb->SetClientData(this);
+    cb->SetCallback([](vtkObject*, unsigned long id, void* self, void* data) {
+      auto* m = static_cast<Messages*>(self);
+      (id == vtkCommand::ErrorEvent ? m->errors : m->warnings)++;
+      m->last = data ? static_cast<const char*>(data) : "";
+    });
+    o->AddObserver(vtkCommand::ErrorEvent, cb);
+    o->AddObserver(vtkCommand::WarningEvent, cb);
+  }
+};
+
+vtkSmartPointer<vtkPolyData> Sphere(int theta, int phi)
+{
+  vtkNew<vtkSphereSource> s;
+  s->SetRadius(1.0);
+  s->SetThetaResolution(theta);
+  s->SetPhiResolution(phi);
+  s->Update();
+  return s->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> Cube()
+{
+  vtkNew<vtkCubeSource> c; // 24 points, 6 quads, unit cube at the origin
+  c->Update();
+  vtkSmartPointer<vtkPolyData> out = c->GetOutput();
+  out->GetPointData()->Initialize(); // drop the source's own normals and tcoords
+  return out;
+}
+
+V Tuple(vtkDataArray* a, vtkIdType i)
+{
+  double t[3];
+  a->GetTuple(i, t);
+  return { t[0], t[1], t[2] };
+}
+
+vtkSmartPointer<vtkLight> Directional(const V& towardsLight, double intensity = 1.0)
+{
+  vtkNew<vtkLight> l;
+  l->SetLightTypeToSceneLight();
+  l->SetPosition(towardsLight.x, towardsLight.y, towardsLight.z);
+  l->SetFocalPoint(0, 0, 0);
+  l->SetIntensity(intensity);
+  return l;
+}
+
+double AngleBetween(const V& a, const V& b)
+{
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+} // namespace
+
+TEST(OpenMeshNormals, SphereVertexNormalsApproachTheAnalyticNormal)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere(96, 48);
+  for (int w = 0; w < 3; ++w)
+  {
+    vtkNew<vtkOpenMeshNormals> normals;
+    normals->SetInputData(sphere);
+    normals->SetSplitting(false);
+    normals->SetVertexNormalWeighting(w);
+    normals->Update();
+    vtkPolyData* out = normals->GetOutput();
+    ASSERT_EQ(out->GetNumberOfPoints(), sphere->GetNumberOfPoints());
+    vtkDataArray* n = out->GetPointData()->GetNormals();
+    ASSERT_NE(n, nullptr);
+    double worst = 0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      const V p = Tuple(out->GetPoints()->GetData(), i);
+      worst = std::max(worst, AngleBetween(Tuple(n, i), glm::normalize(p)));
+    }
+    // Stated tolerances on a 96x48 UV sphere (measured 0.385, 0.641, 0.040 degrees): the
+    // split quads make unweighted and area weights lopsided (worst next to the poles for
+    // unweighted, everywhere for area); corner angles are symmetric, so angle weighting is
+    // ten times closer to the truth.
+    const double tolerance[3] = { 0.4, 0.65, 0.045 };
+    EXPECT_LT(vtkMath::DegreesFromRadians(worst), tolerance[w]) << "weighting " << w;
+  }
+}
+
+TEST(OpenMeshNormals, CellNormalsAreNewellAndCreasesSplit)
+{
+  vtkSmartPointer<vtkPolyData> cube = Cube();
+  // Merge the cube's 24 points into 8 so there is something to split.
+  vtkNew<vtkPolyData> merged;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> polys;
+  for (int k = 0; k < 8; ++k)
+  {
+    pts->InsertNextPoint(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+  }
+  const vtkIdType quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  for (auto& q : quads)
+  {
+    polys->InsertNextCell(4, q);
+  }
+  merged->SetPoints(pts);
+  merged->SetPolys(polys);
+  vtkNew<vtkOpenMeshNormals> normals;
+  normals->SetInputData(merged);
+  normals->Update();
+  vtkPolyData* out = normals->GetOutput();
+  EXPECT_EQ(out->GetNumberOfPoints(), 24);
+  vtkDataArray* cn = out->GetCellData()->GetNormals();
+  vtkDataArray* pn = out->GetPointData()->GetNormals();
+  for (vtkIdType c = 0; c < 6; ++c)
+  {
+    double ref[3];
+    vtkPolygon::ComputeNormal(merged->GetPoints(), 4, quads[c], ref); // VTK's own Newell
+    EXPECT_LT(AngleBetween(Tuple(cn, c), V(ref[0], ref[1], ref[2])), 1e-15);
+    vtkIdType npts;
+    const vtkIdType* ids;
+    out->GetPolys()->GetCellAtId(c, npts, ids);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      EXPECT_LT(AngleBetween(Tuple(pn, ids[k]), Tuple(cn, c)), 1e-15); // split: face normal
+    }
+  }
+  normals->SetFeatureAngle(120);
+  normals->Update();
+  EXPECT_EQ(normals->GetOutput()->GetNumberOfPoints(), 8);
+}
+
+TEST(OpenMeshNormals, NonManifoldFacesAreKeptAndCounted)
+{
+  vtkNew<vtkPolyData> fin;
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  pts->InsertNextPoint(1, 0, 0);
+  pts->InsertNextPoint(0.5, 1, 0);
+  pts->InsertNextPoint(0.5, -1, 0);
+  pts->InsertNextPoint(0.5, 0, 1);
+  vtkNew<vtkCellArray> tris;
+  const vtkIdType t[3][3] = { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 1, 4 } };
+  for (auto& tri : t)
+  {
+    tris->InsertNextCell(3, tri);
+  }
+  fin->SetPoints(pts);
+  fin->SetPolys(tris);
+  vtkNew<vtkOpenMeshNormals> normals;
+  Messages messages(normals);
+  normals->SetInputData(fin);
+  normals->SetSplitting(false);
+  normals->Update();
+  EXPECT_EQ(messages.errors, 0);
+  EXPECT_EQ(messages.warnings, 1);
+  EXPECT_NE(messages.last.find("non-manifold"), std::string::npos) << messages.last;
+  EXPECT_EQ(normals->GetNumberOfNonManifoldFaces(), 1);
+  vtkPolyData* out = normals->GetOutput();
+  EXPECT_EQ(out->GetNumberOfPolys(), 3);
+  EXPECT_LT(AngleBetween(Tuple(out->GetPointData()->GetNormals(), 0), glm::normalize(V(0, -1, 2))), 1e-14);
+}
+
+TEST(PhongIntensity, CubeFlatIsExact)
+{
+  vtkNew<vtkPhongIntensityFilter> f;
+  f->SetInputData(Cube());
+  f->SetAmbient(0.1);
+  f->SetDiffuse(0.8);
+  f->SetSpecular(0.0);
+  f->AddLight(Directional(V(1, 2, 3)));
+  f->Update();
+  vtkDataArray* I = f->GetOutput()->GetCellData()->GetArray("PhongIntensity");
+  vtkDataArray* C = f->GetOutput()->GetCellData()->GetArray("PhongColor");
+  vtkDataArray* N = f->GetOutput()->GetCellData()->GetNormals();
+  ASSERT_TRUE(I && C && N);
+  const double s14 = std::sqrt(14.0);
+  for (vtkIdType c = 0; c < 6; ++c)
+  {
+    const V n = Tuple(N, c);
+    const double NoL = std::max(0.0, (n.x + 2 * n.y + 3 * n.z) / s14);
+    const double expected = 0.1 + 0.8 * NoL;
+    EXPECT_NEAR(I->GetComponent(c, 0), expected, 1e-15) << "face " << c;
+    EXPECT_EQ(C->GetComponent(c, 1), std::floor(expected * 255 + 0.5));
+  }
+}
+
+TEST(PhongIntensity, FlatMatchesCoreAtCentroidWithNewellNormal)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere(24, 12);
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(0.5, -3, 2);
+  vtkNew<vtkPhongIntensityFilter> f;
+  f->SetInputData(sphere);
+  f->SetCamera(camera);
+  f->SetSpecular(0.6);
+  f->SetSpecularPower(20);
+  f->SetDiffuseColor(1, 0.5, 0.2);
+  vtkSmartPointer<vtkLight> spot = Directional(V(0, -2, 2));
+  spot->PositionalOn();
+  spot->SetConeAngle(40);
+  spot->SetAttenuationValues(1, 0.2, 0.1);
+  f->AddLight(spot);
+  f->AddLight(Directional(V(1, 0, 0), 0.5));
+  f->Update();
+  vtkDataArray* I = f->GetOutput()->GetCellData()->GetArray("PhongIntensity");
+
+  // Independent evaluation: VTK computes centroid and normal, the core shades.
+  std::vector<phong::Light<double>> lights(2);
+  lights[0].Positional = true;
+  lights[0].Position = V(0, -2, 2);
+  lights[0].Direction = glm::normalize(V(0, 2, -2));
+  lights[0].ConeAngle = 40;
+  lights[0].Attenuation = V(1, 0.2, 0.1);
+  lights[1].Direction = V(-1, 0, 0);
+  lights[1].Color = V(0.5);
+  phong::Scene<double> scene;
+  scene.Lights = lights.data();
+  scene.NumberOfLights = 2;
+  scene.Eye.Position = V(0.5, -3, 2);
+  phong::Material<double> m;
+  m.Ambient = 0.1;
+  m.Diffuse = 0.7;
+  m.Specular = 0.6;
+  m.SpecularPower = 20;
+  m.DiffuseColor = V(1, 0.5, 0.2);
+  double worst = 0;
+  for (vtkIdType c = 0; c < sphere->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    sphere->GetPolys()->GetCellAtId(c, npts, ids);
+    double n[3];
+    vtkPolygon::ComputeNormal(sphere->GetPoints(), static_cast<int>(npts), ids, n);
+    V centroid(0);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      centroid += Tuple(sphere->GetPoints()->GetData(), ids[k]) / double(npts);
+    }
+    const V ref = phong::shade(m, scene, centroid, V(n[0], n[1], n[2]));
+    for (int k = 0; k < 3; ++k)
+    {
+      worst = std::max(worst, std::fabs(I->GetComponent(c, k) - ref[k]));
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(PhongIntensity, GouraudSphereAgainstAnalyticNormals)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere(96, 48);
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(0, 0, 5);
+  vtkNew<vtkPhongIntensityFilter> f;
+  f->SetInputData(sphere);
+  f->SetCamera(camera);
+  f->SetShadingModeToGouraud();
+  f->SetVertexNormalWeightingToAngle(); // within 0.045 degree of the analytic normal
+  f->SetSpecular(0.5);
+  f->SetSpecularPower(10);
+  f->AddLight(Directional(V(1, 1, 2)));
+  f->Update();
+  vtkPolyData* out = f->GetOutput();
+  vtkDataArray* I = out->GetPointData()->GetArray("PhongIntensity");
+  ASSERT_NE(I, nullptr);
+  EXPECT_EQ(out->GetCellData()->GetArray("PhongIntensity"), nullptr);
+
+  phong::Light<double> light;
+  light.Direction = -glm::normalize(V(1, 1, 2));
+  phong::Scene<double> scene;
+  scene.Lights = &light;
+  scene.NumberOfLights = 1;
+  scene.Eye.Position = V(0, 0, 5);
+  phong::Material<double> m;
+  m.Ambient = 0.1;
+  m.Diffuse = 0.7;
+  m.Specular = 0.5;
+  m.SpecularPower = 10;
+  double worst = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    const V p = Tuple(out->GetPoints()->GetData(), i);
+    worst = std::max(worst, std::fabs(I->GetComponent(i, 0) - phong::shade(m, scene, p, glm::normalize(p)).x));
+  }
+  // Normal error <= 0.045 deg = 7.9e-4 rad (above); dI/dangle <= kd + 2*ks*n = 10.7 per radian
+  // bounds the intensity error by 8.4e-3; measured well below.
+  EXPECT_LT(worst, 8.4e-3);
+}
+
+TEST(PhongIntensity, StripsPolygonsVertsAndLines)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(4, 3);
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkStripper> stripper;
+  stripper->SetInputConnection(tri->GetOutputPort());
+  stripper->Update();
+  vtkNew<vtkPolyData> mixed;
+  mixed->DeepCopy(stripper->GetOutput());
+  ASSERT_GT(mixed->GetNumberOfStrips(), 0);
+  ASSERT_EQ(mixed->GetNumberOfPolys(), 0);
+  // Add one vertex cell, one line and one hexagon in the plane z = 0.
+  vtkNew<vtkCellArray> verts, lines, polys;
+  const vtkIdType v0 = 0, line[2] = { 0, 1 };
+  verts->InsertNextCell(1, &v0);
+  lines->InsertNextCell(2, line);
+  vtkPoints* pts = mixed->GetPoints();
+  vtkIdType hex[6];
+  for (int k = 0; k < 6; ++k)
+  {
+    hex[k] = pts->InsertNextPoint(3 + std::cos(k * vtkMath::Pi() / 3), std::sin(k * vtkMath::Pi() / 3), 0);
+  }
+  polys->InsertNextCell(6, hex);
+  mixed->SetVerts(verts);
+  mixed->SetLines(lines);
+  mixed->SetPolys(polys);
+  const vtkIdType nStrips = mixed->GetNumberOfStrips();
+  vtkNew<vtkIntArray> tag;
+  tag->SetName("tag");
+  for (vtkIdType c = 0; c < mixed->GetNumberOfCells(); ++c)
+  {
+    tag->InsertNextValue(static_cast<int>(100 + c));
+  }
+  mixed->GetCellData()->AddArray(tag);
+
+  vtkNew<vtkPhongIntensityFilter> f;
+  f->SetInputData(mixed);
+  f->SetSpecular(0);
+  f->AddLight(Directional(V(0, 0, 1)));
+  f->Update();
+  vtkPolyData* out = f->GetOutput();
+  EXPECT_EQ(out->GetNumberOfStrips(), 0);
+  EXPECT_EQ(out->GetNumberOfVerts(), 1);
+  EXPECT_EQ(out->GetNumberOfLines(), 1);
+  EXPECT_EQ(out->GetNumberOfPolys(), 1 + 2 * 4 * 3); // hexagon + the strips' 24 triangles
+  vtkDataArray* I = out->GetCellData()->GetArray("PhongIntensity");
+  vtkDataArray* outTag = out->GetCellData()->GetArray("tag");
+  ASSERT_TRUE(I && outTag);
+  EXPECT_NEAR(I->GetComponent(0, 0), 0.1, 1e-15); // vertex: ambient only
+  EXPECT_NEAR(I->GetComponent(1, 0), 0.1, 1e-15); // line: ambient only
+  for (vtkIdType c = 2; c < out->GetNumberOfCells(); ++c)
+  {
+    EXPECT_NEAR(I->GetComponent(c, 0), 0.8, 1e-15) << "cell " << c; // facing the light
+  }
+  EXPECT_EQ(outTag->GetComponent(0, 0), 100);
+  EXPECT_EQ(outTag->GetComponent(1, 0), 101);
+  EXPECT_EQ(outTag->GetComponent(2, 0), 102); // hexagon (input polys precede strips)
+  // Strip triangles carry their strip's tag, in strip order.
+  for (vtkIdType c = 3; c < out->GetNumberOfCells(); ++c)
+  {
+    const double t = outTag->GetComponent(c, 0);
+    EXPECT_GE(t, 103);
+    EXPECT_LT(t, 103 + nStrips);
+    EXPECT_GE(t, outTag->GetComponent(c - 1, 0));
+  }
+}
+
+TEST(PhongIntensity, EveryInputArrayPassesThrough)
+{
+  vtkSmartPointer<vtkPolyData> in = Sphere(16, 8);
+  vtkNew<vtkDoubleArray> pid;
+  pid->SetName("pid");
+  for (vtkIdType i = 0; i < in->GetNumberOfPoints(); ++i)
+  {
+    pid->InsertNextValue(static_cast<double>(i));
+  }
+  in->GetPointData()->AddArray(pid);
+  vtkNew<vtkIntArray> cid;
+  cid->SetName("cid");
+  for (vtkIdType c = 0; c < in->GetNumberOfCells(); ++c)
+  {
+    cid->InsertNextValue(static_cast<int>(c));
+  }
+  in->GetCellData()->AddArray(cid);
+  for (int mode = 0; mode < 3; ++mode)
+  {
+    vtkNew<vtkPhongIntensityFilter> f;
+    f->SetInputData(in);
+    f->SetShadingMode(mode == 0 ? vtkPhongIntensityFilter::FLAT : vtkPhongIntensityFilter::GOURAUD);
+    f->SetSplitting(mode == 2);
+    f->SetFeatureAngle(10); // the 16x8 sphere has creases sharper than 10 degrees
+    f->Update();
+    vtkPolyData* out = f->GetOutput();
+    vtkDataArray* opid = out->GetPointData()->GetArray("pid");
+    vtkDataArray* ocid = out->GetCellData()->GetArray("cid");
+    ASSERT_TRUE(opid && ocid) << "mode " << mode;
+    if (mode == 2)
+    {
+      EXPECT_GT(out->GetNumberOfPoints(), in->GetNumberOfPoints());
+    }
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      // Each output point is (a copy of) the input point its "pid" names.
+      const vtkIdType origin = static_cast<vtkIdType>(opid->GetComponent(i, 0));
+      EXPECT_EQ(Tuple(out->GetPoints()->GetData(), i), Tuple(in->GetPoints()->GetData(), origin));
+    }
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      EXPECT_EQ(ocid->GetComponent(c, 0), c);
+    }
+  }
+}
+
+TEST(PhongIntensity, BadInputIsAnErrorNotACrash)
+{
+  auto run = [](vtkPolyData* input, auto configure) {
+    vtkNew<vtkPhongIntensityFilter> f;
+    Messages m(f);
+    configure(f.Get());
+    f->SetInputData(input);
+    f->Update();
+    return m;
+  };
+  auto none = [](vtkPhongIntensityFilter*) {};
+
+  vtkSmartPointer<vtkPolyData> nan = Sphere(8, 4);
+  nan->GetPoints()->SetPoint(3, std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  Messages m1 = run(nan, none);
+  EXPECT_EQ(m1.errors, 1);
+  EXPECT_NE(m1.last.find("non-finite"), std::string::npos) << m1.last;
+
+  Messages m2 = run(Sphere(8, 4), [](vtkPhongIntensityFilter* f) { f->SetSpecularPower(-1); });
+  EXPECT_EQ(m2.errors, 1);
+  EXPECT_NE(m2.last.find("SpecularPower"), std::string::npos) << m2.last;
+
+  vtkNew<vtkPolyData> linesOnly;
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  pts->InsertNextPoint(1, 0, 0);
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType l[2] = { 0, 1 };
+  lines->InsertNextCell(2, l);
+  linesOnly->SetPoints(pts);
+  linesOnly->SetLines(lines);
+  Messages m3 = run(linesOnly, none);
+  EXPECT_EQ(m3.errors, 1);
+  EXPECT_NE(m3.last.find("no polygons"), std::string::npos) << m3.last;
+
+  vtkNew<vtkPolyData> empty;
+  Messages m4 = run(empty, none);
+  EXPECT_EQ(m4.errors, 0);
+
+  Messages m5 = run(Sphere(8, 4), [](vtkPhongIntensityFilter* f) {
+    vtkNew<vtkLight> bad;
+    bad->PositionalOn();
+    bad->SetAttenuationValues(0, 0, 0);
+    f->AddLight(bad);
+  });
+  EXPECT_EQ(m5.errors, 1);
+  EXPECT_NE(m5.last.find("attenuation"), std::string::npos) << m5.last;
+
+  vtkNew<vtkPolyData> badIds;
+  badIds->SetPoints(pts);
+  vtkNew<vtkCellArray> tri;
+  const vtkIdType t[3] = { 0, 1, 7 };
+  tri->InsertNextCell(3, t);
+  badIds->SetPolys(tri);
+  Messages m6 = run(badIds, [](vtkPhongIntensityFilter* f) { f->SetShadingModeToGouraud(); });
+  EXPECT_GE(m6.errors, 1);
+  EXPECT_NE(m6.last.find("point 7"), std::string::npos) << m6.last;
+}
+
+TEST(PhongIntensity, RelightReusesNormalsAndTopology)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere(32, 16);
+  vtkSmartPointer<vtkLight> light = Directional(V(0, 0, 1));
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(0, 0, 5);
+  vtkNew<vtkPhongIntensityFilter> f;
+  f->SetInputData(sphere);
+  f->SetCamera(camera);
+  f->SetShadingModeToGouraud();
+  f->AddLight(light);
+  f->Update();
+  EXPECT_EQ(f->GetNumberOfNormalComputations(), 1);
+  const double before = f->GetOutput()->GetPointData()->GetArray("PhongIntensity")->GetComponent(0, 0);
+  f->SetAmbient(0.4);
+  f->Update();
+  light->SetIntensity(0.5); // modifying an added light re-executes through GetMTime
+  f->Update();
+  EXPECT_EQ(f->GetNumberOfNormalComputations(), 1);
+  const double after = f->GetOutput()->GetPointData()->GetArray("PhongIntensity")->GetComponent(0, 0);
+  // Point 0 is the north pole: N = L = V, so I = ka + Ip*(kd + ks).
+  EXPECT_NEAR(before, 0.1 + 0.7 + 0.2, 1e-12);
+  EXPECT_NEAR(after, 0.4 + 0.5 * (0.7 + 0.2), 1e-12);
+  f->SetVertexNormalWeightingToAngle();
+  f->Update();
+  EXPECT_EQ(f->GetNumberOfNormalComputations(), 2);
+  sphere->Modified();
+  f->Update();
+  EXPECT_EQ(f->GetNumberOfNormalComputations(), 3);
+}
+
+TEST(PhongIntensity, CameraLightAndHeadlightResolveLikeTheRenderer)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere(16, 8);
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(2, -3, 4);
+  camera->SetFocalPoint(0.1, 0.2, 0);
+  camera->SetViewUp(0, 0, 1);
+  auto run = [&](vtkLight* light) {
+    vtkNew<vtkPhongIntensityFilter> f;
+    f->SetInputData(sphere);
+    f->SetCamera(camera);
+    f->AddLight(light);
+    f->Update();
+    vtkNew<vtkDoubleArray> copy;
+    copy->DeepCopy(f->GetOutput()->GetCellData()->GetArray("PhongIntensity"));
+    return vtkSmartPointer<vtkDoubleArray>(copy);
+  };
+  vtkNew<vtkLight> head, cameraLight, scene;
+  head->SetLightTypeToHeadlight();
+  cameraLight->SetLightTypeToCameraLight(); // (0,0,1) -> (0,0,0) in camera space is a headlight
+  cameraLight->SetPosition(0, 0, 1);
+  cameraLight->SetFocalPoint(0, 0, 0);
+  scene->SetLightTypeToSceneLight();
+  scene->SetPosition(camera->GetPosition());
+  scene->SetFocalPoint(camera->GetFocalPoint());
+  auto a = run(head), b = run(cameraLight), c = run(scene);
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    EXPECT_NEAR(a->GetValue(i), b->GetValue(i), 1e-12);
+    EXPECT_NEAR(a->GetValue(i), c->GetValue(i), 1e-12);
+  }
+}
+
+TEST(PhongIntensity, VTKCompatibleHeadlightAndBackFaces)
+{
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(0, 0, 5);
+  vtkNew<vtkPhongIntensityFilter> f;
+  f->SetInputData(Cube());
+  f->SetCamera(camera);
+  f->SetVTKCompatible(true);
+  f->SetAmbientLightColor(0.5, 0.5, 0.5); // ignored by VTK's equation
+  f->SetSpecularPower(2);
+  f->Update(); // no light: one default headlight, VTK's "complexity 1" path
+  vtkDataArray* I = f->GetOutput()->GetCellData()->GetArray("PhongIntensity");
+  vtkDataArray* N = f->GetOutput()->GetCellData()->GetNormals();
+  for (vtkIdType c = 0; c < 6; ++c)
+  {
+    const V n = Tuple(N, c);
+    // Front (+z) and back (-z, lit flipped) face the view axis; the sides get VTK's 1e-6 floor.
+    const double df = std::fabs(n.z) > 0.5 ? 1.0 : 1e-6;
+    EXPECT_NEAR(I->GetComponent(c, 0), 0.1 + 0.7 * df + 0.2 * df * df, 1e-15) << "face " << c;
+  }
+}
