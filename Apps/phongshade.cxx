@@ -35,6 +35,7 @@
 #include "vtkXMLPolyDataWriter.h"
 
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -271,6 +272,42 @@ void WriteVtp(vtkPolyData* data, const fs::path& file)
   w->SetInputData(data);
   w->Write();
 }
+/// VTK's own lighting of the scene beside our VTK-compatible Gouraud, and their difference.
+/// VTK's OpenGL2 "Gouraud" interpolates normals per fragment, ours interpolates colours: the
+/// difference inside triangles is the Gouraud error itself, shown in difference.png.
+void CompareWithVTK(vtkPolyData* gouraud, vtkPhongIntensityFilter* filter, vtkCamera* camera,
+  const fs::path& outDir)
+{
+  vtkSmartPointer<vtkImageData> vtkImage =
+    RenderPng(gouraud, camera, nullptr, false, outDir / "vtk_opengl.png", filter);
+  filter->SetShadingModeToGouraud();
+  filter->VTKCompatibleOn();
+  filter->Update();
+  vtkNew<vtkPolyData> compatible;
+  compatible->ShallowCopy(filter->GetOutput());
+  vtkSmartPointer<vtkImageData> ourImage = RenderPng(
+    compatible, camera, "PhongColor", false, outDir / "gouraud_vtkcompatible.png", nullptr);
+  vtkNew<vtkPhongImageDifference> diff;
+  diff->SetInputData(0, ourImage);
+  diff->SetInputData(1, vtkImage);
+  diff->Update();
+  vtkNew<vtkPNGWriter> diffWriter;
+  diffWriter->SetFileName((outDir / "difference.png").string().c_str());
+  diffWriter->SetInputConnection(diff->GetOutputPort());
+  diffWriter->Write();
+  std::cout << "  VTK-compatible Gouraud vs VTK OpenGL2: " << diff->GetNumberOfCoveredPixels()
+            << " covered pixels, " << 100.0 * diff->GetFractionWithinTolerance()
+            << "% within 2/255, max interior difference " << diff->GetMaximumInteriorDifference()
+            << "/255, coverage mismatches " << diff->GetNumberOfCoverageMismatches() << "\n";
+
+}
+
+/// VTK's X11 window cannot open without a display; say so instead of failing inside VTK.
+bool CanRender()
+{
+  vtkNew<vtkRenderWindow> probe;
+  return std::string(probe->GetClassName()) != "vtkXOpenGLRenderWindow" || std::getenv("DISPLAY");
+}
 }
 
 int main(int argc, char* argv[])
@@ -316,6 +353,7 @@ int main(int argc, char* argv[])
   filter->SetSpecularPower(24);
   AddLights(filter, nullptr);
 
+  const bool render = CanRender();
   vtkSmartPointer<vtkPolyData> results[2];
   const char* names[2] = { "flat", "gouraud" };
   for (int mode = 0; mode < 2; ++mode)
@@ -332,34 +370,22 @@ int main(int argc, char* argv[])
     results[mode] = vtkSmartPointer<vtkPolyData>::New();
     results[mode]->ShallowCopy(filter->GetOutput());
     WriteVtp(results[mode], outDir / (std::string(names[mode]) + ".vtp"));
-    RenderPng(results[mode], camera, "PhongColor", mode == 0, outDir / (std::string(names[mode]) + ".png"), nullptr);
+    if (render)
+    {
+      RenderPng(results[mode], camera, "PhongColor", mode == 0,
+        outDir / (std::string(names[mode]) + ".png"), nullptr);
+    }
     std::cout << "  " << names[mode] << ": " << ms << " ms\n";
   }
 
-  // VTK's own lighting of the same scene, and our VTK-compatible Gouraud beside it.
-  // VTK's OpenGL2 "Gouraud" interpolates normals per fragment, ours interpolates colours: the
-  // difference inside triangles is the Gouraud error itself, shown in difference.png.
-  vtkSmartPointer<vtkImageData> vtkImage =
-    RenderPng(results[1], camera, nullptr, false, outDir / "vtk_opengl.png", filter);
-  filter->SetShadingModeToGouraud();
-  filter->VTKCompatibleOn();
-  filter->Update();
-  vtkNew<vtkPolyData> compatible;
-  compatible->ShallowCopy(filter->GetOutput());
-  vtkSmartPointer<vtkImageData> ourImage = RenderPng(
-    compatible, camera, "PhongColor", false, outDir / "gouraud_vtkcompatible.png", nullptr);
-  vtkNew<vtkPhongImageDifference> diff;
-  diff->SetInputData(0, ourImage);
-  diff->SetInputData(1, vtkImage);
-  diff->Update();
-  vtkNew<vtkPNGWriter> diffWriter;
-  diffWriter->SetFileName((outDir / "difference.png").string().c_str());
-  diffWriter->SetInputConnection(diff->GetOutputPort());
-  diffWriter->Write();
-  std::cout << "  VTK-compatible Gouraud vs VTK OpenGL2: " << diff->GetNumberOfCoveredPixels()
-            << " covered pixels, " << 100.0 * diff->GetFractionWithinTolerance()
-            << "% within 2/255, max interior difference " << diff->GetMaximumInteriorDifference()
-            << "/255, coverage mismatches " << diff->GetNumberOfCoverageMismatches() << "\n";
+  if (render)
+  {
+    CompareWithVTK(results[1], filter, camera, outDir);
+  }
+  else
+  {
+    std::cout << "  no X display (DISPLAY is unset): images skipped; run under xvfb-run -a\n";
+  }
 
   if (study)
   {

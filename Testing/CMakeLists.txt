@@ -22,3 +22,11 @@ if (PHONGSHADING_WRAP_PYTHON)
 endif ()
 
 add_subdirectory(Benchmark)
+
+# The main job end to end (renders: the test command runs ctest under xvfb-run).
+add_test(NAME app.phongshade.default
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:phongshade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/phongshade-default
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/RunPhongshade.cmake)
+add_test(NAME app.phongshade.obj
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:phongshade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/phongshade-obj
+    -DMESH=${PROJECT_SOURCE_DIR}/Data/cube_quads.obj -P ${CMAKE_CURRENT_SOURCE_DIR}/RunPhongshade.cmake)

@@ -282,7 +282,8 @@ BuildReport MeshNormals::build(const PolygonMeshView& m)
       for (auto& v : vh)
       {
         in.CopyOrigin.push_back(v.idx());
-        v = M.add_vertex(M.point(v));
+        const Vec3d p = M.point(v); // a copy: add_vertex may reallocate the point storage
+        v = M.add_vertex(p);
       }
       report.DuplicatedVertices += vh.size();
       ++report.NonManifoldFaces;

@@ -441,6 +441,8 @@ TEST(PhongIntensity, EveryInputArrayPassesThrough)
 
 TEST(PhongIntensity, BadInputIsAnErrorNotACrash)
 {
+  // Our messages go to the observers; the executive's "returned failure" lines are expected.
+  vtkObject::GlobalWarningDisplayOff();
   auto run = [](vtkPolyData* input, auto configure) {
     vtkNew<vtkPhongIntensityFilter> f;
     Messages m(f);
@@ -496,6 +498,7 @@ TEST(PhongIntensity, BadInputIsAnErrorNotACrash)
   Messages m6 = run(badIds, [](vtkPhongIntensityFilter* f) { f->SetShadingModeToGouraud(); });
   EXPECT_GE(m6.errors, 1);
   EXPECT_NE(m6.last.find("point 7"), std::string::npos) << m6.last;
+  vtkObject::GlobalWarningDisplayOn();
 }
 
 TEST(PhongIntensity, RelightReusesNormalsAndTopology)
