@@ -25,9 +25,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -441,8 +444,8 @@ TEST(PhongIntensity, EveryInputArrayPassesThrough)
 
 TEST(PhongIntensity, BadInputIsAnErrorNotACrash)
 {
-  // Our messages go to the observers; the executive's "returned failure" lines are expected.
-  vtkObject::GlobalWarningDisplayOff();
+  // Our messages go to the observers; the executive's "returned failure" lines printed on the
+  // console are expected (GlobalWarningDisplayOff would silence the events themselves).
   auto run = [](vtkPolyData* input, auto configure) {
     vtkNew<vtkPhongIntensityFilter> f;
     Messages m(f);
@@ -498,7 +501,6 @@ TEST(PhongIntensity, BadInputIsAnErrorNotACrash)
   Messages m6 = run(badIds, [](vtkPhongIntensityFilter* f) { f->SetShadingModeToGouraud(); });
   EXPECT_GE(m6.errors, 1);
   EXPECT_NE(m6.last.find("point 7"), std::string::npos) << m6.last;
-  vtkObject::GlobalWarningDisplayOn();
 }
 
 TEST(PhongIntensity, RelightReusesNormalsAndTopology)
@@ -584,5 +586,32 @@ TEST(PhongIntensity, VTKCompatibleHeadlightAndBackFaces)
     // Front (+z) and back (-z, lit flipped) face the view axis; the sides get VTK's 1e-6 floor.
     const double df = std::fabs(n.z) > 0.5 ? 1.0 : 1e-6;
     EXPECT_NEAR(I->GetComponent(c, 0), 0.1 + 0.7 * df + 0.2 * df * df, 1e-15) << "face " << c;
+  }
+}
+
+TEST(PhongIntensity, ReportsProgressAndPrintsEveryParameter)
+{
+  vtkNew<vtkPhongIntensityFilter> f;
+  f->SetInputData(Sphere(400, 400)); // > 100000 shaded points: the sliced kernel path
+  f->SetShadingModeToGouraud();
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&progress);
+  cb->SetCallback([](vtkObject* o, unsigned long, void* p, void*) {
+    static_cast<std::vector<double>*>(p)->push_back(static_cast<vtkAlgorithm*>(o)->GetProgress());
+  });
+  f->AddObserver(vtkCommand::ProgressEvent, cb);
+  f->Update();
+  ASSERT_GE(progress.size(), 10u);
+  EXPECT_EQ(progress.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  std::ostringstream os;
+  f->SetSpecularPower(17);
+  f->Print(os);
+  for (const char* expected : { "ShadingMode: Gouraud", "SpecularPower: 17", "AmbientLightColor: (1, 1, 1)",
+         "SpecularModel: Phong", "VTKCompatible: Off", "VertexNormalWeighting: Unweighted",
+         "NumberOfNormalComputations: 1" })
+  {
+    EXPECT_NE(os.str().find(expected), std::string::npos) << expected;
   }
 }
