@@ -110,6 +110,14 @@ vtkSmartPointer<vtkPolyData> DefaultScene()
   return out;
 }
 
+template <typename Reader>
+vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
+{
+  auto reader = vtkSmartPointer<Reader>::New();
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
 {
   std::string ext = fs::path(path).extension().string();
@@ -120,33 +128,23 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   vtkSmartPointer<vtkAlgorithm> reader;
   if (ext == ".vtp")
   {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = MakeReader<vtkXMLPolyDataReader>(path);
   }
   else if (ext == ".vtk")
   {
-    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = MakeReader<vtkPolyDataReader>(path);
   }
   else if (ext == ".ply")
   {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = MakeReader<vtkPLYReader>(path);
   }
   else if (ext == ".stl")
   {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = MakeReader<vtkSTLReader>(path);
   }
   else if (ext == ".obj")
   {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = MakeReader<vtkOBJReader>(path);
   }
   else
   {

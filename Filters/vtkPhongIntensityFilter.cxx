@@ -38,18 +38,6 @@ inline Vec3 Load(const double* a, vtkIdType i)
   return { a[3 * i], a[3 * i + 1], a[3 * i + 2] };
 }
 
-bool FiniteNonNegative(const double* v, int n)
-{
-  for (int i = 0; i < n; ++i)
-  {
-    if (!std::isfinite(v[i]) || v[i] < 0.0)
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 /// Everything the per-element kernel reads: built once per execution.
 struct ShadingSetup
 {
@@ -212,15 +200,15 @@ bool vtkPhongIntensityFilter::ValidateParameters()
 {
   const double coefficients[4] = { this->Ambient, this->Diffuse, this->Specular,
     this->SpecularPower };
-  if (!FiniteNonNegative(coefficients, 4))
+  if (!vtkPhongScene::IsFiniteNonNegative(coefficients, 4))
   {
     vtkErrorMacro("Ambient, Diffuse, Specular and SpecularPower must be finite and >= 0 (got "
       << this->Ambient << ", " << this->Diffuse << ", " << this->Specular << ", "
       << this->SpecularPower << ").");
     return false;
   }
-  if (!FiniteNonNegative(this->AmbientColor, 3) || !FiniteNonNegative(this->DiffuseColor, 3) ||
-    !FiniteNonNegative(this->SpecularColor, 3) || !FiniteNonNegative(this->AmbientLightColor, 3))
+  if (!vtkPhongScene::IsFiniteNonNegative(this->AmbientColor, 3) || !vtkPhongScene::IsFiniteNonNegative(this->DiffuseColor, 3) ||
+    !vtkPhongScene::IsFiniteNonNegative(this->SpecularColor, 3) || !vtkPhongScene::IsFiniteNonNegative(this->AmbientLightColor, 3))
   {
     vtkErrorMacro("Colours must be finite and >= 0.");
     return false;

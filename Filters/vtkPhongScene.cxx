@@ -21,18 +21,6 @@ phong::Vec3<double> TransformPoint(vtkMatrix4x4* m, const double p[3])
   const double w = out[3] != 0.0 ? out[3] : 1.0;
   return { out[0] / w, out[1] / w, out[2] / w };
 }
-
-bool FiniteNonNegative(const double* v, int n)
-{
-  for (int i = 0; i < n; ++i)
-  {
-    if (!std::isfinite(v[i]) || v[i] < 0.0)
-    {
-      return false;
-    }
-  }
-  return true;
-}
 }
 
 phong::Light<double> vtkPhongScene::ConvertLight(vtkLight* light, vtkCamera* camera)
@@ -95,14 +83,14 @@ bool vtkPhongScene::IsHeadlightOnly(vtkLight* const* lights, int count)
 bool vtkPhongScene::Validate(vtkLight* light, std::string& error)
 {
   const double intensity = light->GetIntensity();
-  if (!FiniteNonNegative(&intensity, 1) || !FiniteNonNegative(light->GetDiffuseColor(), 3))
+  if (!IsFiniteNonNegative(&intensity, 1) || !IsFiniteNonNegative(light->GetDiffuseColor(), 3))
   {
     error = "light intensity and colour must be finite and non-negative";
     return false;
   }
   const double exponent = light->GetExponent(), cone = light->GetConeAngle();
-  if (!FiniteNonNegative(light->GetAttenuationValues(), 3) ||
-    !FiniteNonNegative(&exponent, 1) || !std::isfinite(cone))
+  if (!IsFiniteNonNegative(light->GetAttenuationValues(), 3) ||
+    !IsFiniteNonNegative(&exponent, 1) || !std::isfinite(cone))
   {
     error = "light attenuation values, cone angle and exponent must be finite and non-negative";
     return false;
@@ -119,6 +107,18 @@ bool vtkPhongScene::Validate(vtkLight* light, std::string& error)
   {
     error = "light position equals its focal point, so it has no direction";
     return false;
+  }
+  return true;
+}
+
+bool vtkPhongScene::IsFiniteNonNegative(const double* values, int n)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(values[i]) || values[i] < 0.0)
+    {
+      return false;
+    }
   }
   return true;
 }

@@ -38,6 +38,9 @@ public:
   /// intensity, colour, attenuation, cone exponent; all-zero attenuation of a positional light;
   /// position equal to focal point.
   static bool Validate(vtkLight* light, std::string& error);
+
+  /// True when all n values are finite and >= 0 (coefficients, colours, attenuation).
+  static bool IsFiniteNonNegative(const double* values, int n);
 };
 
 #endif
