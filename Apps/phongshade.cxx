@@ -198,19 +198,22 @@ void AddLights(vtkPhongIntensityFilter* f, vtkRenderer* r)
 
 void SetCamera(vtkCamera* camera, vtkPolyData* mesh)
 {
-  double b[6], c[3];
+  // Frame the bounding sphere with a 30 degree view, from the front, slightly above.
+  double b[6], c[3], diagonal2 = 0;
   mesh->GetBounds(b);
-  double radius = 0;
   for (int i = 0; i < 3; ++i)
   {
     c[i] = 0.5 * (b[2 * i] + b[2 * i + 1]);
-    radius = std::max(radius, 0.5 * (b[2 * i + 1] - b[2 * i]));
+    diagonal2 += (b[2 * i + 1] - b[2 * i]) * (b[2 * i + 1] - b[2 * i]);
   }
+  const double radius = 0.5 * std::sqrt(diagonal2);
+  const double distance = 1.05 * radius / std::sin(vtkMath::RadiansFromDegrees(15.0));
+  const double dir[3] = { 0, -2 / std::sqrt(5.0), 1 / std::sqrt(5.0) };
   camera->SetFocalPoint(c);
-  camera->SetPosition(c[0], c[1] - 3.2 * radius, c[2] + 1.6 * radius);
+  camera->SetPosition(c[0] + distance * dir[0], c[1] + distance * dir[1], c[2] + distance * dir[2]);
   camera->SetViewUp(0, 0, 1);
   camera->SetViewAngle(30);
-  camera->SetClippingRange(0.1 * radius, 10 * radius);
+  camera->SetClippingRange(0.1 * radius, distance + 2 * radius);
 }
 
 /// Renders `mesh` into a PNG: showing PhongColor unlit (`array` != nullptr) or with VTK's lights.
