@@ -38,6 +38,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${phongshading_vtk_components}
 message(STATUS "PhongShading: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 add_subdirectory(Filters/Core)
+add_subdirectory(Rendering/Core)
 
 set(BUILD_SHARED_LIBS ON) # VTK modules are shared so Python and the plugin can load them
 vtk_module_find_modules(phongshading_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
