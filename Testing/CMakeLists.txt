@@ -12,6 +12,18 @@ target_link_libraries(TestFilters PRIVATE PhongShading::Filters PhongShading::Co
   GTest::gtest_main)
 gtest_discover_tests(TestFilters TEST_PREFIX "filters." DISCOVERY_TIMEOUT 60)
 
+# The software pass: against VTK's OpenGL lighting and against baselines (renders).
+add_executable(TestSoftwarePass Cxx/TestSoftwarePass.cxx)
+target_link_libraries(TestSoftwarePass PRIVATE PhongShading::Rendering VTK::RenderingOpenGL2
+  VTK::TestingRendering VTK::FiltersSources VTK::FiltersCore VTK::IOImage VTK::RenderingFreeType
+  VTK::InteractionStyle TBB::tbb GTest::gtest_main)
+target_compile_definitions(TestSoftwarePass PRIVATE
+  PHONGSHADING_BASELINE_DIR="${PROJECT_SOURCE_DIR}/Data/Baseline"
+  PHONGSHADING_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+vtk_module_autoinit(TARGETS TestSoftwarePass MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
+  VTK::InteractionStyle)
+gtest_discover_tests(TestSoftwarePass TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
+
 if (PHONGSHADING_WRAP_PYTHON)
   find_program(PHONGSHADING_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
   add_test(NAME python.filters

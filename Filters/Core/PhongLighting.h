@@ -259,12 +259,13 @@ inline Vec3<T> evaluate(bool vtkCompatible, const Material<T>& m, const Scene<T>
   return vtkCompatible ? shadeVTK(m, s, p, n) : shade(m, s, p, n);
 }
 
-/// 8-bit colour as an OpenGL framebuffer stores it: clamp to [0,1], round to nearest.
+/// 8-bit colour as an OpenGL framebuffer stores it: clamp to [0,1], scale in float, round to
+/// nearest even (what Mesa llvmpipe does: 0.3f -> 76, 0.1f -> 26).
 template <typename T>
 inline unsigned char toByte(T c)
 {
-  const T clamped = c > T(0) ? (c < T(1) ? c : T(1)) : T(0); // NaN maps to 0
-  return static_cast<unsigned char>(clamped * T(255) + T(0.5));
+  const float clamped = c > T(0) ? (c < T(1) ? static_cast<float>(c) : 1.0f) : 0.0f; // NaN -> 0
+  return static_cast<unsigned char>(std::nearbyint(clamped * 255.0f));
 }
 
 } // namespace phong

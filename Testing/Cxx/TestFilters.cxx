@@ -221,7 +221,7 @@ TEST(PhongIntensity, CubeFlatIsExact)
     const double NoL = std::max(0.0, (n.x + 2 * n.y + 3 * n.z) / s14);
     const double expected = 0.1 + 0.8 * NoL;
     EXPECT_NEAR(I->GetComponent(c, 0), expected, 1e-15) << "face " << c;
-    EXPECT_EQ(C->GetComponent(c, 1), std::floor(expected * 255 + 0.5));
+    EXPECT_EQ(C->GetComponent(c, 1), std::nearbyint(float(expected) * 255.0f));
   }
 }
 

@@ -351,8 +351,10 @@ TEST(PhongLighting, StiffAndExtremeInputsStayFinite)
   sf.NumberOfLights = 1;
   const auto If = phong::shade(mf, sf, phong::Vec3<float>(0), phong::Vec3<float>(0, 0, 1));
   EXPECT_TRUE(std::isfinite(If.x));
-  // 8-bit conversion: clamp, round to nearest, NaN to 0.
-  EXPECT_EQ(phong::toByte(0.5), 128);
+  // 8-bit conversion: clamp, round to nearest even in float, NaN to 0.
+  EXPECT_EQ(phong::toByte(0.5), 128); // 127.5 -> 128 (even)
+  EXPECT_EQ(phong::toByte(0.3), 76);  // 0.3f * 255 = 76.5 in float -> 76 (even), as llvmpipe
+  EXPECT_EQ(phong::toByte(0.1), 26);
   EXPECT_EQ(phong::toByte(1.7), 255);
   EXPECT_EQ(phong::toByte(-2.0), 0);
   EXPECT_EQ(phong::toByte(std::numeric_limits<double>::quiet_NaN()), 0);

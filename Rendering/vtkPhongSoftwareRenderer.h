@@ -1,0 +1,76 @@
+/**
+ * @class   vtkPhongSoftwareRenderer
+ * @brief   Draws a vtkRenderer's actors on the CPU into a float framebuffer (no OpenGL).
+ *
+ * Not a vtkObject: the CPU half of vtkSoftwarePhongPass, usable without a window (an offscreen
+ * image for a filter, a test). For every visible vtkActor whose mapper input is vtkPolyData
+ * (polygons fan-triangulated, strips decomposed) it uses the actor's matrix, its vtkProperty
+ * (Ambient/Diffuse/Specular, colours, SpecularPower, Interpolation, Lighting, BackfaceProperty),
+ * the mapper's scalar colours (MapScalars: point or cell colours become Ca and Cd, as VTK's
+ * shader does), point normals when the data has them (else face normals, like VTK's facet
+ * normals), the renderer's switched-on lights, its active camera and its background.
+ *
+ * Shading per actor, from its property's Interpolation (or an override):
+ * - FLAT: one evaluation per face (centroid, face normal);
+ * - GOURAUD: true Gouraud, evaluated per vertex, colour interpolated;
+ * - PHONG: position and normal interpolated, evaluated per pixel.
+ * VTK's OpenGL2 "Gouraud" is per-pixel: compare VTK renders with our PHONG.
+ * With the renderer's TwoSidedLighting (VTK's default) back faces are lit with the flipped
+ * normal. Opacity is ignored (everything is drawn opaque); gradient backgrounds are drawn flat.
+ */
+#ifndef vtkPhongSoftwareRenderer_h
+#define vtkPhongSoftwareRenderer_h
+
+#include "Rasterizer.h"                  // for phong::raster::Framebuffer
+#include "phongshadingRenderingModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+#include <string> // for messages
+
+class vtkRenderer;
+
+class PHONGSHADINGRENDERING_EXPORT vtkPhongSoftwareRenderer
+{
+public:
+  enum Shading
+  {
+    FROM_PROPERTY = -1,
+    FLAT = 0,
+    GOURAUD = 1,
+    PHONG = 2
+  };
+
+  struct Settings
+  {
+    bool VTKCompatible = true;    ///< VTK 9.2's equation (pixel-comparable) or the textbook one
+    bool CullBackFaces = false;
+    int ShadingOverride = FROM_PROPERTY;
+  };
+
+  /// What the last Render() drew, and what it cost.
+  struct Report
+  {
+    int RenderedActors = 0;
+    int SkippedProps = 0;
+    std::string SkipReason;       ///< why the first skipped prop was skipped
+    std::size_t Triangles = 0, Fragments = 0;
+    double SetupMs = 0;           ///< vertex stage (transform + per-vertex/face lighting)
+    double RasterMs = 0;          ///< set-up, binning, rasterisation and per-pixel shading
+  };
+
+  vtkPhongSoftwareRenderer();
+  ~vtkPhongSoftwareRenderer();
+  vtkPhongSoftwareRenderer(const vtkPhongSoftwareRenderer&) = delete;
+  vtkPhongSoftwareRenderer& operator=(const vtkPhongSoftwareRenderer&) = delete;
+
+  /// Renders `renderer`'s scene at width × height pixels into GetFramebuffer().
+  Report Render(vtkRenderer* renderer, int width, int height, const Settings& settings);
+
+  const phong::raster::Framebuffer& GetFramebuffer() const;
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> I;
+};
+
+#endif

@@ -1,0 +1,263 @@
+#include "vtkSoftwarePhongPass.h"
+
+#include "PhongLighting.h"
+#include "vtkPhongSoftwareRenderer.h"
+
+#include "vtkCameraPass.h"
+#include "vtkFloatArray.h"
+#include "vtkFrameBufferObjectBase.h"
+#include "vtkImageData.h"
+#include "vtkLightsPass.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOverlayPass.h"
+#include "vtkPointData.h"
+#include "vtkProp.h"
+#include "vtkPropCollection.h"
+#include "vtkRenderPassCollection.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkSequencePass.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <chrono>
+#include <vector>
+
+/// The sequence's middle pass: hands the render state back to the owning vtkSoftwarePhongPass
+/// (the same arrangement as vtkOSPRayPass's internals).
+class vtkSoftwarePhongPassDelegate : public vtkRenderPass
+{
+public:
+  static vtkSoftwarePhongPassDelegate* New();
+  vtkTypeMacro(vtkSoftwarePhongPassDelegate, vtkRenderPass);
+  void Render(const vtkRenderState* s) override { this->Owner->RenderInternal(s); }
+  vtkSoftwarePhongPass* Owner = nullptr;
+  void SetRenderedProps(int n) { this->NumberOfRenderedProps = n; }
+};
+vtkStandardNewMacro(vtkSoftwarePhongPassDelegate);
+
+struct vtkSoftwarePhongPass::vtkInternals
+{
+  vtkNew<vtkCameraPass> CameraPass;
+  vtkNew<vtkSequencePass> Sequence;
+  vtkNew<vtkLightsPass> Lights;
+  vtkNew<vtkSoftwarePhongPassDelegate> Delegate;
+  vtkNew<vtkOverlayPass> Overlay;
+  vtkNew<vtkRenderPassCollection> Passes;
+
+  vtkPhongSoftwareRenderer Software;
+  std::vector<unsigned char> Rgba;
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  vtkNew<vtkTextureObject> ColorTexture, DepthTexture;
+  vtkNew<vtkImageData> HDR, Depth;
+  bool Warned = false;
+
+  /// The full-screen quad: colour from one texture, gl_FragDepth from the other.
+  void InitQuad(vtkOpenGLRenderWindow* window)
+  {
+    std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
+    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
+      "uniform sampler2D colorTexture;\nuniform sampler2D depthTexture;\n");
+    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl",
+      "gl_FragData[0] = texture(colorTexture, texCoord);\n"
+      "gl_FragDepth = texture(depthTexture, texCoord).r;\n");
+    this->Quad.reset(new vtkOpenGLQuadHelper(
+      window, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
+    for (vtkTextureObject* t : { this->ColorTexture.Get(), this->DepthTexture.Get() })
+    {
+      t->SetContext(window);
+      t->SetMinificationFilter(vtkTextureObject::Nearest);
+      t->SetMagnificationFilter(vtkTextureObject::Nearest);
+      t->SetWrapS(vtkTextureObject::ClampToEdge);
+      t->SetWrapT(vtkTextureObject::ClampToEdge);
+    }
+  }
+};
+
+vtkStandardNewMacro(vtkSoftwarePhongPass);
+
+vtkSoftwarePhongPass::vtkSoftwarePhongPass()
+  : VTKCompatible(1)
+  , CullBackFaces(0)
+  , ShadingOverride(FROM_PROPERTY)
+  , Internals(new vtkInternals)
+{
+  vtkInternals& in = *this->Internals;
+  in.Delegate->Owner = this;
+  in.Passes->AddItem(in.Lights);
+  in.Passes->AddItem(in.Delegate);
+  in.Passes->AddItem(in.Overlay);
+  in.Sequence->SetPasses(in.Passes);
+  in.CameraPass->SetDelegatePass(in.Sequence);
+}
+
+vtkSoftwarePhongPass::~vtkSoftwarePhongPass() = default;
+
+void vtkSoftwarePhongPass::Render(const vtkRenderState* s)
+{
+  this->NumberOfRenderedProps = 0;
+  this->Internals->CameraPass->Render(s);
+  this->NumberOfRenderedProps = this->Internals->CameraPass->GetNumberOfRenderedProps();
+}
+
+void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
+{
+  vtkInternals& in = *this->Internals;
+  vtkRenderer* ren = s->GetRenderer();
+  int width = 0, height = 0, x = 0, y = 0;
+  if (vtkFrameBufferObjectBase* fbo = s->GetFrameBuffer())
+  {
+    fbo->GetLastSize(width, height);
+  }
+  else
+  {
+    ren->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+  }
+  if (width <= 0 || height <= 0)
+  {
+    return;
+  }
+
+  // The CPU half.
+  vtkPhongSoftwareRenderer::Settings settings;
+  settings.VTKCompatible = this->VTKCompatible != 0;
+  settings.CullBackFaces = this->CullBackFaces != 0;
+  settings.ShadingOverride = this->ShadingOverride;
+  const vtkPhongSoftwareRenderer::Report report = in.Software.Render(ren, width, height, settings);
+  this->LastCPUTime = report.SetupMs + report.RasterMs;
+  this->LastNumberOfTriangles = static_cast<vtkIdType>(report.Triangles);
+  in.Delegate->SetRenderedProps(report.RenderedActors);
+  if (report.SkippedProps && !in.Warned)
+  {
+    vtkWarningMacro("Skipped " << report.SkippedProps << " prop(s): " << report.SkipReason
+                               << ". (Warned once.)");
+    in.Warned = true;
+  }
+
+  // Upload: colour rounded to bytes as an 8-bit framebuffer stores it (so the window holds
+  // exactly our bytes), depth as float.
+  const auto t0 = std::chrono::steady_clock::now();
+  const phong::raster::Framebuffer& fb = in.Software.GetFramebuffer();
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  in.Rgba.resize(4 * n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    in.Rgba[4 * i] = phong::toByte(fb.Color[3 * i]);
+    in.Rgba[4 * i + 1] = phong::toByte(fb.Color[3 * i + 1]);
+    in.Rgba[4 * i + 2] = phong::toByte(fb.Color[3 * i + 2]);
+    in.Rgba[4 * i + 3] = 255;
+  }
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!window)
+  {
+    vtkErrorMacro("vtkSoftwarePhongPass needs an OpenGL render window to show its image.");
+    return;
+  }
+  if (!in.Quad)
+  {
+    in.InitQuad(window);
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(in.Quad->Program);
+  }
+  if (!in.Quad->Program || !in.Quad->Program->GetCompiled())
+  {
+    vtkErrorMacro("Could not build the shader program that shows the software image.");
+    return;
+  }
+  in.ColorTexture->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, in.Rgba.data());
+  in.DepthTexture->CreateDepthFromRaw(width, height, vtkTextureObject::Float32, VTK_FLOAT,
+    const_cast<float*>(fb.Depth.data()));
+  in.ColorTexture->Activate();
+  in.DepthTexture->Activate();
+  in.Quad->Program->SetUniformi("colorTexture", in.ColorTexture->GetTextureUnit());
+  in.Quad->Program->SetUniformi("depthTexture", in.DepthTexture->GetTextureUnit());
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
+  vtkOpenGLState::ScopedglViewport viewportSaver(state);
+  state->vtkglViewport(x, y, width, height);
+  state->vtkglScissor(x, y, width, height);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDepthFunc(ren->GetLayer() == 0 ? GL_ALWAYS : GL_LEQUAL);
+  in.Quad->Render();
+  in.DepthTexture->Deactivate();
+  in.ColorTexture->Deactivate();
+  this->LastUploadTime =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+  // 2D props (text, scalar bars) build their images in RenderOpaqueGeometry and draw them in
+  // RenderOverlay; the overlay pass only does the latter, so prepare them here.
+  vtkCollectionSimpleIterator it;
+  ren->GetViewProps()->InitTraversal(it);
+  while (vtkProp* prop = ren->GetViewProps()->GetNextProp(it))
+  {
+    if (prop->GetVisibility() && prop->IsA("vtkActor2D"))
+    {
+      prop->RenderOpaqueGeometry(ren);
+    }
+  }
+}
+
+vtkImageData* vtkSoftwarePhongPass::GetHDRImage()
+{
+  vtkInternals& in = *this->Internals;
+  const phong::raster::Framebuffer& fb = in.Software.GetFramebuffer();
+  in.HDR->Initialize();
+  in.HDR->SetDimensions(fb.Width, fb.Height, 1);
+  vtkNew<vtkFloatArray> rgb;
+  rgb->SetName("PhongIntensity");
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(static_cast<vtkIdType>(fb.Width) * fb.Height);
+  std::copy(fb.Color.begin(), fb.Color.end(), rgb->GetPointer(0));
+  in.HDR->GetPointData()->SetScalars(rgb);
+  return in.HDR;
+}
+
+vtkImageData* vtkSoftwarePhongPass::GetDepthImage()
+{
+  vtkInternals& in = *this->Internals;
+  const phong::raster::Framebuffer& fb = in.Software.GetFramebuffer();
+  in.Depth->Initialize();
+  in.Depth->SetDimensions(fb.Width, fb.Height, 1);
+  vtkNew<vtkFloatArray> z;
+  z->SetName("Depth");
+  z->SetNumberOfTuples(static_cast<vtkIdType>(fb.Width) * fb.Height);
+  std::copy(fb.Depth.begin(), fb.Depth.end(), z->GetPointer(0));
+  in.Depth->GetPointData()->SetScalars(z);
+  return in.Depth;
+}
+
+void vtkSoftwarePhongPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  vtkInternals& in = *this->Internals;
+  in.CameraPass->ReleaseGraphicsResources(w);
+  if (in.Quad)
+  {
+    in.Quad->ReleaseGraphicsResources(w);
+    in.Quad.reset();
+  }
+  in.ColorTexture->ReleaseGraphicsResources(w);
+  in.DepthTexture->ReleaseGraphicsResources(w);
+}
+
+void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* modes[] = { "FromProperty", "Flat", "Gouraud", "Phong" };
+  os << indent << "VTKCompatible: " << (this->VTKCompatible ? "On" : "Off") << "\n";
+  os << indent << "CullBackFaces: " << (this->CullBackFaces ? "On" : "Off") << "\n";
+  os << indent << "ShadingOverride: " << modes[this->ShadingOverride + 1] << "\n";
+  os << indent << "LastCPUTime: " << this->LastCPUTime << " ms\n";
+  os << indent << "LastUploadTime: " << this->LastUploadTime << " ms\n";
+  os << indent << "LastNumberOfTriangles: " << this->LastNumberOfTriangles << "\n";
+}

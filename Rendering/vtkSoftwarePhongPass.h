@@ -1,0 +1,109 @@
+/**
+ * @class   vtkSoftwarePhongPass
+ * @brief   Renders the renderer's scene on the CPU with flat, Gouraud or per-pixel Phong shading.
+ *
+ * Install with renderer->SetPass(pass). The same vtkRenderer / vtkActor / vtkProperty /
+ * vtkLight / vtkCamera scene then renders with our rasteriser instead of VTK's OpenGL lighting,
+ * into the same window, so the two images can be compared (see vtkPhongSoftwareRenderer for
+ * what is drawn and how). Structured like vtkOSPRayPass: a vtkCameraPass delegating to a
+ * sequence {vtkLightsPass, the CPU render, vtkOverlayPass}; the CPU result is uploaded as a
+ * colour texture (8-bit, rounded as a framebuffer would) and a depth texture and drawn with a
+ * full-screen quad writing gl_FragDepth, so vtkWindowToImageFilter, vtkRegressionTestImage and
+ * 2D overlays (text, scalar bars) work as usual.
+ *
+ * Framebuffer contract: expects the current framebuffer bound by vtkCameraPass; writes colour
+ * and depth for the whole viewport (depth test GL_ALWAYS on layer 0, LEQUAL-blend on higher
+ * layers) and restores depth-test, blend and viewport state. Deterministic: the same scene
+ * gives bit-identical images for any thread count and any GPU.
+ *
+ * After a render, GetHDRImage() (float RGB, unclamped) and GetDepthImage() (window depth) give
+ * the CPU result as vtkImageData.
+ *
+ * @sa vtkPhongSoftwareRenderer vtkOSPRayPass vtkRenderPass
+ */
+#ifndef vtkSoftwarePhongPass_h
+#define vtkSoftwarePhongPass_h
+
+#include "phongshadingRenderingModule.h" // for export macro
+#include "vtkRenderPass.h"
+
+#include <memory> // for std::unique_ptr
+
+class vtkImageData;
+
+class PHONGSHADINGRENDERING_EXPORT vtkSoftwarePhongPass : public vtkRenderPass
+{
+public:
+  static vtkSoftwarePhongPass* New();
+  vtkTypeMacro(vtkSoftwarePhongPass, vtkRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ShadingOverrides
+  {
+    FROM_PROPERTY = -1,
+    FLAT = 0,
+    GOURAUD = 1,
+    PHONG = 2
+  };
+
+  ///@{
+  /// Evaluate VTK 9.2's OpenGL2 lighting equation (pixel-comparable with VTK) instead of the
+  /// textbook one. The default value is On.
+  vtkSetMacro(VTKCompatible, vtkTypeBool);
+  vtkGetMacro(VTKCompatible, vtkTypeBool);
+  vtkBooleanMacro(VTKCompatible, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Drop back-facing triangles. The default value is Off.
+  vtkSetMacro(CullBackFaces, vtkTypeBool);
+  vtkGetMacro(CullBackFaces, vtkTypeBool);
+  vtkBooleanMacro(CullBackFaces, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Force one shading method for every actor, or FROM_PROPERTY to use each property's
+  /// Interpolation. The default value is FROM_PROPERTY.
+  vtkSetClampMacro(ShadingOverride, int, FROM_PROPERTY, PHONG);
+  vtkGetMacro(ShadingOverride, int);
+  ///@}
+
+  /// The last render's unclamped RGB (3 floats per pixel), bottom row first.
+  vtkImageData* GetHDRImage();
+  /// The last render's window depth (1 float per pixel, 1 = background).
+  vtkImageData* GetDepthImage();
+
+  ///@{
+  /// Cost of the last render: CPU time (vertex stage + rasterise and shade) and the time to
+  /// upload and draw the result, in milliseconds; and how many triangles were drawn.
+  vtkGetMacro(LastCPUTime, double);
+  vtkGetMacro(LastUploadTime, double);
+  vtkGetMacro(LastNumberOfTriangles, vtkIdType);
+  ///@}
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  /// Called by the internal sequence pass: the CPU render and the upload.
+  void RenderInternal(const vtkRenderState* s);
+
+protected:
+  vtkSoftwarePhongPass();
+  ~vtkSoftwarePhongPass() override;
+
+  vtkTypeBool VTKCompatible;
+  vtkTypeBool CullBackFaces;
+  int ShadingOverride;
+  double LastCPUTime = 0.0;
+  double LastUploadTime = 0.0;
+  vtkIdType LastNumberOfTriangles = 0;
+
+private:
+  vtkSoftwarePhongPass(const vtkSoftwarePhongPass&) = delete;
+  void operator=(const vtkSoftwarePhongPass&) = delete;
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

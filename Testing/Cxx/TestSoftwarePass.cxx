@@ -1,0 +1,373 @@
+// vtkSoftwarePhongPass against VTK's own OpenGL lighting (strict metric), regression baselines
+// (vtkTesting), HDR and depth outputs, overlays, determinism and unsupported props.
+// Needs an X server: the test command runs CTest under xvfb-run.
+#include "vtkPhongImageDifference.h"
+#include "vtkSoftwarePhongPass.h"
+
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCompositePolyDataMapper.h"
+#include "vtkElevationFilter.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightKit.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkSuperquadricSource.h"
+#include "vtkTesting.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cstdio>
+#include <functional>
+#include <string>
+
+#ifndef PHONGSHADING_BASELINE_DIR
+#error "PHONGSHADING_BASELINE_DIR must name Data/Baseline"
+#endif
+
+namespace
+{
+const int W = 320, H = 240;
+
+/// Sphere (left) and torus (right), both with point normals from their sources.
+void AddSphereAndTorus(vtkRenderer* r, int interpolation)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(24);
+  sphere->SetCenter(-0.6, 0, 0);
+  sphere->SetRadius(0.5);
+  vtkNew<vtkSuperquadricSource> torus;
+  torus->ToroidalOn();
+  torus->SetThetaResolution(64);
+  torus->SetPhiResolution(32);
+  torus->SetThickness(0.4);
+  torus->SetSize(0.45);
+  torus->SetCenter(0.6, 0, 0);
+  const double colors[2][3] = { { 1.0, 0.6, 0.3 }, { 0.4, 0.7, 1.0 } };
+  int i = 0;
+  for (vtkPolyDataAlgorithm* src : { static_cast<vtkPolyDataAlgorithm*>(sphere), static_cast<vtkPolyDataAlgorithm*>(torus) })
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(src->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    vtkProperty* p = actor->GetProperty();
+    p->SetColor(colors[i][0], colors[i][1], colors[i][2]);
+    p->SetAmbient(0.1);
+    p->SetDiffuse(0.8);
+    p->SetSpecular(0.4);
+    p->SetSpecularPower(25);
+    p->SetInterpolation(interpolation);
+    if (i == 1)
+    {
+      actor->RotateX(50); // about its own origin: tilted towards the camera
+    }
+    r->AddActor(actor);
+    ++i;
+  }
+}
+
+/// Renders a scene in a fresh window, with VTK's lighting or with the pass.
+vtkSmartPointer<vtkImageData> Render(const std::function<void(vtkRenderer*)>& scene,
+  vtkSoftwarePhongPass* pass, vtkRenderWindow* keep = nullptr)
+{
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.1, 0.15, 0.2);
+  scene(renderer);
+  vtkSmartPointer<vtkRenderWindow> window = keep ? keep : vtkRenderWindow::New();
+  if (!keep)
+  {
+    window->Delete(); // the smart pointer holds it
+  }
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0); // like with like: no MSAA on VTK's side
+  window->SetSize(W, H);
+  window->AddRenderer(renderer);
+  if (pass)
+  {
+    renderer->SetPass(pass);
+  }
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Zoom(1.3);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->Update();
+  vtkSmartPointer<vtkImageData> image = grab->GetOutput();
+  return image;
+}
+
+struct Comparison
+{
+  double Within = 0;
+  int Interior = 0, Max = 0;
+  vtkIdType Mismatches = 0, Covered = 0;
+};
+
+Comparison Compare(vtkImageData* ours, vtkImageData* vtk)
+{
+  vtkNew<vtkPhongImageDifference> d;
+  d->SetInputData(0, ours);
+  d->SetInputData(1, vtk);
+  d->SetBackground(26, 38, 51); // 0.1, 0.15, 0.2 as an 8-bit framebuffer holds it
+  d->Update();
+  return { d->GetFractionWithinTolerance(), d->GetMaximumInteriorDifference(), d->GetMaximumDifference(),
+    d->GetNumberOfCoverageMismatches(), d->GetNumberOfCoveredPixels() };
+}
+
+/// Our VTK-compatible per-pixel Phong against VTK's OpenGL2 (which lights per fragment).
+void ExpectMatchesVTK(const char* name, const std::function<void(vtkRenderer*)>& scene)
+{
+  vtkSmartPointer<vtkImageData> vtk = Render(scene, nullptr);
+  vtkNew<vtkSoftwarePhongPass> pass;
+  pass->SetShadingOverride(vtkSoftwarePhongPass::PHONG);
+  vtkSmartPointer<vtkImageData> ours = Render(scene, pass);
+  const Comparison c = Compare(ours, vtk);
+  std::printf("[%s] covered %lld, within 2/255: %.4f%%, max interior diff %d/255, max diff %d/255, "
+              "coverage mismatches %lld\n",
+    name, static_cast<long long>(c.Covered), 100 * c.Within, c.Interior, c.Max,
+    static_cast<long long>(c.Mismatches));
+  EXPECT_GT(c.Covered, W * H / 10);
+  EXPECT_GE(c.Within, 0.99) << name;
+  EXPECT_LE(c.Interior, 8) << name;
+}
+} // namespace
+
+TEST(SoftwarePassVsVTK, HeadlightOnly)
+{
+  ExpectMatchesVTK("headlight", [](vtkRenderer* r) { AddSphereAndTorus(r, VTK_PHONG); });
+}
+
+TEST(SoftwarePassVsVTK, LightKit)
+{
+  ExpectMatchesVTK("light kit", [](vtkRenderer* r) {
+    AddSphereAndTorus(r, VTK_PHONG);
+    vtkNew<vtkLightKit> kit;
+    kit->AddLightsToRenderer(r);
+  });
+}
+
+TEST(SoftwarePassVsVTK, PositionalAndSpotLights)
+{
+  ExpectMatchesVTK("positional + spot", [](vtkRenderer* r) {
+    AddSphereAndTorus(r, VTK_GOURAUD); // VTK's "Gouraud" is per fragment too
+    vtkNew<vtkLight> point, spot;
+    point->SetLightTypeToSceneLight();
+    point->PositionalOn();
+    point->SetConeAngle(90);
+    point->SetPosition(-1, 1, 2);
+    point->SetFocalPoint(0, 0, 0);
+    point->SetAttenuationValues(0.5, 0.2, 0.1);
+    point->SetDiffuseColor(1, 0.9, 0.8);
+    spot->SetLightTypeToSceneLight();
+    spot->PositionalOn();
+    spot->SetConeAngle(25);
+    spot->SetExponent(4);
+    spot->SetPosition(1.5, -0.5, 2);
+    spot->SetFocalPoint(0.6, 0, 0);
+    spot->SetDiffuseColor(0.6, 0.8, 1.0);
+    r->AddLight(point);
+    r->AddLight(spot);
+  });
+}
+
+TEST(SoftwarePassVsVTK, ScalarColoursAndBackFaces)
+{
+  ExpectMatchesVTK("scalars + back faces", [](vtkRenderer* r) {
+    vtkNew<vtkSphereSource> half; // an open hemisphere shows its inside
+    half->SetThetaResolution(48);
+    half->SetPhiResolution(24);
+    half->SetEndPhi(100);
+    vtkNew<vtkElevationFilter> elevation;
+    elevation->SetInputConnection(half->GetOutputPort());
+    elevation->SetLowPoint(0, 0, -0.5);
+    elevation->SetHighPoint(0, 0, 0.5);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(elevation->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetSpecular(0.3);
+    actor->GetProperty()->SetSpecularPower(20);
+    actor->GetProperty()->SetInterpolationToPhong();
+    actor->RotateX(-120);
+    r->AddActor(actor);
+  });
+}
+
+namespace
+{
+/// vtkTesting against Data/Baseline/<name>.png (the pass is deterministic, so the threshold
+/// is tight), plus a strict per-pixel check: at most 1/255 anywhere.
+void ExpectBaseline(const std::string& name, const std::function<void(vtkRenderer*)>& scene,
+  vtkSoftwarePhongPass* pass)
+{
+  vtkNew<vtkRenderWindow> window;
+  vtkSmartPointer<vtkImageData> image = Render(scene, pass, window);
+  const std::string baseline = std::string(PHONGSHADING_BASELINE_DIR) + "/" + name + ".png";
+  vtkNew<vtkTesting> testing;
+  testing->AddArgument("-D");
+  testing->AddArgument(PHONGSHADING_BASELINE_DIR);
+  testing->AddArgument("-T");
+  testing->AddArgument(PHONGSHADING_TEMP_DIR);
+  testing->AddArgument("-V");
+  testing->AddArgument(baseline.c_str());
+  testing->SetRenderWindow(window);
+  EXPECT_EQ(testing->RegressionTest(0.05), vtkTesting::PASSED) << name << " (new image in "
+                                                             << PHONGSHADING_TEMP_DIR << ")";
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(baseline.c_str());
+  reader->Update();
+  if (reader->GetOutput()->GetNumberOfPoints() == image->GetNumberOfPoints())
+  {
+    vtkNew<vtkPhongImageDifference> d;
+    d->SetInputData(0, image);
+    d->SetInputData(1, reader->GetOutput());
+    d->Update();
+    EXPECT_LE(d->GetMaximumDifference(), 1) << name;
+  }
+}
+} // namespace
+
+TEST(SoftwarePassBaselines, FlatGouraudPhongTwoLights)
+{
+  const char* names[3] = { "SoftwarePass_Flat", "SoftwarePass_Gouraud", "SoftwarePass_Phong" };
+  for (int mode = 0; mode < 3; ++mode)
+  {
+    vtkNew<vtkSoftwarePhongPass> pass;
+    pass->SetVTKCompatible(false); // the textbook equation
+    ExpectBaseline(names[mode], [&](vtkRenderer* r) {
+      AddSphereAndTorus(r, mode);
+      r->AutomaticLightCreationOff();
+      vtkNew<vtkLight> key, fill;
+      key->SetPosition(-1, 2, 3);
+      key->SetDiffuseColor(1, 0.95, 0.85);
+      fill->SetPosition(2, -1, 1);
+      fill->SetIntensity(0.4);
+      r->AddLight(key);
+      r->AddLight(fill);
+    }, pass);
+  }
+}
+
+TEST(SoftwarePassBaselines, ParallelProjection)
+{
+  vtkNew<vtkSoftwarePhongPass> pass;
+  ExpectBaseline("SoftwarePass_Parallel", [](vtkRenderer* r) {
+    AddSphereAndTorus(r, VTK_PHONG);
+    r->GetActiveCamera()->ParallelProjectionOn();
+    r->GetActiveCamera()->Elevation(35);
+  }, pass);
+}
+
+TEST(SoftwarePass, HDRDepthOverlayAndDeterminism)
+{
+  auto scene = [](vtkRenderer* r) {
+    AddSphereAndTorus(r, VTK_PHONG);
+    r->AutomaticLightCreationOff();
+    vtkNew<vtkLight> bright; // intensity 3: the HDR image goes above 1
+    bright->SetLightTypeToHeadlight();
+    bright->SetIntensity(3);
+    r->AddLight(bright);
+    vtkNew<vtkTextActor> text;
+    text->SetInput("PhongShading");
+    text->GetTextProperty()->SetColor(1, 0, 1);
+    text->GetTextProperty()->SetFontSize(24);
+    text->SetPosition(10, 10);
+    r->AddActor2D(text);
+  };
+  vtkNew<vtkSoftwarePhongPass> pass;
+  vtkNew<vtkRenderWindow> window;
+  vtkSmartPointer<vtkImageData> image = Render(scene, pass, window);
+  vtkImageData* hdr = pass->GetHDRImage();
+  int dims[3];
+  hdr->GetDimensions(dims);
+  ASSERT_EQ(dims[0], W);
+  ASSERT_EQ(dims[1], H);
+  auto* rgb = vtkFloatArray::SafeDownCast(hdr->GetPointData()->GetScalars());
+  ASSERT_NE(rgb, nullptr);
+  float maxValue = 0;
+  for (vtkIdType i = 0; i < rgb->GetNumberOfValues(); ++i)
+  {
+    maxValue = std::max(maxValue, rgb->GetValue(i));
+  }
+  EXPECT_GT(maxValue, 1.5f) << "unclamped HDR values";
+
+  // The window's depth buffer holds our depth (gl_FragDepth), away from the text.
+  vtkNew<vtkWindowToImageFilter> z;
+  z->SetInput(window);
+  z->SetInputBufferTypeToZBuffer();
+  z->Update();
+  auto* ours = vtkFloatArray::SafeDownCast(pass->GetDepthImage()->GetPointData()->GetScalars());
+  vtkDataArray* gl = z->GetOutput()->GetPointData()->GetScalars();
+  int objectPixels = 0;
+  for (vtkIdType i = 60 * W; i < ours->GetNumberOfValues(); ++i) // rows above the text
+  {
+    ASSERT_NEAR(gl->GetComponent(i, 0), ours->GetValue(i), 1e-6) << "pixel " << i;
+    objectPixels += ours->GetValue(i) < 1.0f;
+  }
+  EXPECT_GT(objectPixels, W * H / 10);
+
+  // The overlay pass drew the magenta text over our image.
+  int magenta = 0;
+  vtkDataArray* px = image->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < px->GetNumberOfTuples(); ++i)
+  {
+    magenta += px->GetComponent(i, 0) > 200 && px->GetComponent(i, 1) < 60 && px->GetComponent(i, 2) > 200;
+  }
+  EXPECT_GT(magenta, 50);
+
+  // One and two threads: the same bits.
+  auto hdrWith = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    vtkNew<vtkSoftwarePhongPass> p;
+    Render(scene, p);
+    vtkNew<vtkFloatArray> copy;
+    copy->DeepCopy(p->GetHDRImage()->GetPointData()->GetScalars());
+    return vtkSmartPointer<vtkFloatArray>(copy);
+  };
+  auto a = hdrWith(1), b = hdrWith(2);
+  ASSERT_EQ(a->GetNumberOfValues(), b->GetNumberOfValues());
+  EXPECT_TRUE(std::equal(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues(), b->GetPointer(0)));
+}
+
+TEST(SoftwarePass, UnsupportedPropsAreSkippedWithOneWarning)
+{
+  vtkNew<vtkSoftwarePhongPass> pass;
+  int warnings = 0;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&warnings);
+  cb->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  pass->AddObserver(vtkCommand::WarningEvent, cb);
+  auto scene = [](vtkRenderer* r) {
+    AddSphereAndTorus(r, VTK_PHONG);
+    vtkNew<vtkSphereSource> s;
+    s->Update();
+    vtkNew<vtkMultiBlockDataSet> blocks;
+    blocks->SetBlock(0, s->GetOutput());
+    vtkNew<vtkCompositePolyDataMapper> mapper;
+    mapper->SetInputDataObject(blocks);
+    vtkNew<vtkActor> composite;
+    composite->SetMapper(mapper);
+    r->AddActor(composite);
+  };
+  vtkNew<vtkRenderWindow> window;
+  Render(scene, pass, window);
+  window->Render();
+  EXPECT_EQ(warnings, 1);
+  EXPECT_EQ(pass->GetNumberOfRenderedProps(), 2);
+}
