@@ -32,6 +32,7 @@
 #include <tbb/global_control.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <string>
 
@@ -42,6 +43,19 @@
 namespace
 {
 const int W = 320, H = 240;
+
+/// Every test here opens an X window (VTK's X11 build): skip, saying why, when there is none.
+class RenderTest : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    if (!std::getenv("DISPLAY"))
+    {
+      GTEST_SKIP() << "needs an X server: run under xvfb-run -a (run.sh test does)";
+    }
+  }
+};
 
 /// Sphere (left) and torus (right), both with point normals from their sources.
 void AddSphereAndTorus(vtkRenderer* r, int interpolation)
@@ -148,12 +162,12 @@ void ExpectMatchesVTK(const char* name, const std::function<void(vtkRenderer*)>&
 }
 } // namespace
 
-TEST(SoftwarePassVsVTK, HeadlightOnly)
+TEST_F(RenderTest, SoftwarePassVsVTK_HeadlightOnly)
 {
   ExpectMatchesVTK("headlight", [](vtkRenderer* r) { AddSphereAndTorus(r, VTK_PHONG); });
 }
 
-TEST(SoftwarePassVsVTK, LightKit)
+TEST_F(RenderTest, SoftwarePassVsVTK_LightKit)
 {
   ExpectMatchesVTK("light kit", [](vtkRenderer* r) {
     AddSphereAndTorus(r, VTK_PHONG);
@@ -162,7 +176,7 @@ TEST(SoftwarePassVsVTK, LightKit)
   });
 }
 
-TEST(SoftwarePassVsVTK, PositionalAndSpotLights)
+TEST_F(RenderTest, SoftwarePassVsVTK_PositionalAndSpotLights)
 {
   ExpectMatchesVTK("positional + spot", [](vtkRenderer* r) {
     AddSphereAndTorus(r, VTK_GOURAUD); // VTK's "Gouraud" is per fragment too
@@ -186,7 +200,7 @@ TEST(SoftwarePassVsVTK, PositionalAndSpotLights)
   });
 }
 
-TEST(SoftwarePassVsVTK, ScalarColoursAndBackFaces)
+TEST_F(RenderTest, SoftwarePassVsVTK_ScalarColoursAndBackFaces)
 {
   ExpectMatchesVTK("scalars + back faces", [](vtkRenderer* r) {
     vtkNew<vtkSphereSource> half; // an open hemisphere shows its inside
@@ -243,7 +257,7 @@ void ExpectBaseline(const std::string& name, const std::function<void(vtkRendere
 }
 } // namespace
 
-TEST(SoftwarePassBaselines, FlatGouraudPhongTwoLights)
+TEST_F(RenderTest, SoftwarePassBaselines_FlatGouraudPhongTwoLights)
 {
   const char* names[3] = { "SoftwarePass_Flat", "SoftwarePass_Gouraud", "SoftwarePass_Phong" };
   for (int mode = 0; mode < 3; ++mode)
@@ -264,7 +278,7 @@ TEST(SoftwarePassBaselines, FlatGouraudPhongTwoLights)
   }
 }
 
-TEST(SoftwarePassBaselines, ParallelProjection)
+TEST_F(RenderTest, SoftwarePassBaselines_ParallelProjection)
 {
   vtkNew<vtkSoftwarePhongPass> pass;
   ExpectBaseline("SoftwarePass_Parallel", [](vtkRenderer* r) {
@@ -274,7 +288,7 @@ TEST(SoftwarePassBaselines, ParallelProjection)
   }, pass);
 }
 
-TEST(SoftwarePass, HDRDepthOverlayAndDeterminism)
+TEST_F(RenderTest, SoftwarePass_HDRDepthOverlayAndDeterminism)
 {
   auto scene = [](vtkRenderer* r) {
     AddSphereAndTorus(r, VTK_PHONG);
@@ -345,7 +359,7 @@ TEST(SoftwarePass, HDRDepthOverlayAndDeterminism)
   EXPECT_TRUE(std::equal(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues(), b->GetPointer(0)));
 }
 
-TEST(SoftwarePass, UnsupportedPropsAreSkippedWithOneWarning)
+TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
 {
   vtkNew<vtkSoftwarePhongPass> pass;
   int warnings = 0;
