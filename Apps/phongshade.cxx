@@ -4,6 +4,7 @@
 // with VTK's own lighting and compares, and prints the error-against-cost table.
 #include "PhongErrorStudy.h"
 #include "vtkPhongImageDifference.h"
+#include "vtkPhongOffscreenWindows.h"
 #include "vtkPhongIntensityFilter.h"
 
 #include "vtkActor.h"
@@ -251,7 +252,7 @@ vtkSmartPointer<vtkImageData> RenderPng(vtkPolyData* mesh, vtkCamera* camera, co
   renderer->SetActiveCamera(camera);
   renderer->SetBackground(0, 0, 0);
   vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
+  vtkPhongOffscreenWindows::UseSharedDisplay(window);
   window->SetMultiSamples(0);
   window->SetSize(800, 500);
   window->AddRenderer(renderer);

@@ -1,5 +1,6 @@
 set(classes
   vtkPhongImageDifference
+  vtkPhongOffscreenWindows
   vtkSoftwarePhongPass)
 # The CPU renderer behind the pass: plain C++, installed, not wrapped.
 set(nowrap_classes
@@ -9,3 +10,7 @@ vtk_module_add_module(PhongShading::Rendering
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes})
 vtk_module_link(PhongShading::Rendering PUBLIC PhongShading::Raster PRIVATE TBB::tbb)
+find_package(X11 QUIET)
+if (X11_FOUND)
+  vtk_module_link(PhongShading::Rendering PRIVATE X11::X11)
+endif ()

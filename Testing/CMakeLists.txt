@@ -26,10 +26,10 @@ gtest_discover_tests(TestSoftwarePass TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
 
 if (PHONGSHADING_WRAP_PYTHON)
   find_program(PHONGSHADING_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-  add_test(NAME python.filters
-    COMMAND ${PHONGSHADING_SYSTEM_PYTHON} -m unittest -v test_filters
+  add_test(NAME python.unittest
+    COMMAND ${PHONGSHADING_SYSTEM_PYTHON} -m unittest -v test_filters test_pass
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/Python)
-  set_tests_properties(python.filters PROPERTIES
+  set_tests_properties(python.unittest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PHONGSHADING_PYTHON_DIR};PHONGSHADING_DATA=${PROJECT_SOURCE_DIR}/Data")
 endif ()
 

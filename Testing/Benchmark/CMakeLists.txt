@@ -3,3 +3,9 @@ add_executable(BenchNormals BenchNormals.cxx)
 target_link_libraries(BenchNormals PRIVATE PhongShading::Filters VTK::FiltersCore
   VTK::FiltersSources OpenMeshCore TBB::tbb)
 add_test(NAME benchmark.normals.smoke COMMAND BenchNormals --quick)
+
+add_executable(BenchRender BenchRender.cxx)
+target_link_libraries(BenchRender PRIVATE PhongShading::Rendering VTK::RenderingOpenGL2
+  VTK::FiltersSources VTK::InteractionStyle TBB::tbb)
+vtk_module_autoinit(TARGETS BenchRender MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+add_test(NAME benchmark.render.smoke COMMAND BenchRender --quick)

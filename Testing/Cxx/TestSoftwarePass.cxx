@@ -2,6 +2,7 @@
 // (vtkTesting), HDR and depth outputs, overlays, determinism and unsupported props.
 // Needs an X server: the test command runs CTest under xvfb-run.
 #include "vtkPhongImageDifference.h"
+#include "vtkPhongOffscreenWindows.h"
 #include "vtkSoftwarePhongPass.h"
 
 #include "vtkActor.h"
@@ -108,7 +109,7 @@ vtkSmartPointer<vtkImageData> Render(const std::function<void(vtkRenderer*)>& sc
   {
     window->Delete(); // the smart pointer holds it
   }
-  window->SetOffScreenRendering(1);
+  vtkPhongOffscreenWindows::UseSharedDisplay(window); // one X connection for the process
   window->SetMultiSamples(0); // like with like: no MSAA on VTK's side
   window->SetSize(W, H);
   window->AddRenderer(renderer);

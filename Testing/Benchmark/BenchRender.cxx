@@ -1,0 +1,106 @@
+// Benchmark: whole Render() of a 1920x1080 window with VTK's built-in Phong (MultiSamples 0,
+// and the default MSAA) and with vtkSoftwarePhongPass (1 and 2 threads), plus the pass's own
+// CPU time, on spheres of ~20K, ~180K and ~1M triangles. Median of N frames after warm-up.
+#include "vtkPhongOffscreenWindows.h"
+#include "vtkSoftwarePhongPass.h"
+
+#include "vtkActor.h"
+#include "vtkNew.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+namespace
+{
+struct Timing
+{
+  double Render = 0, CPU = 0, Upload = 0;
+};
+
+/// Median whole-Render() time (and the pass's own times) over `frames` after 2 warm-up frames.
+Timing Measure(vtkPolyDataMapper* mapper, int width, int height, int msaa, vtkSoftwarePhongPass* pass, int frames)
+{
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetInterpolationToPhong();
+  actor->GetProperty()->SetSpecular(0.4);
+  actor->GetProperty()->SetSpecularPower(30);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  if (pass)
+  {
+    renderer->SetPass(pass);
+  }
+  vtkNew<vtkRenderWindow> window;
+  vtkPhongOffscreenWindows::UseSharedDisplay(window);
+  window->SetMultiSamples(msaa);
+  window->SetSize(width, height);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  std::vector<double> render, cpu, upload;
+  for (int f = 0; f < frames + 2; ++f)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    window->Render();
+    window->WaitForCompletion(); // llvmpipe draws asynchronously: time the finished frame
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (f >= 2)
+    {
+      render.push_back(ms);
+      cpu.push_back(pass ? pass->GetLastCPUTime() : 0);
+      upload.push_back(pass ? pass->GetLastUploadTime() : 0);
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  return { median(render), median(cpu), median(upload) };
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const bool quick = argc > 1 && !std::strcmp(argv[1], "--quick");
+  const int width = quick ? 640 : 1920, height = quick ? 360 : 1080, frames = quick ? 1 : 7;
+  const std::vector<int> thetas = quick ? std::vector<int>{ 100 } : std::vector<int>{ 100, 300, 708 };
+  std::printf("Render benchmark, %dx%d, median of %d frames (ms); VTK on Mesa llvmpipe\n\n", width,
+    height, frames);
+  std::printf("%10s | %10s %10s | %10s %10s | %9s %9s | %9s %9s\n", "triangles", "VTK MSAA0",
+    "VTK MSAA8", "pass 2T", "pass 1T", "CPU 2T", "upload", "VTK0/pass", "VTK8/pass");
+  for (int theta : thetas)
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(theta);
+    sphere->SetPhiResolution(theta + 1 - (theta > 500 ? 2 : 0));
+    sphere->Update();
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    const long long triangles = sphere->GetOutput()->GetNumberOfPolys();
+    const Timing vtk0 = Measure(mapper, width, height, 0, nullptr, frames);
+    const Timing vtk8 = Measure(mapper, width, height, 8, nullptr, frames);
+    Timing pass[2];
+    for (int threads : { 1, 2 })
+    {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      vtkNew<vtkSoftwarePhongPass> p;
+      pass[threads - 1] = Measure(mapper, width, height, 0, p, frames);
+    }
+    std::printf("%10lld | %10.1f %10.1f | %10.1f %10.1f | %9.1f %9.1f | %9.2f %9.2f\n", triangles,
+      vtk0.Render, vtk8.Render, pass[1].Render, pass[0].Render, pass[1].CPU, pass[1].Upload,
+      vtk0.Render / pass[1].Render, vtk8.Render / pass[1].Render);
+  }
+  std::printf("\npass = whole Render() with vtkSoftwarePhongPass (per-pixel Phong, VTK-compatible);\n"
+              "CPU = its vertex stage + rasterise + shade; upload = bytes + textures + quad.\n");
+  return 0;
+}
