@@ -124,6 +124,8 @@ struct MeshCache
   std::vector<vtkIdType> CellOf;      ///< input cell id of each face (for cell colours)
   std::vector<long long> FaceOffsets, FacePoints; ///< the faces' point ids (CSR)
   phong::FaceGeometry Faces;          ///< object-space face normals and centroids
+  std::vector<float> Points, Normals; ///< object-space xyz as floats (normals: if the data has them)
+  std::vector<Triangle> Shared;       ///< the triangles over shared point ids
   std::string Error;
 };
 
@@ -177,6 +179,23 @@ struct vtkPhongSoftwareRenderer::Internals
         c.FaceOf.push_back(static_cast<std::int32_t>(f));
       }
       c.CellOf.push_back(faces.InputCell(static_cast<vtkIdType>(f)));
+    }
+    c.Shared.resize(c.FaceOf.size());
+    for (std::size_t t = 0; t < c.FaceOf.size(); ++t)
+    {
+      c.Shared[t] = { { c.Corners[3 * t], c.Corners[3 * t + 1], c.Corners[3 * t + 2] }, c.FaceOf[t] };
+    }
+    // Floats once per geometry change: the per-frame vertex loop reads raw arrays.
+    c.Points.assign(v.Points, v.Points + 3 * v.NumberOfPoints);
+    if (vtkDataArray* n = pd->GetPointData()->GetNormals())
+    {
+      c.Normals.resize(3 * static_cast<std::size_t>(n->GetNumberOfTuples()));
+      for (vtkIdType i = 0; i < n->GetNumberOfTuples(); ++i)
+      {
+        double t[3];
+        n->GetTuple(i, t);
+        std::copy(t, t + 3, &c.Normals[3 * i]);
+      }
     }
     return c;
   }
@@ -251,7 +270,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   const std::size_t nTriangles = mesh.FaceOf.size();
   const std::size_t nVertices = shared ? static_cast<std::size_t>(pd->GetNumberOfPoints()) : 3 * nTriangles;
   this->Vertices.resize(nVertices);
-  this->Triangles.resize(nTriangles);
+  this->Triangles.resize(shared ? 0 : nTriangles);
   auto world = [&](vtkIdType i) {
     double p[3];
     points->GetTuple(i, p);
@@ -280,25 +299,36 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   };
   if (shared)
   {
+    // The hot path: raw float arrays, float matrices, one pass over the points.
+    const glm::mat4 mvpF(mvp), modelF(model);
+    const glm::mat3 normalF(normalMatrix);
+    const float* P = mesh.Points.data();
+    const float* N = mesh.Normals.data();
     ParallelFor(nVertices, [&](std::size_t i) {
-      double n[3];
-      pointNormals->GetTuple(static_cast<vtkIdType>(i), n);
-      makeVertex(this->Vertices[i], static_cast<vtkIdType>(i), worldNormal({ n[0], n[1], n[2] }),
-        colorOf(static_cast<vtkIdType>(i)));
+      const glm::vec4 p(P[3 * i], P[3 * i + 1], P[3 * i + 2], 1.f);
+      ClipVertex& out = this->Vertices[i];
+      out.Clip = mvpF * p;
+      out.V.P = Vec3(modelF * p);
+      out.V.N = phong::safeNormalize(normalF * Vec3(N[3 * i], N[3 * i + 1], N[3 * i + 2]));
+      const Vec3 color = colorOf(static_cast<vtkIdType>(i));
+      if (mode == GOURAUD)
+      {
+        out.V.FrontColor = lighting.Shade(out.V.P, out.V.N, true, color);
+        out.V.BackColor = lighting.Shade(out.V.P, out.V.N, false, color);
+      }
+      else
+      {
+        out.V.FrontColor = color;
+      }
     });
   }
-  ParallelFor(nTriangles, [&](std::size_t t) {
+  else ParallelFor(nTriangles, [&](std::size_t t) {
     const std::int32_t face = mesh.FaceOf[t];
     Triangle& tri = this->Triangles[t];
     tri.Face = face;
     for (int k = 0; k < 3; ++k)
     {
       const vtkIdType point = mesh.Corners[3 * t + k];
-      if (shared)
-      {
-        tri.Index[k] = static_cast<std::uint32_t>(point);
-        continue;
-      }
       Vec3 n = faceNormal(static_cast<std::size_t>(face));
       if (pointNormals)
       {
@@ -336,9 +366,10 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   const auto t1 = Clock::now();
   Options options;
   options.CullBackFaces = settings.CullBackFaces;
-  const Statistics stats =
-    this->Raster.draw(this->FB, this->Vertices, this->Triangles, PassShader{ mode, &lighting, &this->FaceColors }, options);
+  const Statistics stats = this->Raster.draw(this->FB, this->Vertices,
+    shared ? mesh.Shared : this->Triangles, PassShader{ mode, &lighting, &this->FaceColors }, options);
   report.SetupMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
+  if (getenv("PHONG_DEBUG")) fprintf(stderr, "setup %.1f raster %.1f\n", report.SetupMs, std::chrono::duration<double, std::milli>(Clock::now() - t1).count());
   report.RasterMs += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
   report.Triangles += stats.TrianglesIn;
   report.Fragments += stats.Fragments;

@@ -26,6 +26,9 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <chrono>
 #include <vector>
 
@@ -146,13 +149,16 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   const phong::raster::Framebuffer& fb = in.Software.GetFramebuffer();
   const std::size_t n = static_cast<std::size_t>(width) * height;
   in.Rgba.resize(4 * n);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    in.Rgba[4 * i] = phong::toByte(fb.Color[3 * i]);
-    in.Rgba[4 * i + 1] = phong::toByte(fb.Color[3 * i + 1]);
-    in.Rgba[4 * i + 2] = phong::toByte(fb.Color[3 * i + 2]);
-    in.Rgba[4 * i + 3] = 255;
-  }
+  unsigned char* rgba = in.Rgba.data();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 65536), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i)
+    {
+      rgba[4 * i] = phong::toByte(fb.Color[3 * i]);
+      rgba[4 * i + 1] = phong::toByte(fb.Color[3 * i + 1]);
+      rgba[4 * i + 2] = phong::toByte(fb.Color[3 * i + 2]);
+      rgba[4 * i + 3] = 255;
+    }
+  });
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!window)
   {

@@ -24,15 +24,22 @@ void Framebuffer::resize(int width, int height, bool countHits)
 
 void Framebuffer::clear(const glm::vec3& background)
 {
-  for (std::size_t i = 0; i < this->Depth.size(); ++i)
-  {
-    this->Color[3 * i] = background.x;
-    this->Color[3 * i + 1] = background.y;
-    this->Color[3 * i + 2] = background.z;
-  }
-  std::fill(this->Depth.begin(), this->Depth.end(), 1.0f);
-  std::fill(this->Face.begin(), this->Face.end(), -1);
-  std::fill(this->Hits.begin(), this->Hits.end(), 0);
+  const bool hits = !this->Hits.empty();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, this->Depth.size(), 65536),
+    [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i)
+      {
+        this->Color[3 * i] = background.x;
+        this->Color[3 * i + 1] = background.y;
+        this->Color[3 * i + 2] = background.z;
+        this->Depth[i] = 1.0f;
+        this->Face[i] = -1;
+        if (hits)
+        {
+          this->Hits[i] = 0;
+        }
+      }
+    });
 }
 
 namespace
@@ -83,6 +90,32 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
   const float gx = 1.0f + 2.0f * GuardBandPixels / W, gy = 1.0f + 2.0f * GuardBandPixels / H;
   const std::int64_t step = std::int64_t(1) << SubPixelBits, half = step / 2;
 
+  // Window coordinates of a clip-space vertex: NDC, viewport, snap to 8 sub-pixel bits.
+  auto project = [&](const glm::vec4& c) {
+    Screen v;
+    v.Outcode = static_cast<std::uint8_t>(outcode(c));
+    v.Clip = !(c.z >= -c.w && std::fabs(c.x) <= gx * c.w && std::fabs(c.y) <= gy * c.w);
+    if (!(c.w > 0.0f))
+    {
+      v.X = v.Y = 0;
+      v.Z = v.InvW = 0.0f;
+      return v; // behind the eye: only the clipper's new vertices are drawn
+    }
+    v.InvW = 1.0f / c.w;
+    v.X = static_cast<std::int32_t>(std::lround((c.x * v.InvW * 0.5f + 0.5f) * W * step));
+    v.Y = static_cast<std::int32_t>(std::lround((c.y * v.InvW * 0.5f + 0.5f) * H * step));
+    v.Z = c.z * v.InvW * 0.5f + 0.5f;
+    return v;
+  };
+  this->Projected.resize(vertices.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.size(), 8192),
+    [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i)
+      {
+        this->Projected[i] = project(vertices[i].Clip);
+      }
+    });
+
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nChunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
     std::vector<ClipVertex> poly, scratch;
     for (std::size_t c = r.begin(); c != r.end(); ++c)
@@ -90,68 +123,52 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
       Chunk& chunk = this->Chunks[c];
       chunk.Triangles.clear();
       chunk.Extra.clear();
+      chunk.ExtraScreen.clear();
       chunk.Clipped = 0;
       chunk.Bins.resize(nTiles);
       for (auto& bin : chunk.Bins)
       {
         bin.clear();
       }
-      auto vertex = [&](std::uint32_t i) -> const ClipVertex& {
-        return i < nVertices ? vertices[i] : chunk.Extra[i - nVertices];
+      auto screen = [&](std::uint32_t i) -> const Screen& {
+        return i < nVertices ? this->Projected[i] : chunk.ExtraScreen[i - nVertices];
       };
-      // Window coordinates, facing, culling, bounding box and binning of one triangle.
+      // Facing, culling, bounding box and binning of one triangle of projected vertices.
       auto emit = [&](std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, std::int32_t face) {
+        const Screen &a = screen(i0), &b = screen(i1), &d = screen(i2);
+        const std::int64_t area = detail::edge(a.X, a.Y, b.X, b.Y, d.X, d.Y);
+        if (area == 0 || (area < 0 && options.CullBackFaces))
+        {
+          return; // covers no sample, or culled
+        }
         Setup s;
-        const std::uint32_t idx[3] = { i0, i1, i2 };
-        for (int k = 0; k < 3; ++k)
-        {
-          const glm::vec4& clip = vertex(idx[k]).Clip;
-          const float invW = 1.0f / clip.w;
-          const float sx = (clip.x * invW * 0.5f + 0.5f) * W; // NDC → window
-          const float sy = (clip.y * invW * 0.5f + 0.5f) * H;
-          s.X[k] = static_cast<std::int32_t>(std::lround(sx * step)); // snap: 8 sub-pixel bits
-          s.Y[k] = static_cast<std::int32_t>(std::lround(sy * step));
-          s.Z[k] = clip.z * invW * 0.5f + 0.5f;
-          s.InvW[k] = invW;
-          s.Index[k] = idx[k];
-        }
-        const std::int64_t area = detail::edge(s.X[0], s.Y[0], s.X[1], s.Y[1], s.X[2], s.Y[2]);
-        if (area == 0)
-        {
-          return; // degenerate on screen: covers no sample
-        }
         s.Front = area > 0;
-        if (!s.Front)
-        {
-          if (options.CullBackFaces)
-          {
-            return;
-          }
-          std::swap(s.X[1], s.X[2]); // make it counter-clockwise for the edge functions
-          std::swap(s.Y[1], s.Y[2]);
-          std::swap(s.Z[1], s.Z[2]);
-          std::swap(s.InvW[1], s.InvW[2]);
-          std::swap(s.Index[1], s.Index[2]);
-        }
+        s.Index[0] = i0;
+        s.Index[1] = s.Front ? i1 : i2; // counter-clockwise for the edge functions
+        s.Index[2] = s.Front ? i2 : i1;
         s.Face = face;
         // Pixels whose centre can be inside: ceil((min − ½)/1) … floor((max − ½)/1).
-        const std::int64_t minX = std::min({ s.X[0], s.X[1], s.X[2] }), maxX = std::max({ s.X[0], s.X[1], s.X[2] });
-        const std::int64_t minY = std::min({ s.Y[0], s.Y[1], s.Y[2] }), maxY = std::max({ s.Y[0], s.Y[1], s.Y[2] });
-        auto ceilDiv = [&](std::int64_t a) { return a >= 0 ? (a + step - 1) / step : -((-a) / step); };
-        auto floorDiv = [&](std::int64_t a) { return a >= 0 ? a / step : -((-a + step - 1) / step); };
-        s.MinX = static_cast<std::int32_t>(std::max<std::int64_t>(0, ceilDiv(minX - half)));
-        s.MaxX = static_cast<std::int32_t>(std::min<std::int64_t>(fb.Width - 1, floorDiv(maxX - half)));
-        s.MinY = static_cast<std::int32_t>(std::max<std::int64_t>(0, ceilDiv(minY - half)));
-        s.MaxY = static_cast<std::int32_t>(std::min<std::int64_t>(fb.Height - 1, floorDiv(maxY - half)));
-        if (s.MinX > s.MaxX || s.MinY > s.MaxY)
+        const std::int64_t minX = std::min({ a.X, b.X, d.X }), maxX = std::max({ a.X, b.X, d.X });
+        const std::int64_t minY = std::min({ a.Y, b.Y, d.Y }), maxY = std::max({ a.Y, b.Y, d.Y });
+        auto ceilDiv = [&](std::int64_t v) { return v >= 0 ? (v + step - 1) / step : -((-v) / step); };
+        auto floorDiv = [&](std::int64_t v) { return v >= 0 ? v / step : -((-v + step - 1) / step); };
+        const std::int64_t x0 = std::max<std::int64_t>(0, ceilDiv(minX - half));
+        const std::int64_t x1 = std::min<std::int64_t>(fb.Width - 1, floorDiv(maxX - half));
+        const std::int64_t y0 = std::max<std::int64_t>(0, ceilDiv(minY - half));
+        const std::int64_t y1 = std::min<std::int64_t>(fb.Height - 1, floorDiv(maxY - half));
+        if (x0 > x1 || y0 > y1)
         {
           return;
         }
+        s.MinX = static_cast<std::int16_t>(x0);
+        s.MaxX = static_cast<std::int16_t>(x1);
+        s.MinY = static_cast<std::int16_t>(y0);
+        s.MaxY = static_cast<std::int16_t>(y1);
         const std::uint32_t id = static_cast<std::uint32_t>(chunk.Triangles.size());
         chunk.Triangles.push_back(s);
-        for (int ty = s.MinY / TileSize; ty <= s.MaxY / TileSize; ++ty)
+        for (std::int64_t ty = y0 / TileSize; ty <= y1 / TileSize; ++ty)
         {
-          for (int tx = s.MinX / TileSize; tx <= s.MaxX / TileSize; ++tx)
+          for (std::int64_t tx = x0 / TileSize; tx <= x1 / TileSize; ++tx)
           {
             chunk.Bins[static_cast<std::size_t>(ty) * this->TilesX + tx].push_back(id);
           }
@@ -162,17 +179,13 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
       for (std::size_t t = begin; t < end; ++t)
       {
         const Triangle& tri = triangles[t];
-        const glm::vec4& a = vertices[tri.Index[0]].Clip;
-        const glm::vec4& b = vertices[tri.Index[1]].Clip;
-        const glm::vec4& d = vertices[tri.Index[2]].Clip;
-        if (outcode(a) & outcode(b) & outcode(d))
+        const Screen &a = this->Projected[tri.Index[0]], &b = this->Projected[tri.Index[1]],
+                     &d = this->Projected[tri.Index[2]];
+        if (a.Outcode & b.Outcode & d.Outcode)
         {
           continue; // entirely outside one frustum plane
         }
-        auto inside = [&](const glm::vec4& p) {
-          return p.z >= -p.w && std::fabs(p.x) <= gx * p.w && std::fabs(p.y) <= gy * p.w;
-        };
-        if (inside(a) && inside(b) && inside(d))
+        if (!a.Clip && !b.Clip && !d.Clip)
         {
           emit(tri.Index[0], tri.Index[1], tri.Index[2], tri.Face);
           continue;
@@ -191,7 +204,11 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
           continue;
         }
         const std::uint32_t first = nVertices + static_cast<std::uint32_t>(chunk.Extra.size());
-        chunk.Extra.insert(chunk.Extra.end(), poly.begin(), poly.end());
+        for (const ClipVertex& v : poly)
+        {
+          chunk.Extra.push_back(v);
+          chunk.ExtraScreen.push_back(project(v.Clip)); // inside the clip planes now
+        }
         for (std::uint32_t k = 1; k + 1 < poly.size(); ++k)
         {
           emit(first, first + k, first + k + 1, tri.Face);

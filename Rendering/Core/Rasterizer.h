@@ -97,20 +97,29 @@ public:
   static constexpr int SubPixelBits = 8;
   static constexpr int GuardBandPixels = 8192; ///< beyond the viewport on every side
 
-  /// A triangle ready for edge functions: fixed-point window coordinates, window depth, 1/w.
+  /// A vertex in window space: fixed-point x, y (8 sub-pixel bits), depth, 1/w; `Clip` set
+  /// when the vertex needs clipping (behind the near plane or outside the guard band).
+  struct Screen
+  {
+    std::int32_t X, Y;
+    float Z, InvW;
+    std::uint8_t Outcode; ///< frustum planes the vertex is outside
+    bool Clip;
+  };
+  /// A triangle ready for edge functions: counter-clockwise vertex indices (into the draw's
+  /// vertices, or from their count on into its chunk's clipped extras) and a pixel box.
   struct Setup
   {
-    std::int32_t X[3], Y[3];
-    float Z[3], InvW[3];
-    std::uint32_t Index[3]; ///< into the draw's vertices, or (≥ their count) the chunk's extras
+    std::uint32_t Index[3];
     std::int32_t Face;
+    std::int16_t MinX, MinY, MaxX, MaxY;
     bool Front;
-    std::int32_t MinX, MinY, MaxX, MaxY; ///< pixel bounding box, inside the framebuffer
   };
   struct Chunk
   {
     std::vector<Setup> Triangles;
     std::vector<ClipVertex> Extra;                 ///< vertices made by clipping
+    std::vector<Screen> ExtraScreen;               ///< and their window coordinates
     std::vector<std::vector<std::uint32_t>> Bins;  ///< per tile: indices into Triangles
     std::size_t Clipped = 0;
   };
@@ -119,6 +128,7 @@ private:
   void setup(const Framebuffer& fb, const std::vector<ClipVertex>& vertices,
     const std::vector<Triangle>& triangles, const Options& options);
   std::vector<Chunk> Chunks;
+  std::vector<Screen> Projected; ///< window coordinates of the draw's vertices, once each
   int TilesX = 0, TilesY = 0;
 };
 

@@ -71,18 +71,23 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<ClipVertex>& vert
         for (std::uint32_t t : chunk.Bins[static_cast<std::size_t>(tile)])
         {
           const Setup& s = chunk.Triangles[t];
-          const ClipVertex* v[3];
-          for (int k = 0; k < 3; ++k)
-          {
-            v[k] = s.Index[k] < nVertices ? &vertices[s.Index[k]] : &chunk.Extra[s.Index[k] - nVertices];
-          }
-          const int x0 = std::max(s.MinX, tx0), x1 = std::min(s.MaxX, tx1);
-          const int y0 = std::max(s.MinY, ty0), y1 = std::min(s.MaxY, ty1);
+          const int x0 = std::max<int>(s.MinX, tx0), x1 = std::min<int>(s.MaxX, tx1);
+          const int y0 = std::max<int>(s.MinY, ty0), y1 = std::min<int>(s.MaxY, ty1);
           if (x0 > x1 || y0 > y1)
           {
             continue;
           }
-          const std::int64_t X0 = s.X[0], Y0 = s.Y[0], X1 = s.X[1], Y1 = s.Y[1], X2 = s.X[2], Y2 = s.Y[2];
+          const ClipVertex* v[3];
+          const Screen* q[3];
+          for (int k = 0; k < 3; ++k)
+          {
+            const bool own = s.Index[k] < nVertices;
+            v[k] = own ? &vertices[s.Index[k]] : &chunk.Extra[s.Index[k] - nVertices];
+            q[k] = own ? &this->Projected[s.Index[k]] : &chunk.ExtraScreen[s.Index[k] - nVertices];
+          }
+          const float Z[3] = { q[0]->Z, q[1]->Z, q[2]->Z };
+          const float InvW[3] = { q[0]->InvW, q[1]->InvW, q[2]->InvW };
+          const std::int64_t X0 = q[0]->X, Y0 = q[0]->Y, X1 = q[1]->X, Y1 = q[1]->Y, X2 = q[2]->X, Y2 = q[2]->Y;
           const std::int64_t area = detail::edge(X0, Y0, X1, Y1, X2, Y2); // > 0 after set-up
           const float invArea = 1.0f / static_cast<float>(area);
           const std::int64_t b0 = detail::fillBias(X1, Y1, X2, Y2);
@@ -114,13 +119,13 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<ClipVertex>& vert
               const float l0 = static_cast<float>(e0 - b0) * invArea;
               const float l1 = static_cast<float>(e1 - b1) * invArea;
               const float l2 = 1.0f - l0 - l1;
-              const float z = l0 * s.Z[0] + l1 * s.Z[1] + l2 * s.Z[2];
+              const float z = l0 * Z[0] + l1 * Z[1] + l2 * Z[2];
               if (z < 0.0f || z > 1.0f || (options.DepthTest && z > fb.Depth[pixel]))
               {
                 continue; // beyond the far plane, or hidden (LEQUAL passes ties)
               }
               // Perspective-correct weights: barycentrics over w, renormalised.
-              const float w0 = l0 * s.InvW[0], w1 = l1 * s.InvW[1], w2 = l2 * s.InvW[2];
+              const float w0 = l0 * InvW[0], w1 = l1 * InvW[1], w2 = l2 * InvW[2];
               const float norm = 1.0f / (w0 + w1 + w2);
               const float p0 = w0 * norm, p1 = w1 * norm, p2 = 1.0f - p0 - p1;
               Varying f;
