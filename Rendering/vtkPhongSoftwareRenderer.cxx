@@ -369,7 +369,6 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   const Statistics stats = this->Raster.draw(this->FB, this->Vertices,
     shared ? mesh.Shared : this->Triangles, PassShader{ mode, &lighting, &this->FaceColors }, options);
   report.SetupMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
-  if (getenv("PHONG_DEBUG")) fprintf(stderr, "setup %.1f raster %.1f\n", report.SetupMs, std::chrono::duration<double, std::milli>(Clock::now() - t1).count());
   report.RasterMs += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
   report.Triangles += stats.TrianglesIn;
   report.Fragments += stats.Fragments;

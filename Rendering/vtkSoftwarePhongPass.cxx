@@ -178,9 +178,21 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
     vtkErrorMacro("Could not build the shader program that shows the software image.");
     return;
   }
-  in.ColorTexture->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, in.Rgba.data());
-  in.DepthTexture->CreateDepthFromRaw(width, height, vtkTextureObject::Float32, VTK_FLOAT,
-    const_cast<float*>(fb.Depth.data()));
+  if (in.ColorTexture->GetHandle() && static_cast<int>(in.ColorTexture->GetWidth()) == width &&
+    static_cast<int>(in.ColorTexture->GetHeight()) == height)
+  {
+    // Same size as last frame: overwrite the storage instead of reallocating it.
+    in.ColorTexture->Bind();
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, in.Rgba.data());
+    in.DepthTexture->Bind();
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, fb.Depth.data());
+  }
+  else
+  {
+    in.ColorTexture->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, in.Rgba.data());
+    in.DepthTexture->CreateDepthFromRaw(width, height, vtkTextureObject::Float32, VTK_FLOAT,
+      const_cast<float*>(fb.Depth.data()));
+  }
   in.ColorTexture->Activate();
   in.DepthTexture->Activate();
   in.Quad->Program->SetUniformi("colorTexture", in.ColorTexture->GetTextureUnit());

@@ -265,7 +265,11 @@ template <typename T>
 inline unsigned char toByte(T c)
 {
   const float clamped = c > T(0) ? (c < T(1) ? static_cast<float>(c) : 1.0f) : 0.0f; // NaN -> 0
-  return static_cast<unsigned char>(std::nearbyint(clamped * 255.0f));
+  const float r = clamped * 255.0f;
+  int i = static_cast<int>(r); // r >= 0: truncation is floor (inline, unlike nearbyint)
+  const float fraction = r - static_cast<float>(i);
+  i += fraction > 0.5f || (fraction == 0.5f && (i & 1));
+  return static_cast<unsigned char>(i);
 }
 
 } // namespace phong

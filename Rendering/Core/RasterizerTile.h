@@ -77,19 +77,19 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<ClipVertex>& vert
           {
             continue;
           }
-          const ClipVertex* v[3];
           const Screen* q[3];
           for (int k = 0; k < 3; ++k)
           {
-            const bool own = s.Index[k] < nVertices;
-            v[k] = own ? &vertices[s.Index[k]] : &chunk.Extra[s.Index[k] - nVertices];
-            q[k] = own ? &this->Projected[s.Index[k]] : &chunk.ExtraScreen[s.Index[k] - nVertices];
+            q[k] = s.Index[k] < nVertices ? &this->Projected[s.Index[k]]
+                                          : &chunk.ExtraScreen[s.Index[k] - nVertices];
           }
+          // Attributes and 1/area only once a sample is covered: most triangles of a dense
+          // mesh are a pixel or two, and many cover no sample centre at all.
+          const ClipVertex* v[3] = { nullptr, nullptr, nullptr };
+          float invArea = 0.0f;
           const float Z[3] = { q[0]->Z, q[1]->Z, q[2]->Z };
           const float InvW[3] = { q[0]->InvW, q[1]->InvW, q[2]->InvW };
           const std::int64_t X0 = q[0]->X, Y0 = q[0]->Y, X1 = q[1]->X, Y1 = q[1]->Y, X2 = q[2]->X, Y2 = q[2]->Y;
-          const std::int64_t area = detail::edge(X0, Y0, X1, Y1, X2, Y2); // > 0 after set-up
-          const float invArea = 1.0f / static_cast<float>(area);
           const std::int64_t b0 = detail::fillBias(X1, Y1, X2, Y2);
           const std::int64_t b1 = detail::fillBias(X2, Y2, X0, Y0);
           const std::int64_t b2 = detail::fillBias(X0, Y0, X1, Y1);
@@ -114,6 +114,14 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<ClipVertex>& vert
               if (options.CountHits)
               {
                 ++fb.Hits[pixel];
+              }
+              if (!v[0])
+              {
+                invArea = 1.0f / static_cast<float>(detail::edge(X0, Y0, X1, Y1, X2, Y2)); // > 0
+                for (int k = 0; k < 3; ++k)
+                {
+                  v[k] = s.Index[k] < nVertices ? &vertices[s.Index[k]] : &chunk.Extra[s.Index[k] - nVertices];
+                }
               }
               // Screen-space barycentrics (bias removed), then depth, affine in screen space.
               const float l0 = static_cast<float>(e0 - b0) * invArea;
