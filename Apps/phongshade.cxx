@@ -5,6 +5,7 @@
 #include "PhongErrorStudy.h"
 #include "vtkPhongImageDifference.h"
 #include "vtkPhongOffscreenWindows.h"
+#include "vtkSoftwarePhongPass.h"
 #include "vtkPhongIntensityFilter.h"
 
 #include "vtkActor.h"
@@ -219,7 +220,8 @@ void SetCamera(vtkCamera* camera, vtkPolyData* mesh)
 
 /// Renders `mesh` into a PNG: showing PhongColor unlit (`array` != nullptr) or with VTK's lights.
 vtkSmartPointer<vtkImageData> RenderPng(vtkPolyData* mesh, vtkCamera* camera, const char* array, bool cellData,
-  const fs::path& png, vtkPhongIntensityFilter* lighting)
+  const fs::path& png, vtkPhongIntensityFilter* lighting, vtkSoftwarePhongPass* pass = nullptr,
+  int interpolation = VTK_PHONG)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(mesh);
@@ -239,7 +241,7 @@ vtkSmartPointer<vtkImageData> RenderPng(vtkPolyData* mesh, vtkCamera* camera, co
   {
     mapper->ScalarVisibilityOff();
     vtkProperty* p = actor->GetProperty();
-    p->SetInterpolationToGouraud();
+    p->SetInterpolation(interpolation);
     p->SetAmbient(lighting->GetAmbient());
     p->SetDiffuse(lighting->GetDiffuse());
     p->SetSpecular(lighting->GetSpecular());
@@ -250,6 +252,10 @@ vtkSmartPointer<vtkImageData> RenderPng(vtkPolyData* mesh, vtkCamera* camera, co
   }
   renderer->AddActor(actor);
   renderer->SetActiveCamera(camera);
+  if (pass)
+  {
+    renderer->SetPass(pass); // the same scene, drawn by our rasteriser
+  }
   renderer->SetBackground(0, 0, 0);
   vtkNew<vtkRenderWindow> window;
   vtkPhongOffscreenWindows::UseSharedDisplay(window);
@@ -277,11 +283,47 @@ void WriteVtp(vtkPolyData* data, const fs::path& file)
 /// VTK's own lighting of the scene beside our VTK-compatible Gouraud, and their difference.
 /// VTK's OpenGL2 "Gouraud" interpolates normals per fragment, ours interpolates colours: the
 /// difference inside triangles is the Gouraud error itself, shown in difference.png.
+/// Writes the per-pixel difference of two images and prints the strict metric.
+void ReportDifference(vtkImageData* ours, vtkImageData* vtk, const fs::path& png, const char* what)
+{
+  vtkNew<vtkPhongImageDifference> diff;
+  diff->SetInputData(0, ours);
+  diff->SetInputData(1, vtk);
+  diff->Update();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(png.string().c_str());
+  writer->SetInputConnection(diff->GetOutputPort());
+  writer->Write();
+  std::cout << "  " << what << ": " << diff->GetNumberOfCoveredPixels() << " covered pixels, "
+            << 100.0 * diff->GetFractionWithinTolerance() << "% within 2/255, max interior difference "
+            << diff->GetMaximumInteriorDifference() << "/255, coverage mismatches "
+            << diff->GetNumberOfCoverageMismatches() << " (" << png.filename().string() << ")\n";
+}
+
+/// VTK's own lighting of the scene beside ours: the software pass (per-pixel Phong, VTK's
+/// equation) should match it; the filter's per-vertex Gouraud shows the Gouraud error. The
+/// pass also draws the textbook flat, Gouraud and Phong images side by side.
 void CompareWithVTK(vtkPolyData* gouraud, vtkPhongIntensityFilter* filter, vtkCamera* camera,
   const fs::path& outDir)
 {
   vtkSmartPointer<vtkImageData> vtkImage =
     RenderPng(gouraud, camera, nullptr, false, outDir / "vtk_opengl.png", filter);
+  vtkNew<vtkSoftwarePhongPass> pass;
+  vtkSmartPointer<vtkImageData> passImage =
+    RenderPng(gouraud, camera, nullptr, false, outDir / "software_phong.png", filter, pass);
+  ReportDifference(passImage, vtkImage, outDir / "difference_software_vs_vtk.png",
+    "software pass (Phong, VTK-compatible) vs VTK OpenGL2");
+  std::cout << "    software pass CPU time " << pass->GetLastCPUTime() << " ms for "
+            << pass->GetLastNumberOfTriangles() << " triangles\n";
+  const char* textbook[3] = { "software_textbook_flat.png", "software_textbook_gouraud.png",
+    "software_textbook_phong.png" };
+  for (int mode = 0; mode < 3; ++mode)
+  {
+    vtkNew<vtkSoftwarePhongPass> p;
+    p->VTKCompatibleOff();
+    RenderPng(gouraud, camera, nullptr, false, outDir / textbook[mode], filter, p, mode);
+  }
+
   filter->SetShadingModeToGouraud();
   filter->VTKCompatibleOn();
   filter->Update();
@@ -289,19 +331,8 @@ void CompareWithVTK(vtkPolyData* gouraud, vtkPhongIntensityFilter* filter, vtkCa
   compatible->ShallowCopy(filter->GetOutput());
   vtkSmartPointer<vtkImageData> ourImage = RenderPng(
     compatible, camera, "PhongColor", false, outDir / "gouraud_vtkcompatible.png", nullptr);
-  vtkNew<vtkPhongImageDifference> diff;
-  diff->SetInputData(0, ourImage);
-  diff->SetInputData(1, vtkImage);
-  diff->Update();
-  vtkNew<vtkPNGWriter> diffWriter;
-  diffWriter->SetFileName((outDir / "difference.png").string().c_str());
-  diffWriter->SetInputConnection(diff->GetOutputPort());
-  diffWriter->Write();
-  std::cout << "  VTK-compatible Gouraud vs VTK OpenGL2: " << diff->GetNumberOfCoveredPixels()
-            << " covered pixels, " << 100.0 * diff->GetFractionWithinTolerance()
-            << "% within 2/255, max interior difference " << diff->GetMaximumInteriorDifference()
-            << "/255, coverage mismatches " << diff->GetNumberOfCoverageMismatches() << "\n";
-
+  ReportDifference(ourImage, vtkImage, outDir / "difference.png",
+    "filter's per-vertex Gouraud (VTK-compatible) vs VTK OpenGL2 per-pixel");
 }
 
 /// VTK's X11 window cannot open without a display; say so instead of failing inside VTK.

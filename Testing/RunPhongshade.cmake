@@ -12,7 +12,9 @@ endif ()
 if (NOT out MATCHES "results in ")
   message(FATAL_ERROR "phongshade did not name its output folder")
 endif ()
-foreach (f flat.vtp gouraud.vtp flat.png gouraud.png vtk_opengl.png gouraud_vtkcompatible.png difference.png)
+foreach (f flat.vtp gouraud.vtp flat.png gouraud.png vtk_opengl.png gouraud_vtkcompatible.png difference.png
+    software_phong.png difference_software_vs_vtk.png software_textbook_flat.png
+    software_textbook_gouraud.png software_textbook_phong.png)
   if (NOT EXISTS "${OUT}/${f}")
     message(FATAL_ERROR "missing output ${f}")
   endif ()
