@@ -2,7 +2,7 @@
 # PhongShading driver: installs what is missing (Debian 12, as root), configures, builds, runs.
 #   ./run.sh demo [phongshade args]  the main job on the built-in scene (or a mesh you name)
 #   ./run.sh test                    every test (C++, Python, render, standalone-VTK configure)
-#   ./run.sh bench                   the benchmark tables
+#   ./run.sh bench                   the benchmark tables (normals; whole-frame rendering)
 #   ./run.sh build                   configure and build only
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -67,6 +67,7 @@ case "$cmd" in
     install_missing
     configure_and_build
     "$build/bin/BenchNormals"
+    with_x "$build/bin/BenchRender"
     ;;
   build)
     install_missing

@@ -132,8 +132,11 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   settings.VTKCompatible = this->VTKCompatible != 0;
   settings.CullBackFaces = this->CullBackFaces != 0;
   settings.ShadingOverride = this->ShadingOverride;
+  const auto start = std::chrono::steady_clock::now();
   const vtkPhongSoftwareRenderer::Report report = in.Software.Render(ren, width, height, settings);
-  this->LastCPUTime = report.SetupMs + report.RasterMs;
+  // Everything the CPU does for the image (clear, vertex stage, rasterise, shade), not the upload.
+  this->LastCPUTime =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   this->LastNumberOfTriangles = static_cast<vtkIdType>(report.Triangles);
   in.Delegate->SetRenderedProps(report.RenderedActors);
   if (report.SkippedProps && !in.Warned)
