@@ -155,7 +155,15 @@ int vtkOpenMeshNormals::RequestData(
                            : std::string())
                     << ".");
   }
+  vtkPhongFaceSet::RemoveGhostCellsIfUnrequested(outputVector, output);
   this->UpdateProgress(1.0);
+  return 1;
+}
+
+int vtkOpenMeshNormals::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPhongFaceSet::RequestGhostLevel(inputVector, outputVector, this->ComputePointNormals != 0);
   return 1;
 }
 

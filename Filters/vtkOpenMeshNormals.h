@@ -101,6 +101,8 @@ protected:
   ~vtkOpenMeshNormals() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// One more ghost level for point normals on data in pieces, as vtkPPolyDataNormals does.
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int VertexNormalWeighting;
   vtkTypeBool ComputePointNormals;

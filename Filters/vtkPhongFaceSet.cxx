@@ -7,7 +7,10 @@
 #include "vtkIdTypeArray.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTypeInt64Array.h"
 
 #include <cmath>
@@ -168,4 +171,27 @@ void vtkPhongFaceSet::CopyStructureAndData(vtkPolyData* input, vtkPolyData* outp
     outCD->CopyData(inCD, this->InputCell(f), this->FirstFaceCell + f);
   }
   output->GetCellData()->ShallowCopy(outCD);
+}
+
+void vtkPhongFaceSet::RequestGhostLevel(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector, bool needNeighbours)
+{
+  vtkInformation* in = inputVector[0]->GetInformationObject(0);
+  vtkInformation* out = outputVector->GetInformationObject(0);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  const int pieces = out->Get(SDDP::UPDATE_NUMBER_OF_PIECES());
+  const int ghosts = out->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS());
+  in->Set(SDDP::UPDATE_PIECE_NUMBER(), out->Get(SDDP::UPDATE_PIECE_NUMBER()));
+  in->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), pieces);
+  in->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + (needNeighbours && pieces > 1 ? 1 : 0));
+}
+
+void vtkPhongFaceSet::RemoveGhostCellsIfUnrequested(vtkInformationVector* outputVector, vtkPolyData* output)
+{
+  vtkInformation* out = outputVector->GetInformationObject(0);
+  if (out->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS()) == 0 &&
+    output->GetCellGhostArray())
+  {
+    output->RemoveGhostCells(); // new cell arrays: the cached structure is not touched
+  }
 }

@@ -24,6 +24,7 @@
 #include <vector> // for storage
 
 class vtkCellArray;
+class vtkInformationVector;
 class vtkPolyData;
 
 class PHONGSHADINGFILTERS_EXPORT vtkPhongFaceSet
@@ -46,6 +47,13 @@ public:
   /// The faces as one vtkCellArray (polygons, then strip triangles), `ids` optionally remapping
   /// every connectivity entry (crease splitting).
   vtkSmartPointer<vtkCellArray> MakeFaceCells(const long long* ids = nullptr) const;
+
+  /// Pipeline helpers for data in pieces (MPI): ask upstream for one more ghost level when
+  /// `needNeighbours` (vertex normals at a piece boundary need the faces across it), and drop
+  /// the ghost cells from an output whose consumer asked for none.
+  static void RequestGhostLevel(vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+    bool needNeighbours);
+  static void RemoveGhostCellsIfUnrequested(vtkInformationVector* outputVector, vtkPolyData* output);
 
 private:
   phong::PolygonMeshView MeshView;

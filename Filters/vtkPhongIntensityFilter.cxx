@@ -178,6 +178,115 @@ vtkCamera* vtkPhongIntensityFilter::GetCamera()
   return this->Internals->Camera;
 }
 
+void vtkPhongIntensityFilter::SetViewerPosition(double x, double y, double z)
+{
+  this->Internals->DefaultCamera->SetPosition(x, y, z);
+}
+
+void vtkPhongIntensityFilter::SetViewerFocalPoint(double x, double y, double z)
+{
+  this->Internals->DefaultCamera->SetFocalPoint(x, y, z);
+}
+
+vtkLight* vtkPhongIntensityFilter::GetLight(int i)
+{
+  if (i < 0 || i >= 16)
+  {
+    vtkErrorMacro("Light index " << i << " is out of range [0, 16).");
+    return nullptr;
+  }
+  vtkLightCollection* lights = this->Internals->Lights;
+  while (lights->GetNumberOfItems() <= i)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    lights->AddItem(light);
+    this->Modified();
+  }
+  return vtkLight::SafeDownCast(lights->GetItemAsObject(i));
+}
+
+// Each indexed setter changes the light, whose MTime GetMTime() includes.
+void vtkPhongIntensityFilter::SetLightSwitch(int i, int on)
+{
+  if (vtkLight* l = this->GetLight(i))
+  {
+    l->SetSwitch(on);
+  }
+}
+
+void vtkPhongIntensityFilter::SetLightType(int i, int type)
+{
+  if (vtkLight* l = this->GetLight(i))
+  {
+    l->SetLightType(type);
+  }
+}
+
+void vtkPhongIntensityFilter::SetLightPositional(int i, int positional)
+{
+  if (vtkLight* l = this->GetLight(i))
+  {
+    l->SetPositional(positional);
+  }
+}
+
+void vtkPhongIntensityFilter::SetLightPosition(int i, double x, double y, double z)
+{
+  if (vtkLight* l = this->GetLight(i))
+  {
+    l->SetPosition(x, y, z);
+  }
+}
+
+void vtkPhongIntensityFilter::SetLightFocalPoint(int i, double x, double y, double z)
+{
+  if (vtkLight* l = this->GetLight(i))
+  {
+    l->SetFocalPoint(x, y, z);
+  }
+}
+
+void vtkPhongIntensityFilter::SetLightColor(int i, double r, double g, double b)
+{
+  if (vtkLight* l = this->GetLight(i))
+  {
+    l->SetDiffuseColor(r, g, b);
+  }
+}
+
+void vtkPhongIntensityFilter::SetLightIntensity(int i, double intensity)
+{
+  if (vtkLight* l = this->GetLight(i))
+  {
+    l->SetIntensity(intensity);
+  }
+}
+
+void vtkPhongIntensityFilter::SetLightAttenuation(int i, double a0, double a1, double a2)
+{
+  if (vtkLight* l = this->GetLight(i))
+  {
+    l->SetAttenuationValues(a0, a1, a2);
+  }
+}
+
+void vtkPhongIntensityFilter::SetLightConeAngle(int i, double degrees)
+{
+  if (vtkLight* l = this->GetLight(i))
+  {
+    l->SetConeAngle(degrees);
+  }
+}
+
+void vtkPhongIntensityFilter::SetLightExponent(int i, double exponent)
+{
+  if (vtkLight* l = this->GetLight(i))
+  {
+    l->SetExponent(exponent);
+  }
+}
+
 vtkMTimeType vtkPhongIntensityFilter::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
@@ -188,10 +297,7 @@ vtkMTimeType vtkPhongIntensityFilter::GetMTime()
   {
     t = std::max(t, light->GetMTime());
   }
-  if (this->Internals->Camera)
-  {
-    t = std::max(t, this->Internals->Camera->GetMTime());
-  }
+  t = std::max(t, this->Internals->ActiveCamera()->GetMTime());
   return t;
 }
 
@@ -435,7 +541,15 @@ int vtkPhongIntensityFilter::RequestData(
     : static_cast<vtkDataSetAttributes*>(output->GetPointData());
   attributes->AddArray(intensity);
   attributes->AddArray(color);
+  vtkPhongFaceSet::RemoveGhostCellsIfUnrequested(outputVector, output);
   this->UpdateProgress(1.0);
+  return 1;
+}
+
+int vtkPhongIntensityFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPhongFaceSet::RequestGhostLevel(inputVector, outputVector, this->ShadingMode == GOURAUD);
   return 1;
 }
 

@@ -106,10 +106,32 @@ public:
   ///@}
 
   ///@{
+  /// Lights by index, for ParaView and scripts that set numbers rather than vtkLight objects:
+  /// light i of GetLights() (created on first use as a default vtkLight, a switched-on scene
+  /// light at (0,0,1) shining at the origin; 0 <= i < 16). Type follows vtkLight:
+  /// 1 headlight, 2 camera light, 3 scene light. Colour sets the light's diffuse colour.
+  void SetLightSwitch(int i, int on);
+  void SetLightType(int i, int type);
+  void SetLightPositional(int i, int positional);
+  void SetLightPosition(int i, double x, double y, double z);
+  void SetLightFocalPoint(int i, double x, double y, double z);
+  void SetLightColor(int i, double r, double g, double b);
+  void SetLightIntensity(int i, double intensity);
+  void SetLightAttenuation(int i, double a0, double a1, double a2);
+  void SetLightConeAngle(int i, double degrees);
+  void SetLightExponent(int i, double exponent);
+  /// Light i, created (with those before it) if needed; nullptr for an index out of range.
+  vtkLight* GetLight(int i);
+  ///@}
+
+  ///@{
   /// The camera: viewer position and the frame of headlights and camera lights.
-  /// The default is none, meaning a default vtkCamera.
+  /// The default is none, meaning the filter's own vtkCamera, whose position and focal point
+  /// SetViewerPosition / SetViewerFocalPoint set (defaults (0,0,1) and (0,0,0)).
   void SetCamera(vtkCamera* camera);
   vtkCamera* GetCamera();
+  void SetViewerPosition(double x, double y, double z);
+  void SetViewerFocalPoint(double x, double y, double z);
   ///@}
 
   ///@{
@@ -165,6 +187,9 @@ protected:
   ~vtkPhongIntensityFilter() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Asks for one more ghost level when the data come in pieces (Gouraud needs the faces
+  /// around a piece's boundary points), as vtkPPolyDataNormals does.
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int ShadingMode;
   double Ambient, Diffuse, Specular, SpecularPower;

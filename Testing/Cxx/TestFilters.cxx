@@ -22,10 +22,14 @@
 #include "vtkSphereSource.h"
 #include "vtkStripper.h"
 #include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkLightCollection.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -614,4 +618,159 @@ TEST(PhongIntensity, ReportsProgressAndPrintsEveryParameter)
   {
     EXPECT_NE(os.str().find(expected), std::string::npos) << expected;
   }
+}
+
+TEST(PhongIntensity, IndexedLightsAndViewerMatchObjectAPI)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere(24, 12);
+  vtkNew<vtkPhongIntensityFilter> byIndex;
+  byIndex->SetInputData(sphere);
+  byIndex->SetViewerPosition(1, 2, 5);
+  byIndex->SetLightType(0, 1); // headlight
+  byIndex->SetLightIntensity(0, 0.6);
+  byIndex->SetLightPositional(1, 1);
+  byIndex->SetLightPosition(1, 2, 0, 2);
+  byIndex->SetLightColor(1, 1, 0.5, 0.25);
+  byIndex->SetLightAttenuation(1, 1, 0.1, 0.05);
+  byIndex->SetLightConeAngle(1, 50);
+  byIndex->SetLightExponent(1, 2);
+  byIndex->SetLightSwitch(2, 0); // exists, switched off
+  EXPECT_EQ(byIndex->GetLights()->GetNumberOfItems(), 3);
+  EXPECT_EQ(byIndex->GetLight(16), nullptr);
+  byIndex->Update();
+
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(1, 2, 5);
+  vtkNew<vtkLight> head, spot;
+  head->SetLightTypeToHeadlight();
+  head->SetIntensity(0.6);
+  spot->SetLightTypeToSceneLight();
+  spot->PositionalOn();
+  spot->SetPosition(2, 0, 2);
+  spot->SetDiffuseColor(1, 0.5, 0.25);
+  spot->SetAttenuationValues(1, 0.1, 0.05);
+  spot->SetConeAngle(50);
+  spot->SetExponent(2);
+  vtkNew<vtkPhongIntensityFilter> byObject;
+  byObject->SetInputData(sphere);
+  byObject->SetCamera(camera);
+  byObject->AddLight(head);
+  byObject->AddLight(spot);
+  byObject->Update();
+  vtkDataArray* a = byIndex->GetOutput()->GetCellData()->GetArray("PhongIntensity");
+  vtkDataArray* b = byObject->GetOutput()->GetCellData()->GetArray("PhongIntensity");
+  double worst = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      worst = std::max(worst, std::fabs(a->GetComponent(i, c) - b->GetComponent(i, c)));
+    }
+  }
+  EXPECT_EQ(worst, 0.0);
+  // A light property change re-executes without recomputing anything else.
+  const double before = a->GetComponent(0, 0);
+  byIndex->SetLightIntensity(0, 0.1);
+  byIndex->Update();
+  EXPECT_NE(byIndex->GetOutput()->GetCellData()->GetArray("PhongIntensity")->GetComponent(0, 0), before);
+}
+
+TEST(PhongIntensity, GhostCellsGiveBoundaryPointsTheirSerialValues)
+{
+  // One "piece" (cells with x < 0) plus a ring of ghost cells, as an MPI pipeline delivers it.
+  vtkSmartPointer<vtkPolyData> full = Sphere(32, 16);
+  auto shade = [](vtkPolyData* in) {
+    vtkNew<vtkPhongIntensityFilter> f;
+    f->SetInputData(in);
+    f->SetShadingModeToGouraud();
+    f->SetSpecular(0.5);
+    f->Update();
+    vtkNew<vtkPolyData> out;
+    out->DeepCopy(f->GetOutput());
+    return vtkSmartPointer<vtkPolyData>(out);
+  };
+  vtkSmartPointer<vtkPolyData> reference = shade(full);
+  auto piece = [&](bool withGhosts) {
+    std::vector<char> owned(full->GetNumberOfCells()), ghost(full->GetNumberOfCells(), 0);
+    std::vector<char> ownedPoint(full->GetNumberOfPoints(), 0);
+    for (vtkIdType c = 0; c < full->GetNumberOfCells(); ++c)
+    {
+      double b[6];
+      full->GetCellBounds(c, b);
+      owned[c] = b[0] + b[1] < 0;
+      if (owned[c])
+      {
+        vtkIdType n;
+        const vtkIdType* ids;
+        full->GetPolys()->GetCellAtId(c, n, ids);
+        for (vtkIdType k = 0; k < n; ++k)
+        {
+          ownedPoint[ids[k]] = 1;
+        }
+      }
+    }
+    vtkNew<vtkCellArray> polys;
+    vtkNew<vtkUnsignedCharArray> ghosts;
+    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    for (vtkIdType c = 0; c < full->GetNumberOfCells(); ++c)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      full->GetPolys()->GetCellAtId(c, n, ids);
+      bool touches = false;
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        touches = touches || ownedPoint[ids[k]];
+      }
+      if (owned[c] || (withGhosts && touches))
+      {
+        polys->InsertNextCell(n, ids);
+        ghosts->InsertNextValue(owned[c] ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+      }
+    }
+    vtkNew<vtkPolyData> p;
+    p->SetPoints(full->GetPoints());
+    p->SetPolys(polys);
+    p->GetCellData()->AddArray(ghosts);
+    return shade(p);
+  };
+  auto worstAtOwnedPoints = [&](vtkPolyData* out) {
+    std::vector<char> used(out->GetNumberOfPoints(), 0);
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      out->GetPolys()->GetCellAtId(c, n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        used[ids[k]] = 1;
+      }
+    }
+    // Match points by position: removing ghost cells may renumber the points.
+    std::map<std::array<double, 3>, double> truth;
+    vtkDataArray* R = reference->GetPointData()->GetArray("PhongIntensity");
+    for (vtkIdType i = 0; i < reference->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      reference->GetPoint(i, p);
+      truth[{ p[0], p[1], p[2] }] = R->GetComponent(i, 0);
+    }
+    double worst = 0;
+    vtkDataArray* I = out->GetPointData()->GetArray("PhongIntensity");
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      if (used[i])
+      {
+        double p[3];
+        out->GetPoint(i, p);
+        worst = std::max(worst, std::fabs(I->GetComponent(i, 0) - truth.at({ p[0], p[1], p[2] })));
+      }
+    }
+    return worst;
+  };
+  vtkSmartPointer<vtkPolyData> withGhosts = piece(true), without = piece(false);
+  EXPECT_EQ(withGhosts->GetCellGhostArray(), nullptr) << "ghost cells are removed from the output";
+  EXPECT_EQ(withGhosts->GetNumberOfCells(), without->GetNumberOfCells());
+  EXPECT_LT(worstAtOwnedPoints(withGhosts), 1e-12);
+  EXPECT_GT(worstAtOwnedPoints(without), 1e-3) << "without ghosts the boundary points differ";
 }
