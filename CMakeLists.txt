@@ -63,6 +63,20 @@ if (PHONGSHADING_WRAP_PYTHON)
   include(cmake/PhongShadingPython.cmake)
 endif ()
 
+if (PHONGSHADING_USE_PARAVIEW)
+  # The ParaView plugin wraps the modules built above; its XML only describes them.
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS phongshading_plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    PLUGINS ${phongshading_plugins}
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "paraview-plugins"
+    DISABLE_XML_DOCUMENTATION ON)
+endif ()
+
 add_subdirectory(Apps)
 
 if (BUILD_TESTING)

@@ -1,0 +1,109 @@
+"""pvpython: the plugin's proxies against the Python-wrapped VTK filters (1e-12), re-execution on
+property changes, relight without recomputing normals, and bad input without a crash.
+
+Run: PYTHONPATH=<build>/lib/python3.11/site-packages pvpython test_plugin.py <PhongShading.so>
+"""
+import sys
+
+from paraview.simple import *  # noqa: F403
+from paraview import servermanager as sm
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+from phongshading import vtkOpenMeshNormals, vtkPhongIntensityFilter
+
+LoadPlugin(sys.argv[1], ns=globals())
+failures = []
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + message)
+    if not condition:
+        failures.append(message)
+
+
+def max_difference(a, b):
+    if a is None or b is None or a.GetNumberOfTuples() != b.GetNumberOfTuples():
+        return float("inf")
+    n = a.GetNumberOfComponents()
+    return max(abs(a.GetComponent(i, c) - b.GetComponent(i, c))
+               for i in range(a.GetNumberOfTuples()) for c in range(n))
+
+
+# The same pipeline twice: ParaView proxies, and the wrapped VTK classes directly.
+sphere = Sphere(ThetaResolution=40, PhiResolution=20)
+normals = PhongNormalsOpenMesh(Input=sphere, Splitting=0, VertexNormalWeighting="Angle")
+shade = PhongIntensity(Input=normals, ShadingMode="Gouraud", Specular=0.5, SpecularPower=20,
+                       ViewerPosition=[0, -3, 2])
+shade.LightType = [3, 3, 3, 3]
+shade.LightOn = [1, 1, 0, 0]
+shade.LightPosition = [1, 1, 1, -2, 0, 1, 0, 0, 1, 0, 0, 1]
+shade.LightPositional = [0, 1, 0, 0]
+shade.LightConeAngle = [30, 60, 30, 30]
+shade.LightColor = [1, 0.9, 0.8, 0.3, 0.5, 1, 1, 1, 1, 1, 1, 1]
+
+source = vtkSphereSource()
+source.SetThetaResolution(40)
+source.SetPhiResolution(20)
+vn = vtkOpenMeshNormals()
+vn.SetInputConnection(source.GetOutputPort())
+vn.SetSplitting(False)
+vn.SetVertexNormalWeightingToAngle()
+vf = vtkPhongIntensityFilter()
+vf.SetInputConnection(vn.GetOutputPort())
+vf.SetShadingModeToGouraud()
+vf.SetSpecular(0.5)
+vf.SetSpecularPower(20)
+vf.SetViewerPosition(0, -3, 2)
+for i in range(4):
+    vf.SetLightType(i, 3)
+vf.SetLightSwitch(0, 1)
+vf.SetLightSwitch(1, 1)
+vf.SetLightSwitch(2, 0)
+vf.SetLightSwitch(3, 0)
+vf.SetLightPosition(0, 1, 1, 1)
+vf.SetLightPosition(1, -2, 0, 1)
+vf.SetLightPositional(1, 1)
+vf.SetLightConeAngle(1, 60)
+vf.SetLightColor(0, 1, 0.9, 0.8)
+vf.SetLightColor(1, 0.3, 0.5, 1)
+vf.Update()
+
+fetched = sm.Fetch(shade)
+ours, reference = fetched.GetPointData(), vf.GetOutput().GetPointData()
+check(fetched.GetNumberOfPoints() == vf.GetOutput().GetNumberOfPoints(), "same number of points")
+d = max_difference(ours.GetArray("PhongIntensity"), reference.GetArray("PhongIntensity"))
+check(d <= 1e-12, "PhongIntensity equals the wrapped filter's (max difference %g)" % d)
+d = max_difference(ours.GetArray("PhongColor"), reference.GetArray("PhongColor"))
+check(d == 0, "PhongColor equals the wrapped filter's")
+d = max_difference(sm.Fetch(normals).GetPointData().GetArray("Normals"), vn.GetOutput().GetPointData().GetArray("Normals"))
+check(d <= 1e-12, "Phong Normals equal vtkOpenMeshNormals' (max difference %g)" % d)
+
+# A lighting change re-executes, and reuses normals and topology.
+shade.UpdatePipeline()
+shade.UpdatePropertyInformation()
+before = shade.GetProperty("NumberOfNormalComputations").GetElement(0)
+shade.Ambient = 0.4
+vf.SetAmbient(0.4)
+vf.Update()
+relit = sm.Fetch(shade)
+d = max_difference(relit.GetPointData().GetArray("PhongIntensity"), reference.GetArray("PhongIntensity"))
+check(d <= 1e-12, "after Ambient = 0.4 the values follow (max difference %g)" % d)
+shade.UpdatePropertyInformation()
+check(shade.GetProperty("NumberOfNormalComputations").GetElement(0) == before,
+      "relight did not recompute normals (%d computations)" % before)
+
+# Flat: values on cells.
+shade.ShadingMode = "Flat"
+flat = sm.Fetch(shade)
+check(flat.GetCellData().GetArray("PhongIntensity") is not None, "Flat puts PhongIntensity on cells")
+
+# Bad input: an error, not a crash; the pipeline recovers.
+shade.SpecularPower = -1
+shade.UpdatePipeline()
+check(shade.GetDataInformation().GetNumberOfPoints() == 0, "negative shininess gives no output")
+shade.SpecularPower = 20
+shade.UpdatePipeline()
+check(shade.GetDataInformation().GetNumberOfPoints() > 0, "valid again after the fix")
+
+print("%d passed, %d failed" % (9 - len(failures), len(failures)))
+sys.exit(1 if failures else 0)
