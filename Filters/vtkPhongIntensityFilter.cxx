@@ -19,6 +19,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <tbb/blocked_range.h>
@@ -89,7 +90,7 @@ struct vtkPhongIntensityFilter::vtkInternals
   vtkIdType NumberOfElements = 0;  ///< shaded tuples (faces or points)
   vtkPolyData* Input = nullptr;
   vtkMTimeType InputMTime = 0;
-  int Mode = -1, Weighting = -1;
+  int Mode = -1, Weighting = -1, GhostLevels = -1;
   bool Split = false;
   double Angle = -1.0;
 
@@ -337,12 +338,12 @@ bool vtkPhongIntensityFilter::ValidateParameters()
 
 //------------------------------------------------------------------------------
 // Normals and topology: recomputed only when the input or a normals parameter changed.
-bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input)
+bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input, int ghostLevels)
 {
   vtkInternals& in = *this->Internals;
   const bool split = this->Splitting != 0;
   if (in.Structure && in.Input == input && in.InputMTime == input->GetMTime() &&
-    in.Mode == this->ShadingMode &&
+    in.Mode == this->ShadingMode && in.GhostLevels == ghostLevels &&
     (this->ShadingMode == FLAT ||
       (in.Weighting == this->VertexNormalWeighting && in.Split == split &&
         (!split || in.Angle == this->FeatureAngle))))
@@ -391,7 +392,8 @@ bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input)
     normals->SetContainerAlgorithm(this);
     normals->SetInputData(input);
     in.NormalsError.clear();
-    normals->Update();
+    // Keep the ghost levels our consumer asked for; the extra one is dropped at the end.
+    normals->UpdatePiece(0, 1, ghostLevels);
     normals->SetInputData(nullptr);
     vtkPolyData* out = normals->GetOutput();
     auto* pointNormals = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetNormals());
@@ -425,6 +427,7 @@ bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input)
   in.Weighting = this->VertexNormalWeighting;
   in.Split = split;
   in.Angle = this->FeatureAngle;
+  in.GhostLevels = ghostLevels;
   return true;
 }
 
@@ -444,7 +447,9 @@ int vtkPhongIntensityFilter::RequestData(
     return 0;
   }
   this->UpdateProgress(0.0);
-  if (!this->UpdateGeometryCache(input))
+  const int ghostLevels = outputVector->GetInformationObject(0)->Get(
+    vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+  if (!this->UpdateGeometryCache(input, ghostLevels))
   {
     this->Internals->Structure = nullptr;
     return 0;

@@ -207,7 +207,7 @@ private:
   void operator=(const vtkPhongIntensityFilter&) = delete;
 
   bool ValidateParameters();
-  bool UpdateGeometryCache(vtkPolyData* input);
+  bool UpdateGeometryCache(vtkPolyData* input, int ghostLevels);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

@@ -42,3 +42,32 @@ add_test(NAME app.phongshade.default
 add_test(NAME app.phongshade.obj
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:phongshade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/phongshade-obj
     -DMESH=${PROJECT_SOURCE_DIR}/Data/cube_quads.obj -P ${CMAKE_CURRENT_SOURCE_DIR}/RunPhongshade.cmake)
+
+# ParaView: the plugin from pvpython, pvbatch (render, MPI) and the GUI.
+if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON)
+  find_program(PHONGSHADING_PVPYTHON pvpython REQUIRED)
+  find_program(PHONGSHADING_PVBATCH pvbatch REQUIRED)
+  find_program(PHONGSHADING_PARAVIEW paraview)
+  find_program(PHONGSHADING_MPIRUN mpirun)
+  set(pv_dir "${CMAKE_CURRENT_SOURCE_DIR}/ParaView")
+  set(pv_env "PYTHONPATH=${CMAKE_BINARY_DIR}/${PHONGSHADING_PYTHON_DIR}")
+  add_test(NAME paraview.pvpython
+    COMMAND ${PHONGSHADING_PVPYTHON} ${pv_dir}/test_plugin.py $<TARGET_FILE:PhongShading>)
+  add_test(NAME paraview.pvbatch.render
+    COMMAND ${PHONGSHADING_PVBATCH} ${pv_dir}/render_plugin.py $<TARGET_FILE:PhongShading>
+      ${PROJECT_SOURCE_DIR}/Data/Baseline/ParaView_PhongIntensity.png
+      ${CMAKE_BINARY_DIR}/Testing/Temporary/ParaView_PhongIntensity.png)
+  set_tests_properties(paraview.pvpython paraview.pvbatch.render PROPERTIES ENVIRONMENT "${pv_env}")
+  if (PHONGSHADING_PARAVIEW)
+    add_test(NAME paraview.gui
+      COMMAND ${pv_dir}/run_gui.sh ${PHONGSHADING_PARAVIEW} $<TARGET_FILE_DIR:PhongShading>
+        ${pv_dir}/gui_test.py ${CMAKE_BINARY_DIR}/Testing/Temporary/gui)
+  endif ()
+  if (PHONGSHADING_MPIRUN)
+    # As root, OpenMPI wants --allow-run-as-root; two ranks on two cores may need --oversubscribe.
+    add_test(NAME paraview.mpi
+      COMMAND ${PHONGSHADING_MPIRUN} --allow-run-as-root --oversubscribe -np 2 -x PYTHONPATH
+        ${PHONGSHADING_PVBATCH} --mpi ${pv_dir}/mpi_plugin.py $<TARGET_FILE:PhongShading>)
+    set_tests_properties(paraview.mpi PROPERTIES ENVIRONMENT "${pv_env}" TIMEOUT 300)
+  endif ()
+endif ()

@@ -3,9 +3,10 @@ property changes, relight without recomputing normals, and bad input without a c
 
 Run: PYTHONPATH=<build>/lib/python3.11/site-packages pvpython test_plugin.py <PhongShading.so>
 """
+import builtins
 import sys
 
-from paraview.simple import *  # noqa: F403
+from paraview.simple import *  # noqa: F403  (shadows max/min/abs with numpy's: use builtins)
 from paraview import servermanager as sm
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 
@@ -25,7 +26,7 @@ def max_difference(a, b):
     if a is None or b is None or a.GetNumberOfTuples() != b.GetNumberOfTuples():
         return float("inf")
     n = a.GetNumberOfComponents()
-    return max(abs(a.GetComponent(i, c) - b.GetComponent(i, c))
+    return builtins.max(builtins.abs(a.GetComponent(i, c) - b.GetComponent(i, c))
                for i in range(a.GetNumberOfTuples()) for c in range(n))
 
 
