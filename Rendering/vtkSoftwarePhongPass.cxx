@@ -229,33 +229,35 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   }
 }
 
+namespace
+{
+/// A framebuffer plane as vtkImageData (one float array, bottom row first).
+void FillImage(vtkImageData* image, const phong::raster::Framebuffer& fb, const char* name,
+  int components, const std::vector<float>& values)
+{
+  image->Initialize();
+  image->SetDimensions(fb.Width, fb.Height, 1);
+  vtkNew<vtkFloatArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(fb.Width) * fb.Height);
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  image->GetPointData()->SetScalars(array);
+}
+}
+
 vtkImageData* vtkSoftwarePhongPass::GetHDRImage()
 {
-  vtkInternals& in = *this->Internals;
-  const phong::raster::Framebuffer& fb = in.Software.GetFramebuffer();
-  in.HDR->Initialize();
-  in.HDR->SetDimensions(fb.Width, fb.Height, 1);
-  vtkNew<vtkFloatArray> rgb;
-  rgb->SetName("PhongIntensity");
-  rgb->SetNumberOfComponents(3);
-  rgb->SetNumberOfTuples(static_cast<vtkIdType>(fb.Width) * fb.Height);
-  std::copy(fb.Color.begin(), fb.Color.end(), rgb->GetPointer(0));
-  in.HDR->GetPointData()->SetScalars(rgb);
-  return in.HDR;
+  const phong::raster::Framebuffer& fb = this->Internals->Software.GetFramebuffer();
+  FillImage(this->Internals->HDR, fb, "PhongIntensity", 3, fb.Color);
+  return this->Internals->HDR;
 }
 
 vtkImageData* vtkSoftwarePhongPass::GetDepthImage()
 {
-  vtkInternals& in = *this->Internals;
-  const phong::raster::Framebuffer& fb = in.Software.GetFramebuffer();
-  in.Depth->Initialize();
-  in.Depth->SetDimensions(fb.Width, fb.Height, 1);
-  vtkNew<vtkFloatArray> z;
-  z->SetName("Depth");
-  z->SetNumberOfTuples(static_cast<vtkIdType>(fb.Width) * fb.Height);
-  std::copy(fb.Depth.begin(), fb.Depth.end(), z->GetPointer(0));
-  in.Depth->GetPointData()->SetScalars(z);
-  return in.Depth;
+  const phong::raster::Framebuffer& fb = this->Internals->Software.GetFramebuffer();
+  FillImage(this->Internals->Depth, fb, "Depth", 1, fb.Depth);
+  return this->Internals->Depth;
 }
 
 void vtkSoftwarePhongPass::ReleaseGraphicsResources(vtkWindow* w)
