@@ -191,20 +191,13 @@ void vtkPhongIntensityFilter::SetViewerFocalPoint(double x, double y, double z)
 
 vtkLight* vtkPhongIntensityFilter::GetLight(int i)
 {
-  if (i < 0 || i >= 16)
+  std::string error;
+  vtkLight* light = vtkPhongScene::LightAt(this->Internals->Lights, i, error);
+  if (!light)
   {
-    vtkErrorMacro("Light index " << i << " is out of range [0, 16).");
-    return nullptr;
+    vtkErrorMacro("Cannot use light " << i << ": " << error << ".");
   }
-  vtkLightCollection* lights = this->Internals->Lights;
-  while (lights->GetNumberOfItems() <= i)
-  {
-    vtkNew<vtkLight> light;
-    light->SetLightTypeToSceneLight();
-    lights->AddItem(light);
-    this->Modified();
-  }
-  return vtkLight::SafeDownCast(lights->GetItemAsObject(i));
+  return light;
 }
 
 // Each indexed setter changes the light, whose MTime GetMTime() includes.

@@ -2,6 +2,8 @@
 
 #include "vtkCamera.h"
 #include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkNew.h"
 #include "vtkMatrix4x4.h"
 
 #include <cmath>
@@ -121,4 +123,20 @@ bool vtkPhongScene::IsFiniteNonNegative(const double* values, int n)
     }
   }
   return true;
+}
+
+vtkLight* vtkPhongScene::LightAt(vtkLightCollection* lights, int i, std::string& error)
+{
+  if (i < 0 || i >= 16)
+  {
+    error = "light index " + std::to_string(i) + " is out of range [0, 16)";
+    return nullptr;
+  }
+  while (lights->GetNumberOfItems() <= i)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    lights->AddItem(light);
+  }
+  return vtkLight::SafeDownCast(lights->GetItemAsObject(i));
 }

@@ -21,6 +21,7 @@
 
 class vtkCamera;
 class vtkLight;
+class vtkLightCollection;
 
 class PHONGSHADINGFILTERS_EXPORT vtkPhongScene
 {
@@ -38,6 +39,10 @@ public:
   /// intensity, colour, attenuation, cone exponent; all-zero attenuation of a positional light;
   /// position equal to focal point.
   static bool Validate(vtkLight* light, std::string& error);
+
+  /// Light i of `lights`, appending default scene lights up to it; nullptr (with `error` set)
+  /// outside [0, 16). Lets filters set lights by index (ParaView properties, scripts).
+  static vtkLight* LightAt(vtkLightCollection* lights, int i, std::string& error);
 
   /// True when all n values are finite and >= 0 (coefficients, colours, attenuation).
   static bool IsFiniteNonNegative(const double* values, int n);

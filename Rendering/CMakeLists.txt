@@ -1,6 +1,7 @@
 set(classes
   vtkPhongImageDifference
   vtkPhongOffscreenWindows
+  vtkPhongSoftwareImageFilter
   vtkSoftwarePhongPass)
 # The CPU renderer behind the pass: plain C++, installed, not wrapped.
 set(nowrap_classes

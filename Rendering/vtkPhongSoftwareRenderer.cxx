@@ -420,6 +420,7 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   scene.Eye.Local = true;
   scene.Eye.Position = Vec3(eye.Position);
   scene.Eye.Direction = Vec3(eye.Direction);
+  scene.Model = settings.BlinnPhong ? phong::SpecularModel::BlinnPhong : phong::SpecularModel::Phong;
   scene.VTKHeadlightOnly = settings.VTKCompatible && vtkPhongScene::IsHeadlightOnly(on.data(), int(on.size()));
 
   vtkPropCollection* props = renderer->GetViewProps();

@@ -45,6 +45,7 @@ public:
     bool VTKCompatible = true;    ///< VTK 9.2's equation (pixel-comparable) or the textbook one
     bool CullBackFaces = false;
     int ShadingOverride = FROM_PROPERTY;
+    bool BlinnPhong = false;      ///< textbook equation: N·H instead of R·V
   };
 
   /// What the last Render() drew, and what it cost.

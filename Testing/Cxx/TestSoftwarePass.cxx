@@ -3,6 +3,9 @@
 // Needs an X server: the test command runs CTest under xvfb-run.
 #include "vtkPhongImageDifference.h"
 #include "vtkPhongOffscreenWindows.h"
+#include "vtkPhongSoftwareImageFilter.h"
+#include "PhongLighting.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkSoftwarePhongPass.h"
 
 #include "vtkActor.h"
@@ -385,4 +388,48 @@ TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
   window->Render();
   EXPECT_EQ(warnings, 1);
   EXPECT_EQ(pass->GetNumberOfRenderedProps(), 2);
+}
+
+TEST(SoftwareImageFilter, RendersWithoutAWindow)
+{
+  // No X needed: the filter draws through the CPU renderer only.
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(64);
+  sphere->SetPhiResolution(32);
+  vtkNew<vtkPhongSoftwareImageFilter> image;
+  image->SetInputConnection(sphere->GetOutputPort());
+  image->SetWidth(201);
+  image->SetHeight(151);
+  image->SetVTKCompatible(true); // with no light: VTK's headlight shortcut
+  image->Update();
+  vtkImageData* out = image->GetOutput();
+  int dims[3];
+  out->GetDimensions(dims);
+  ASSERT_EQ(dims[0], 201);
+  ASSERT_EQ(dims[1], 151);
+  auto* hdr = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("PhongIntensity"));
+  auto* depth = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("Depth"));
+  auto* color = vtkUnsignedCharArray::SafeDownCast(out->GetPointData()->GetScalars());
+  ASSERT_TRUE(hdr && depth && color);
+  EXPECT_STREQ(color->GetName(), "PhongColor");
+  const vtkIdType centre = 75 * 201 + 100, corner = 0;
+  // Facing the camera at the centre: N = z, so I = ka + kd + ks = 1 (up to the normal's
+  // interpolation on a 64x32 sphere).
+  EXPECT_NEAR(hdr->GetComponent(centre, 0), 1.0, 2e-3);
+  EXPECT_LT(depth->GetValue(centre), 1.0f);
+  EXPECT_EQ(depth->GetValue(corner), 1.0f);
+  EXPECT_EQ(hdr->GetComponent(corner, 0), 0.0); // black background
+  for (vtkIdType i = 0; i < hdr->GetNumberOfTuples(); ++i)
+  {
+    ASSERT_EQ(color->GetValue(3 * i), phong::toByte(hdr->GetValue(3 * i)));
+  }
+  // Bad material: an error, no crash.
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&errors);
+  cb->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  image->AddObserver(vtkCommand::ErrorEvent, cb);
+  image->SetSpecularPower(-2);
+  image->Update();
+  EXPECT_EQ(errors, 1);
 }

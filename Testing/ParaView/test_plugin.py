@@ -10,7 +10,7 @@ from paraview.simple import *  # noqa: F403  (shadows max/min/abs with numpy's: 
 from paraview import servermanager as sm
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 
-from phongshading import vtkOpenMeshNormals, vtkPhongIntensityFilter
+from phongshading import vtkOpenMeshNormals, vtkPhongIntensityFilter, vtkPhongSoftwareImageFilter
 
 LoadPlugin(sys.argv[1], ns=globals())
 failures = []
@@ -106,5 +106,30 @@ shade.SpecularPower = 20
 shade.UpdatePipeline()
 check(shade.GetDataInformation().GetNumberOfPoints() > 0, "valid again after the fix")
 
-print("%d passed, %d failed" % (9 - len(failures), len(failures)))
+# Phong Software Image: the proxy's image equals the wrapped filter's.
+image = PhongSoftwareImage(Input=sphere, Width=160, Height=120, ShadingMode="Phong",
+                           CameraPosition=[0, -2, 1.5], CameraViewUp=[0, 0, 1])
+image.LightOn = [1, 1, 0, 0]
+image.LightType = [1, 3, 3, 3]
+image.LightPosition = [0, 0, 1, -2, 0, 1, 0, 0, 1, 0, 0, 1]
+vi = vtkPhongSoftwareImageFilter()
+vi.SetInputConnection(source.GetOutputPort())
+vi.SetWidth(160)
+vi.SetHeight(120)
+vi.SetCameraPosition(0, -2, 1.5)
+vi.SetCameraViewUp(0, 0, 1)
+vi.SetLightType(0, 1)
+vi.SetLightPosition(1, -2, 0, 1)
+for i in (2, 3):
+    vi.SetLightSwitch(i, 0)
+vi.Update()
+pv_image = sm.Fetch(image)
+check(pv_image.GetDimensions() == (160, 120, 1), "Phong Software Image is 160x120")
+for name in ("PhongIntensity", "PhongColor", "Depth"):
+    d = max_difference(pv_image.GetPointData().GetArray(name), vi.GetOutput().GetPointData().GetArray(name))
+    check(d == 0, "Phong Software Image %s equals the wrapped filter's (max difference %g)" % (name, d))
+covered = builtins.sum(1 for i in range(160 * 120) if pv_image.GetPointData().GetArray("Depth").GetValue(i) < 1)
+check(covered > 3000, "the sphere covers %d pixels" % covered)
+
+print("%d passed, %d failed" % (14 - len(failures), len(failures)))
 sys.exit(1 if failures else 0)

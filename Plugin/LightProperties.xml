@@ -1,0 +1,52 @@
+<!-- The four lights (vtkLight semantics), shared by the Phong proxies: substituted into
+     their XML at configure time (@PHONG_LIGHT_PROPERTIES@). -->
+      <IntVectorProperty name="LightSwitch" label="Light On" command="SetLightSwitch" number_of_elements="4" repeat_command="1" use_index="1" number_of_elements_per_command="1"
+        default_values="1 0 0 0">
+        <IntRangeDomain name="range" min="0" max="1"/>
+        <Documentation>On/off of lights 1-4. Default: light 1 on, the others off.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LightType" command="SetLightType" number_of_elements="4" repeat_command="1" use_index="1" number_of_elements_per_command="1"
+        default_values="1 3 3 3">
+        <IntRangeDomain name="range" min="1" max="3"/>
+        <Documentation>Light kind (vtkLight): 1 headlight (at the viewer, towards its focal point), 2 camera light (position and focal point relative to the viewer), 3 scene light (world coordinates). Default: 1 3 3 3.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LightPositional" command="SetLightPositional" number_of_elements="4" repeat_command="1" use_index="1" number_of_elements_per_command="1"
+        default_values="0 0 0 0">
+        <IntRangeDomain name="range" min="0" max="1"/>
+        <Documentation>0: directional (parallel rays from position towards focal point, no fall-off). 1: positional (a point light; a spot light when the cone angle is below 90). Default: 0 0 0 0.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LightPosition" command="SetLightPosition" number_of_elements="12" repeat_command="1" use_index="1" number_of_elements_per_command="3"
+        default_values="0 0 1 0 0 1 0 0 1 0 0 1">
+        
+        <Documentation>Position of lights 1-4 (x y z each). Default: (0, 0, 1).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LightFocalPoint" command="SetLightFocalPoint" number_of_elements="12" repeat_command="1" use_index="1" number_of_elements_per_command="3"
+        default_values="0 0 0 0 0 0 0 0 0 0 0 0">
+        
+        <Documentation>Focal point of lights 1-4: directional lights shine from position towards it; it is a spot light's axis. Default: (0, 0, 0).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LightColor" command="SetLightColor" number_of_elements="12" repeat_command="1" use_index="1" number_of_elements_per_command="3"
+        default_values="1 1 1 1 1 1 1 1 1 1 1 1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Colour of lights 1-4 (multiplied by the intensity: Ip). Default: white.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LightIntensity" command="SetLightIntensity" number_of_elements="4" repeat_command="1" use_index="1" number_of_elements_per_command="1"
+        default_values="1 1 1 1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Intensity of lights 1-4 (>= 0). Default: 1.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LightAttenuation" panel_visibility="advanced" command="SetLightAttenuation" number_of_elements="12" repeat_command="1" use_index="1" number_of_elements_per_command="3"
+        default_values="1 0 0 1 0 0 1 0 0 1 0 0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Fall-off 1/(a0 + a1 d + a2 d^2) of positional lights 1-4 ((0, 0, 1) is the textbook 1/R^2). Default: (1, 0, 0): none.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LightConeAngle" panel_visibility="advanced" command="SetLightConeAngle" number_of_elements="4" repeat_command="1" use_index="1" number_of_elements_per_command="1"
+        default_values="30 30 30 30">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Spot half-angle (degrees) of positional lights 1-4; 90 or more: a point light. Default: 30 (vtkLight's).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LightExponent" panel_visibility="advanced" command="SetLightExponent" number_of_elements="4" repeat_command="1" use_index="1" number_of_elements_per_command="1"
+        default_values="1 1 1 1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Spot fall-off exponent of lights 1-4: pow(cos, exponent) inside the cone. Default: 1.</Documentation>
+      </DoubleVectorProperty>

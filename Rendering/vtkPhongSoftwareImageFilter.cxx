@@ -1,0 +1,266 @@
+#include "vtkPhongSoftwareImageFilter.h"
+
+#include "PhongLighting.h"
+#include "vtkPhongScene.h"
+#include "vtkPhongSoftwareRenderer.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <string>
+
+vtkStandardNewMacro(vtkPhongSoftwareImageFilter);
+
+struct vtkPhongSoftwareImageFilter::vtkInternals
+{
+  vtkNew<vtkLightCollection> Lights;
+  vtkPhongSoftwareRenderer Software;
+};
+
+vtkPhongSoftwareImageFilter::vtkPhongSoftwareImageFilter()
+  : Width(640)
+  , Height(480)
+  , CameraPosition{ 0, 0, 3 }
+  , CameraFocalPoint{ 0, 0, 0 }
+  , CameraViewUp{ 0, 1, 0 }
+  , CameraViewAngle(30.0)
+  , ParallelProjection(0)
+  , ParallelScale(1.0)
+  , ShadingMode(2)
+  , SpecularModel(0)
+  , VTKCompatible(0)
+  , Ambient(0.1)
+  , Diffuse(0.7)
+  , Specular(0.2)
+  , SpecularPower(32.0)
+  , AmbientColor{ 1, 1, 1 }
+  , DiffuseColor{ 1, 1, 1 }
+  , SpecularColor{ 1, 1, 1 }
+  , AmbientLightColor{ 1, 1, 1 }
+  , Background{ 0, 0, 0 }
+  , Internals(new vtkInternals)
+{
+  this->SetNumberOfInputPorts(1);
+}
+
+vtkPhongSoftwareImageFilter::~vtkPhongSoftwareImageFilter() = default;
+
+int vtkPhongSoftwareImageFilter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+vtkLightCollection* vtkPhongSoftwareImageFilter::GetLights()
+{
+  return this->Internals->Lights;
+}
+
+vtkLight* vtkPhongSoftwareImageFilter::GetLight(int i)
+{
+  std::string error;
+  vtkLight* light = vtkPhongScene::LightAt(this->Internals->Lights, i, error);
+  if (!light)
+  {
+    vtkErrorMacro("Cannot use light " << i << ": " << error << ".");
+  }
+  return light;
+}
+
+// Each indexed setter changes the light, whose MTime GetMTime() includes.
+#define PHONG_LIGHT_SETTER(Name, Call, Args, Values)                                             \
+  void vtkPhongSoftwareImageFilter::SetLight##Name Args                                          \
+  {                                                                                              \
+    if (vtkLight* l = this->GetLight(i))                                                         \
+    {                                                                                            \
+      l->Call Values;                                                                            \
+    }                                                                                            \
+  }
+PHONG_LIGHT_SETTER(Switch, SetSwitch, (int i, int on), (on))
+PHONG_LIGHT_SETTER(Type, SetLightType, (int i, int type), (type))
+PHONG_LIGHT_SETTER(Positional, SetPositional, (int i, int positional), (positional))
+PHONG_LIGHT_SETTER(Position, SetPosition, (int i, double x, double y, double z), (x, y, z))
+PHONG_LIGHT_SETTER(FocalPoint, SetFocalPoint, (int i, double x, double y, double z), (x, y, z))
+PHONG_LIGHT_SETTER(Color, SetDiffuseColor, (int i, double r, double g, double b), (r, g, b))
+PHONG_LIGHT_SETTER(Intensity, SetIntensity, (int i, double intensity), (intensity))
+PHONG_LIGHT_SETTER(Attenuation, SetAttenuationValues, (int i, double a0, double a1, double a2), (a0, a1, a2))
+PHONG_LIGHT_SETTER(ConeAngle, SetConeAngle, (int i, double degrees), (degrees))
+PHONG_LIGHT_SETTER(Exponent, SetExponent, (int i, double exponent), (exponent))
+#undef PHONG_LIGHT_SETTER
+
+vtkMTimeType vtkPhongSoftwareImageFilter::GetMTime()
+{
+  vtkMTimeType t = std::max(this->Superclass::GetMTime(), this->Internals->Lights->GetMTime());
+  vtkCollectionSimpleIterator it;
+  this->Internals->Lights->InitTraversal(it);
+  while (vtkLight* light = this->Internals->Lights->GetNextLight(it))
+  {
+    t = std::max(t, light->GetMTime());
+  }
+  return t;
+}
+
+int vtkPhongSoftwareImageFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* out = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, this->Width - 1, 0, this->Height - 1, 0, 0 };
+  out->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  const double spacing[3] = { 1, 1, 1 }, origin[3] = { 0, 0, 0 };
+  out->Set(vtkDataObject::SPACING(), spacing, 3);
+  out->Set(vtkDataObject::ORIGIN(), origin, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(out, VTK_UNSIGNED_CHAR, 3);
+  return 1;
+}
+
+int vtkPhongSoftwareImageFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  const double coefficients[4] = { this->Ambient, this->Diffuse, this->Specular, this->SpecularPower };
+  if (!vtkPhongScene::IsFiniteNonNegative(coefficients, 4) ||
+    !vtkPhongScene::IsFiniteNonNegative(this->AmbientColor, 3) ||
+    !vtkPhongScene::IsFiniteNonNegative(this->DiffuseColor, 3) ||
+    !vtkPhongScene::IsFiniteNonNegative(this->SpecularColor, 3))
+  {
+    vtkErrorMacro("Material coefficients and colours must be finite and >= 0.");
+    return 0;
+  }
+
+  // A renderer without a window: the CPU renderer reads its camera, lights and props only.
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(this->Background);
+  renderer->SetAmbient(this->AmbientLightColor);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(this->CameraPosition);
+  camera->SetFocalPoint(this->CameraFocalPoint);
+  camera->SetViewUp(this->CameraViewUp);
+  camera->SetViewAngle(this->CameraViewAngle);
+  camera->SetParallelProjection(this->ParallelProjection);
+  camera->SetParallelScale(this->ParallelScale);
+  camera->SetClippingRange(0.01 * this->ParallelScale, 1e6); // refined below from the bounds
+  vtkCollectionSimpleIterator it;
+  this->Internals->Lights->InitTraversal(it);
+  int index = 0;
+  while (vtkLight* light = this->Internals->Lights->GetNextLight(it))
+  {
+    std::string error;
+    if (!vtkPhongScene::Validate(light, error))
+    {
+      vtkErrorMacro("Light " << index << ": " << error << ".");
+      return 0;
+    }
+    renderer->AddLight(light);
+    ++index;
+  }
+  if (index == 0)
+  {
+    vtkNew<vtkLight> head; // no light set: one headlight, like vtkRenderer's automatic light
+    head->SetLightTypeToHeadlight();
+    renderer->AddLight(head);
+  }
+
+  const bool hasGeometry = input && input->GetNumberOfPoints() > 0;
+  vtkNew<vtkPolyData> copy;
+  if (hasGeometry)
+  {
+    copy->ShallowCopy(input);
+    vtkNew<vtkOpenGLPolyDataMapper> mapper; // concrete: no object factory needed
+    mapper->SetInputData(copy);
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    vtkProperty* p = actor->GetProperty();
+    p->SetAmbient(this->Ambient);
+    p->SetDiffuse(this->Diffuse);
+    p->SetSpecular(this->Specular);
+    p->SetSpecularPower(this->SpecularPower);
+    p->SetAmbientColor(this->AmbientColor);
+    p->SetDiffuseColor(this->DiffuseColor);
+    p->SetSpecularColor(this->SpecularColor);
+    renderer->AddActor(actor);
+    renderer->ResetCameraClippingRange(input->GetBounds());
+  }
+  this->UpdateProgress(0.1);
+
+  vtkPhongSoftwareRenderer::Settings settings;
+  settings.VTKCompatible = this->VTKCompatible != 0;
+  settings.ShadingOverride = this->ShadingMode;
+  settings.BlinnPhong = this->SpecularModel == 1;
+  const vtkPhongSoftwareRenderer::Report report =
+    this->Internals->Software.Render(renderer, this->Width, this->Height, settings);
+  if (report.SkippedProps)
+  {
+    vtkErrorMacro("Cannot draw the input: " << report.SkipReason << ".");
+    return 0;
+  }
+  this->UpdateProgress(0.9);
+
+  const phong::raster::Framebuffer& fb = this->Internals->Software.GetFramebuffer();
+  const vtkIdType n = static_cast<vtkIdType>(fb.Width) * fb.Height;
+  output->SetExtent(0, fb.Width - 1, 0, fb.Height - 1, 0, 0);
+  vtkNew<vtkUnsignedCharArray> color;
+  color->SetName("PhongColor");
+  color->SetNumberOfComponents(3);
+  color->SetNumberOfTuples(n);
+  vtkNew<vtkFloatArray> intensity, depth;
+  intensity->SetName("PhongIntensity");
+  intensity->SetNumberOfComponents(3);
+  intensity->SetNumberOfTuples(n);
+  depth->SetName("Depth");
+  depth->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < 3 * n; ++i)
+  {
+    intensity->SetValue(i, fb.Color[i]);
+    color->SetValue(i, phong::toByte(fb.Color[i]));
+  }
+  std::copy(fb.Depth.begin(), fb.Depth.end(), depth->GetPointer(0));
+  output->GetPointData()->SetScalars(color);
+  output->GetPointData()->AddArray(intensity);
+  output->GetPointData()->AddArray(depth);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPhongSoftwareImageFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  auto v3 = [&](const char* name, const double* v) {
+    os << indent << name << ": (" << v[0] << ", " << v[1] << ", " << v[2] << ")\n";
+  };
+  os << indent << "Width: " << this->Width << "\n" << indent << "Height: " << this->Height << "\n";
+  v3("CameraPosition", this->CameraPosition);
+  v3("CameraFocalPoint", this->CameraFocalPoint);
+  v3("CameraViewUp", this->CameraViewUp);
+  os << indent << "CameraViewAngle: " << this->CameraViewAngle << "\n";
+  os << indent << "ParallelProjection: " << (this->ParallelProjection ? "On" : "Off") << "\n";
+  os << indent << "ParallelScale: " << this->ParallelScale << "\n";
+  static const char* modes[] = { "Flat", "Gouraud", "Phong" };
+  os << indent << "ShadingMode: " << modes[this->ShadingMode] << "\n";
+  os << indent << "SpecularModel: " << (this->SpecularModel ? "BlinnPhong" : "Phong") << "\n";
+  os << indent << "VTKCompatible: " << (this->VTKCompatible ? "On" : "Off") << "\n";
+  os << indent << "Ambient: " << this->Ambient << "\n" << indent << "Diffuse: " << this->Diffuse << "\n";
+  os << indent << "Specular: " << this->Specular << "\n";
+  os << indent << "SpecularPower: " << this->SpecularPower << "\n";
+  v3("AmbientColor", this->AmbientColor);
+  v3("DiffuseColor", this->DiffuseColor);
+  v3("SpecularColor", this->SpecularColor);
+  v3("AmbientLightColor", this->AmbientLightColor);
+  v3("Background", this->Background);
+  os << indent << "Lights: " << this->Internals->Lights->GetNumberOfItems() << "\n";
+}

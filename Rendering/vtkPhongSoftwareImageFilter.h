@@ -1,0 +1,158 @@
+/**
+ * @class   vtkPhongSoftwareImageFilter
+ * @brief   Renders polygonal data with the software rasteriser into a vtkImageData.
+ *
+ * The filter form of vtkSoftwarePhongPass, for pipelines without a render window (ParaView's
+ * "Phong Software Image", pvbatch, scripts): the input is drawn with a camera, a material and
+ * lights given as parameters, flat, true Gouraud or per-pixel Phong, and the output image holds
+ * - "PhongColor": unsigned char RGB, clamped and rounded as an 8-bit framebuffer (the active
+ *   scalars, so the image shows as is with Map Scalars off);
+ * - "PhongIntensity": float RGB, unclamped (HDR);
+ * - "Depth": window depth in [0, 1], 1 where nothing was drawn.
+ * No OpenGL context is used. Lights follow vtkPhongIntensityFilter's indexed API (vtkLight
+ * semantics; no light set means one headlight). The input's own point normals are used when it
+ * has them (else face normals); scalar colouring is not used: the material colours apply.
+ *
+ * @warning Width and Height must be in [1, 16384]; an input that cannot be drawn (no polygons,
+ * NaN points) is an error.
+ *
+ * @sa vtkSoftwarePhongPass vtkPhongSoftwareRenderer vtkPhongIntensityFilter
+ */
+#ifndef vtkPhongSoftwareImageFilter_h
+#define vtkPhongSoftwareImageFilter_h
+
+#include "phongshadingRenderingModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+
+class vtkLight;
+class vtkLightCollection;
+
+class PHONGSHADINGRENDERING_EXPORT vtkPhongSoftwareImageFilter : public vtkImageAlgorithm
+{
+public:
+  static vtkPhongSoftwareImageFilter* New();
+  vtkTypeMacro(vtkPhongSoftwareImageFilter, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Image size in pixels. The default values are 640 and 480.
+  vtkSetClampMacro(Width, int, 1, 16384);
+  vtkGetMacro(Width, int);
+  vtkSetClampMacro(Height, int, 1, 16384);
+  vtkGetMacro(Height, int);
+  ///@}
+
+  ///@{
+  /// The camera. The defaults are position (0,0,3), focal point (0,0,0), view up (0,1,0),
+  /// view angle 30 degrees, perspective (ParallelProjection off, ParallelScale 1).
+  vtkSetVector3Macro(CameraPosition, double);
+  vtkGetVector3Macro(CameraPosition, double);
+  vtkSetVector3Macro(CameraFocalPoint, double);
+  vtkGetVector3Macro(CameraFocalPoint, double);
+  vtkSetVector3Macro(CameraViewUp, double);
+  vtkGetVector3Macro(CameraViewUp, double);
+  vtkSetClampMacro(CameraViewAngle, double, 1.0, 179.0);
+  vtkGetMacro(CameraViewAngle, double);
+  vtkSetMacro(ParallelProjection, vtkTypeBool);
+  vtkGetMacro(ParallelProjection, vtkTypeBool);
+  vtkBooleanMacro(ParallelProjection, vtkTypeBool);
+  vtkSetMacro(ParallelScale, double);
+  vtkGetMacro(ParallelScale, double);
+  ///@}
+
+  ///@{
+  /// Flat (0), Gouraud (1) or per-pixel Phong (2). The default value is 2.
+  vtkSetClampMacro(ShadingMode, int, 0, 2);
+  vtkGetMacro(ShadingMode, int);
+  ///@}
+
+  ///@{
+  /// Phong (0, R·V) or Blinn-Phong (1, N·H) specular, textbook equation. The default value is 0.
+  vtkSetClampMacro(SpecularModel, int, 0, 1);
+  vtkGetMacro(SpecularModel, int);
+  ///@}
+
+  ///@{
+  /// VTK 9.2's OpenGL2 equation instead of the textbook one. The default value is Off.
+  vtkSetMacro(VTKCompatible, vtkTypeBool);
+  vtkGetMacro(VTKCompatible, vtkTypeBool);
+  vtkBooleanMacro(VTKCompatible, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Material, as vtkPhongIntensityFilter's. The defaults are 0.1, 0.7, 0.2, 32 and white.
+  vtkSetMacro(Ambient, double);
+  vtkGetMacro(Ambient, double);
+  vtkSetMacro(Diffuse, double);
+  vtkGetMacro(Diffuse, double);
+  vtkSetMacro(Specular, double);
+  vtkGetMacro(Specular, double);
+  vtkSetMacro(SpecularPower, double);
+  vtkGetMacro(SpecularPower, double);
+  vtkSetVector3Macro(AmbientColor, double);
+  vtkGetVector3Macro(AmbientColor, double);
+  vtkSetVector3Macro(DiffuseColor, double);
+  vtkGetVector3Macro(DiffuseColor, double);
+  vtkSetVector3Macro(SpecularColor, double);
+  vtkGetVector3Macro(SpecularColor, double);
+  /// Ia (textbook equation only). The default value is (1,1,1).
+  vtkSetVector3Macro(AmbientLightColor, double);
+  vtkGetVector3Macro(AmbientLightColor, double);
+  ///@}
+
+  ///@{
+  /// Background colour of the image. The default value is (0,0,0).
+  vtkSetVector3Macro(Background, double);
+  vtkGetVector3Macro(Background, double);
+  ///@}
+
+  ///@{
+  /// Lights by index, as in vtkPhongIntensityFilter (type 1 headlight, 2 camera light, 3 scene).
+  void SetLightSwitch(int i, int on);
+  void SetLightType(int i, int type);
+  void SetLightPositional(int i, int positional);
+  void SetLightPosition(int i, double x, double y, double z);
+  void SetLightFocalPoint(int i, double x, double y, double z);
+  void SetLightColor(int i, double r, double g, double b);
+  void SetLightIntensity(int i, double intensity);
+  void SetLightAttenuation(int i, double a0, double a1, double a2);
+  void SetLightConeAngle(int i, double degrees);
+  void SetLightExponent(int i, double exponent);
+  vtkLight* GetLight(int i);
+  vtkLightCollection* GetLights();
+  ///@}
+
+  /// Includes the lights' modification times.
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkPhongSoftwareImageFilter();
+  ~vtkPhongSoftwareImageFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Width, Height;
+  double CameraPosition[3], CameraFocalPoint[3], CameraViewUp[3];
+  double CameraViewAngle;
+  vtkTypeBool ParallelProjection;
+  double ParallelScale;
+  int ShadingMode;
+  int SpecularModel;
+  vtkTypeBool VTKCompatible;
+  double Ambient, Diffuse, Specular, SpecularPower;
+  double AmbientColor[3], DiffuseColor[3], SpecularColor[3], AmbientLightColor[3];
+  double Background[3];
+
+private:
+  vtkPhongSoftwareImageFilter(const vtkPhongSoftwareImageFilter&) = delete;
+  void operator=(const vtkPhongSoftwareImageFilter&) = delete;
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
