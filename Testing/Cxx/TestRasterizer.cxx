@@ -310,3 +310,58 @@ TEST(Rasterizer, EdgesThroughPixelCentresAreOwnedOnce)
     }
   }
 }
+
+TEST(Rasterizer, GuardBandClipsHugeTrianglesWithoutCracks)
+{
+  // A triangle reaching 1000 viewports beyond the screen: clipped to the guard band, it must
+  // still cover every pixel exactly once and interpolate exactly (orthographic: affine).
+  const int W = 120, H = 90;
+  std::vector<ClipVertex> v{ Ortho(-1000.f, -1000.f), Ortho(1000.f, -1000.f), Ortho(0.f, 1000.f) };
+  std::vector<Triangle> t{ { { 0, 1, 2 }, 3 } };
+  Framebuffer fb;
+  fb.resize(W, H, true);
+  fb.clear(glm::vec3(0));
+  Options o;
+  o.CountHits = true;
+  Rasterizer r;
+  const Statistics st = r.draw(fb, v, t, PositionShader{}, o);
+  EXPECT_EQ(st.TrianglesClipped, 1u);
+  for (int y = 0; y < H; ++y)
+  {
+    for (int x = 0; x < W; ++x)
+    {
+      const size_t i = static_cast<size_t>(y) * W + x;
+      ASSERT_EQ(fb.Hits[i], 1) << x << "," << y;
+      const glm::vec2 p = CentreNdc(x, y, W, H);
+      ASSERT_NEAR(fb.Color[3 * i], p.x, 1e-3f);
+      ASSERT_NEAR(fb.Color[3 * i + 1], p.y, 1e-3f);
+    }
+  }
+}
+
+TEST(Rasterizer, BackFacesAreFlaggedOrCulled)
+{
+  struct FacingShader
+  {
+    glm::vec3 operator()(const Varying&, std::int32_t, bool front) const
+    {
+      return glm::vec3(front ? 1.f : 2.f);
+    }
+  };
+  // Clockwise on screen: a back face.
+  std::vector<ClipVertex> v{ Ortho(-0.5f, -0.5f), Ortho(0.f, 0.5f), Ortho(0.5f, -0.5f) };
+  std::vector<Triangle> t{ { { 0, 1, 2 }, 0 } };
+  Framebuffer fb;
+  fb.resize(40, 40);
+  Rasterizer r;
+  for (bool cull : { false, true })
+  {
+    fb.clear(glm::vec3(0));
+    Options o;
+    o.CullBackFaces = cull;
+    const Statistics st = r.draw(fb, v, t, FacingShader{}, o);
+    const size_t centre = 20 * 40 + 20;
+    EXPECT_EQ(fb.Color[3 * centre], cull ? 0.f : 2.f);
+    EXPECT_EQ(st.Fragments > 0, !cull);
+  }
+}

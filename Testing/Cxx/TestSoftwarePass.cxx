@@ -227,6 +227,50 @@ TEST_F(RenderTest, SoftwarePassVsVTK_ScalarColoursAndBackFaces)
   });
 }
 
+TEST_F(RenderTest, SoftwarePassVsVTK_ViewportUnlitAndBackfaceProperty)
+{
+  ExpectMatchesVTK("viewport, unlit, back-face property", [](vtkRenderer* r) {
+    r->SetViewport(0.2, 0.0, 1.0, 0.9);
+    vtkNew<vtkSphereSource> full;
+    full->SetCenter(-0.7, 0, 0);
+    full->SetRadius(0.45);
+    vtkNew<vtkPolyDataMapper> unlitMapper;
+    unlitMapper->SetInputConnection(full->GetOutputPort());
+    vtkNew<vtkActor> unlit;
+    unlit->SetMapper(unlitMapper);
+    unlit->GetProperty()->LightingOff();
+    unlit->GetProperty()->SetColor(0.9, 0.4, 0.2);
+    vtkNew<vtkSphereSource> half;
+    half->SetCenter(0.5, 0, 0);
+    half->SetRadius(0.5);
+    half->SetThetaResolution(48);
+    half->SetPhiResolution(24);
+    half->SetEndPhi(110);
+    vtkNew<vtkPolyDataMapper> halfMapper;
+    halfMapper->SetInputConnection(half->GetOutputPort());
+    vtkNew<vtkActor> cup;
+    cup->SetMapper(halfMapper);
+    cup->GetProperty()->SetInterpolationToPhong();
+    cup->GetProperty()->SetSpecular(0.3);
+    vtkNew<vtkProperty> inside;
+    inside->SetColor(0.2, 0.9, 0.3);
+    inside->SetSpecular(0.0);
+    cup->SetBackfaceProperty(inside);
+    cup->SetOrigin(0.5, 0, 0);
+    cup->RotateX(-110);
+    r->AddActor(unlit);
+    r->AddActor(cup);
+  });
+}
+
+TEST_F(RenderTest, SoftwarePassVsVTK_ParallelProjection)
+{
+  ExpectMatchesVTK("parallel projection", [](vtkRenderer* r) {
+    AddSphereAndTorus(r, VTK_PHONG);
+    r->GetActiveCamera()->ParallelProjectionOn();
+  });
+}
+
 namespace
 {
 /// vtkTesting against Data/Baseline/<name>.png (the pass is deterministic, so the threshold
