@@ -66,10 +66,13 @@ struct vtkSoftwarePhongPass::vtkInternals
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
-      "uniform sampler2D colorTexture;\nuniform sampler2D depthTexture;\n");
+      "uniform sampler2D colorTexture;\nuniform sampler2D depthTexture;\nuniform int overlay;\n");
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl",
+      "float depth = texture(depthTexture, texCoord).r;\n"
+      // On a layer above 0 our background must not hide the layers below.
+      "if (overlay != 0 && depth >= 1.0) { discard; }\n"
       "gl_FragData[0] = texture(colorTexture, texCoord);\n"
-      "gl_FragDepth = texture(depthTexture, texCoord).r;\n");
+      "gl_FragDepth = depth;\n");
     this->Quad.reset(new vtkOpenGLQuadHelper(
       window, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
     for (vtkTextureObject* t : { this->ColorTexture.Get(), this->DepthTexture.Get() })
@@ -84,6 +87,24 @@ struct vtkSoftwarePhongPass::vtkInternals
 };
 
 vtkStandardNewMacro(vtkSoftwarePhongPass);
+
+namespace
+{
+/// 2D props (text, scalar bars) build their images in RenderOpaqueGeometry and draw them in
+/// RenderOverlay; the overlay pass only does the latter, so prepare them here.
+void Prepare2DProps(vtkRenderer* ren)
+{
+  vtkCollectionSimpleIterator it;
+  ren->GetViewProps()->InitTraversal(it);
+  while (vtkProp* prop = ren->GetViewProps()->GetNextProp(it))
+  {
+    if (prop->GetVisibility() && prop->IsA("vtkActor2D"))
+    {
+      prop->RenderOpaqueGeometry(ren);
+    }
+  }
+}
+}
 
 vtkSoftwarePhongPass::vtkSoftwarePhongPass()
   : VTKCompatible(1)
@@ -153,13 +174,19 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   const std::size_t n = static_cast<std::size_t>(width) * height;
   in.Rgba.resize(4 * n);
   unsigned char* rgba = in.Rgba.data();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 65536), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i)
+  // Only the rectangle the draws touched differs from the background vtkCameraPass already
+  // cleared to (same colour, depth 1): convert, upload and draw just that.
+  const int rx0 = fb.MinX, ry0 = fb.MinY, rw = fb.MaxX - fb.MinX + 1, rh = fb.MaxY - fb.MinY + 1;
+  tbb::parallel_for(tbb::blocked_range<int>(ry0, ry0 + std::max(rh, 0), 16), [&](const tbb::blocked_range<int>& r) {
+    for (int row = r.begin(); row != r.end(); ++row)
     {
-      rgba[4 * i] = phong::toByte(fb.Color[3 * i]);
-      rgba[4 * i + 1] = phong::toByte(fb.Color[3 * i + 1]);
-      rgba[4 * i + 2] = phong::toByte(fb.Color[3 * i + 2]);
-      rgba[4 * i + 3] = 255;
+      for (std::size_t i = static_cast<std::size_t>(row) * width + rx0, e = i + rw; i < e; ++i)
+      {
+        rgba[4 * i] = phong::toByte(fb.Color[3 * i]);
+        rgba[4 * i + 1] = phong::toByte(fb.Color[3 * i + 1]);
+        rgba[4 * i + 2] = phong::toByte(fb.Color[3 * i + 2]);
+        rgba[4 * i + 3] = 255;
+      }
     }
   });
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
@@ -185,13 +212,38 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
     static_cast<int>(in.ColorTexture->GetHeight()) == height)
   {
     // Same size as last frame: overwrite the storage instead of reallocating it.
-    in.ColorTexture->Bind();
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, in.Rgba.data());
-    in.DepthTexture->Bind();
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, fb.Depth.data());
+    // Same size as last frame: overwrite the touched rectangle instead of reallocating.
+    if (rw > 0 && rh > 0)
+    {
+      glPixelStorei(GL_UNPACK_ROW_LENGTH, width);
+      in.ColorTexture->Bind();
+      glTexSubImage2D(GL_TEXTURE_2D, 0, rx0, ry0, rw, rh, GL_RGBA, GL_UNSIGNED_BYTE,
+        in.Rgba.data() + 4 * (static_cast<std::size_t>(ry0) * width + rx0));
+      in.DepthTexture->Bind();
+      glTexSubImage2D(GL_TEXTURE_2D, 0, rx0, ry0, rw, rh, GL_DEPTH_COMPONENT, GL_FLOAT,
+        fb.Depth.data() + static_cast<std::size_t>(ry0) * width + rx0);
+      glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    }
   }
   else
   {
+    // New size: the whole image (untouched pixels as the background) once.
+    const unsigned char bg[3] = { phong::toByte(fb.Color[0]), phong::toByte(fb.Color[1]),
+      phong::toByte(fb.Color[2]) };
+    if (!(rx0 == 0 && ry0 == 0 && rw == width && rh == height))
+    {
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const int px = static_cast<int>(i % width), py = static_cast<int>(i / width);
+        if (px < rx0 || px >= rx0 + rw || py < ry0 || py >= ry0 + rh)
+        {
+          rgba[4 * i] = bg[0];
+          rgba[4 * i + 1] = bg[1];
+          rgba[4 * i + 2] = bg[2];
+          rgba[4 * i + 3] = 255;
+        }
+      }
+    }
     in.ColorTexture->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, in.Rgba.data());
     in.DepthTexture->CreateDepthFromRaw(width, height, vtkTextureObject::Float32, VTK_FLOAT,
       const_cast<float*>(fb.Depth.data()));
@@ -200,13 +252,26 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   in.DepthTexture->Activate();
   in.Quad->Program->SetUniformi("colorTexture", in.ColorTexture->GetTextureUnit());
   in.Quad->Program->SetUniformi("depthTexture", in.DepthTexture->GetTextureUnit());
+  in.Quad->Program->SetUniformi("overlay", ren->GetLayer() != 0 ? 1 : 0);
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
   vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(state);
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
+  vtkOpenGLState::ScopedglScissor scissorBoxSaver(state);
   state->vtkglViewport(x, y, width, height);
   state->vtkglScissor(x, y, width, height);
+  if (rw <= 0 || rh <= 0)
+  {
+    in.DepthTexture->Deactivate();
+    in.ColorTexture->Deactivate();
+    Prepare2DProps(ren);
+    return; // nothing drawn: the cleared background is the image
+  }
+  // The quad still spans the viewport (texture coordinates), the scissor keeps it to the rectangle.
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(state, GL_SCISSOR_TEST);
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  state->vtkglScissor(x + rx0, y + ry0, rw, rh);
   state->vtkglEnable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_BLEND);
   state->vtkglDepthFunc(ren->GetLayer() == 0 ? GL_ALWAYS : GL_LEQUAL);
@@ -216,17 +281,7 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   this->LastUploadTime =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
-  // 2D props (text, scalar bars) build their images in RenderOpaqueGeometry and draw them in
-  // RenderOverlay; the overlay pass only does the latter, so prepare them here.
-  vtkCollectionSimpleIterator it;
-  ren->GetViewProps()->InitTraversal(it);
-  while (vtkProp* prop = ren->GetViewProps()->GetNextProp(it))
-  {
-    if (prop->GetVisibility() && prop->IsA("vtkActor2D"))
-    {
-      prop->RenderOpaqueGeometry(ren);
-    }
-  }
+  Prepare2DProps(ren);
 }
 
 namespace

@@ -11,10 +11,12 @@
  * full-screen quad writing gl_FragDepth, so vtkWindowToImageFilter, vtkRegressionTestImage and
  * 2D overlays (text, scalar bars) work as usual.
  *
- * Framebuffer contract: expects the current framebuffer bound by vtkCameraPass; writes colour
- * and depth for the whole viewport (depth test GL_ALWAYS on layer 0, LEQUAL-blend on higher
- * layers) and restores depth-test, blend and viewport state. Deterministic: the same scene
- * gives bit-identical images for any thread count and any GPU.
+ * Framebuffer contract: expects the framebuffer bound and the viewport cleared to the
+ * renderer's background and depth 1 by vtkCameraPass; writes colour and depth only inside the
+ * rectangle its triangles touched (the rest already is the background), with depth test
+ * GL_ALWAYS on layer 0 and GL_LEQUAL on higher layers, where background pixels are discarded so
+ * lower layers show through; restores depth-test, blend, viewport and scissor state.
+ * Deterministic: the same scene gives bit-identical images for any thread count and any GPU.
  *
  * After a render, GetHDRImage() (float RGB, unclamped) and GetDepthImage() (window depth) give
  * the CPU result as vtkImageData.

@@ -24,6 +24,8 @@ void Framebuffer::resize(int width, int height, bool countHits)
 
 void Framebuffer::clear(const glm::vec3& background)
 {
+  this->MinX = this->MinY = 0;
+  this->MaxX = this->MaxY = -1;
   const bool hits = !this->Hits.empty();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, this->Depth.size(), 65536),
     [&](const tbb::blocked_range<std::size_t>& r) {
@@ -125,6 +127,9 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
       chunk.Extra.clear();
       chunk.ExtraScreen.clear();
       chunk.Clipped = 0;
+      chunk.MinX = fb.Width;
+      chunk.MinY = fb.Height;
+      chunk.MaxX = chunk.MaxY = -1;
       chunk.Bins.resize(nTiles);
       for (auto& bin : chunk.Bins)
       {
@@ -166,6 +171,10 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
         s.MaxY = static_cast<std::int16_t>(y1);
         const std::uint32_t id = static_cast<std::uint32_t>(chunk.Triangles.size());
         chunk.Triangles.push_back(s);
+        chunk.MinX = std::min<int>(chunk.MinX, static_cast<int>(x0));
+        chunk.MinY = std::min<int>(chunk.MinY, static_cast<int>(y0));
+        chunk.MaxX = std::max<int>(chunk.MaxX, static_cast<int>(x1));
+        chunk.MaxY = std::max<int>(chunk.MaxY, static_cast<int>(y1));
         for (std::int64_t ty = y0 / TileSize; ty <= y1 / TileSize; ++ty)
         {
           for (std::int64_t tx = x0 / TileSize; tx <= x1 / TileSize; ++tx)

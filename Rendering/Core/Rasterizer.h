@@ -61,6 +61,9 @@ struct Framebuffer
   std::vector<float> Depth;        ///< window depth in [0,1]; 1 where nothing was drawn
   std::vector<std::int32_t> Face;  ///< face id of the visible fragment, −1 for background
   std::vector<std::uint16_t> Hits; ///< fragments that passed coverage, when CountHits is set
+  /// Pixels any draw since the last clear() may have touched: [MinX, MaxX] × [MinY, MaxY],
+  /// empty (MinX > MaxX) after a clear. Everything outside is still the background.
+  int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;
 
   void resize(int width, int height, bool countHits = false);
   void clear(const glm::vec3& background);
@@ -122,6 +125,7 @@ public:
     std::vector<Screen> ExtraScreen;               ///< and their window coordinates
     std::vector<std::vector<std::uint32_t>> Bins;  ///< per tile: indices into Triangles
     std::size_t Clipped = 0;
+    int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;  ///< union of its triangles' pixel boxes
   };
 
 private:

@@ -50,10 +50,19 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<ClipVertex>& vert
   this->setup(fb, vertices, triangles, options);
   Statistics stats;
   stats.TrianglesIn = triangles.size();
+  bool empty = fb.MinX > fb.MaxX;
   for (const Chunk& c : this->Chunks)
   {
     stats.TrianglesClipped += c.Clipped;
     stats.TrianglesRasterized += c.Triangles.size();
+    if (!c.Triangles.empty()) // grow the touched rectangle by the chunk's
+    {
+      fb.MinX = empty ? c.MinX : std::min(fb.MinX, c.MinX);
+      fb.MinY = empty ? c.MinY : std::min(fb.MinY, c.MinY);
+      fb.MaxX = empty ? c.MaxX : std::max(fb.MaxX, c.MaxX);
+      fb.MaxY = empty ? c.MaxY : std::max(fb.MaxY, c.MaxY);
+      empty = false;
+    }
   }
   const std::uint32_t nVertices = static_cast<std::uint32_t>(vertices.size());
   const int nTiles = this->TilesX * this->TilesY;
