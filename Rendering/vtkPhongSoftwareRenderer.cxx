@@ -76,11 +76,18 @@ struct ActorLighting
   /// Colour of a surface point; `color` (scalar colour) replaces Ca and Cd when ScalarColors.
   Vec3 Shade(const Vec3& p, Vec3 n, bool front, const Vec3& color) const
   {
-    phong::Material<float> m = front ? this->Front : this->Back;
-    if (this->ScalarColors)
+    const phong::Material<float>& side = front ? this->Front : this->Back;
+    if (!this->ScalarColors)
     {
-      m.AmbientColor = m.DiffuseColor = color;
+      return this->Evaluate(side, p, n, front);
     }
+    phong::Material<float> m = side;
+    m.AmbientColor = m.DiffuseColor = color;
+    return this->Evaluate(m, p, n, front);
+  }
+
+  Vec3 Evaluate(const phong::Material<float>& m, const Vec3& p, Vec3 n, bool front) const
+  {
     if (!this->Lighting)
     {
       return m.Ambient * m.AmbientColor + m.Diffuse * m.DiffuseColor; // VTK's unlit colour
@@ -100,6 +107,13 @@ struct PassShader
   int Mode;
   const ActorLighting* Lighting;
   const std::vector<Vec3>* FaceColors; // 2 per face: front, back
+
+  /// Gouraud reads the interpolated colours, Phong only for scalar colours.
+  bool UsesColor() const
+  {
+    return this->Mode == vtkPhongSoftwareRenderer::GOURAUD ||
+      (this->Mode != vtkPhongSoftwareRenderer::FLAT && this->Lighting->ScalarColors);
+  }
 
   Vec3 operator()(const Varying& v, std::int32_t face, bool front) const
   {

@@ -223,14 +223,16 @@ inline Vec3<T> shadeVTK(const Material<T>& m, const Scene<T>& s, const Vec3<T>& 
   const Vec3<T> ambient = m.Ambient * m.AmbientColor;
   const Vec3<T> kdCd = m.Diffuse * m.DiffuseColor;
   const Vec3<T> ksCs = m.Specular * m.SpecularColor;
+  const bool wantSpecular = m.Specular != T(0); // no specular work when ks = 0
   if (s.VTKHeadlightOnly && s.NumberOfLights == 1)
   {
     const T NoZ = glm::dot(n, s.Eye.Direction);
     const T df = NoZ > T(1e-6) ? NoZ : T(1e-6);
-    const T sf = std::pow(df, m.SpecularPower);
+    const T sf = wantSpecular ? std::pow(df, m.SpecularPower) : T(0);
     return ambient + s.Lights[0].Color * (df * kdCd + sf * ksCs);
   }
-  const Vec3<T> v = safeNormalize(s.Eye.Position - p); // per-point eye vector, as VTK's shader
+  // Per-point eye vector, as VTK's shader; only the specular term needs it.
+  const Vec3<T> v = wantSpecular ? safeNormalize(s.Eye.Position - p) : Vec3<T>(0);
   Vec3<T> diffuse(0), specular(0);
   for (std::size_t i = 0; i < s.NumberOfLights; ++i)
   {
@@ -243,10 +245,12 @@ inline Vec3<T> shadeVTK(const Material<T>& m, const Scene<T>& s, const Vec3<T>& 
     {
       continue; // sign(df) = 0
     }
-    const T RoV = glm::dot(reflectAbout(l, n, glm::dot(n, l)), v);
-    const T sf = att * std::pow(RoV > T(1e-5) ? RoV : T(1e-5), m.SpecularPower);
     diffuse += df * light.Color;
-    specular += sf * light.Color;
+    if (wantSpecular)
+    {
+      const T RoV = glm::dot(reflectAbout(l, n, glm::dot(n, l)), v);
+      specular += att * std::pow(RoV > T(1e-5) ? RoV : T(1e-5), m.SpecularPower) * light.Color;
+    }
   }
   return ambient + diffuse * kdCd + specular * ksCs;
 }

@@ -13,6 +13,10 @@ namespace raster
 
 void Framebuffer::resize(int width, int height, bool countHits)
 {
+  if (width != this->Width || height != this->Height)
+  {
+    this->Cleared = false; // new storage: the next clear() must cover everything
+  }
   this->Width = width;
   this->Height = height;
   const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
@@ -24,12 +28,25 @@ void Framebuffer::resize(int width, int height, bool countHits)
 
 void Framebuffer::clear(const glm::vec3& background)
 {
+  // Outside the last touched rectangle the buffers still hold this background: clear only
+  // that rectangle when nothing else changed (memory traffic ∝ what was drawn).
+  const bool hits = !this->Hits.empty();
+  const bool partial = this->Cleared && !hits && background == this->Background;
+  const int y0 = partial ? this->MinY : 0, y1 = partial ? this->MaxY : this->Height - 1;
+  const int x0 = partial ? this->MinX : 0, x1 = partial ? this->MaxX : this->Width - 1;
   this->MinX = this->MinY = 0;
   this->MaxX = this->MaxY = -1;
-  const bool hits = !this->Hits.empty();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, this->Depth.size(), 65536),
-    [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i)
+  this->Background = background;
+  this->Cleared = true;
+  if (x0 > x1 || y0 > y1)
+  {
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(y0, y1 + 1, 16), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y)
+    {
+      const std::size_t b = static_cast<std::size_t>(y) * this->Width;
+      for (std::size_t i = b + x0; i <= b + x1; ++i)
       {
         this->Color[3 * i] = background.x;
         this->Color[3 * i + 1] = background.y;
@@ -41,7 +58,8 @@ void Framebuffer::clear(const glm::vec3& background)
           this->Hits[i] = 0;
         }
       }
-    });
+    }
+  });
 }
 
 namespace

@@ -67,6 +67,10 @@ struct Framebuffer
 
   void resize(int width, int height, bool countHits = false);
   void clear(const glm::vec3& background);
+
+private:
+  glm::vec3 Background{ 0.f };
+  bool Cleared = false; ///< the buffers hold Background outside [MinX, MaxX] × [MinY, MaxY]
 };
 
 struct Options
@@ -85,6 +89,7 @@ struct Statistics
 /// The per-fragment shader: colour from the interpolated varyings, the face id and the facing.
 /// (tinyrenderer's IShader::fragment, as a template parameter so the hot loop inlines it.)
 ///   glm::vec3 operator()(const Varying& v, std::int32_t face, bool frontFacing) const;
+///   bool UsesColor() const; // whether v.FrontColor / v.BackColor are read (else not interpolated)
 
 /// Triangle set-up and binning for one draw; rasterize() then shades every tile.
 class Rasterizer

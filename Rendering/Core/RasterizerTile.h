@@ -148,8 +148,11 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<ClipVertex>& vert
               Varying f;
               f.P = p0 * v[0]->V.P + p1 * v[1]->V.P + p2 * v[2]->V.P;
               f.N = p0 * v[0]->V.N + p1 * v[1]->V.N + p2 * v[2]->V.N;
-              f.FrontColor = p0 * v[0]->V.FrontColor + p1 * v[1]->V.FrontColor + p2 * v[2]->V.FrontColor;
-              f.BackColor = p0 * v[0]->V.BackColor + p1 * v[1]->V.BackColor + p2 * v[2]->V.BackColor;
+              if (shader.UsesColor()) // Gouraud colours: skipped by shaders that do not read them
+              {
+                f.FrontColor = p0 * v[0]->V.FrontColor + p1 * v[1]->V.FrontColor + p2 * v[2]->V.FrontColor;
+                f.BackColor = p0 * v[0]->V.BackColor + p1 * v[1]->V.BackColor + p2 * v[2]->V.BackColor;
+              }
               const glm::vec3 c = shader(f, s.Face, s.Front);
               fb.Color[3 * pixel] = c.x;
               fb.Color[3 * pixel + 1] = c.y;

@@ -16,6 +16,7 @@ namespace
 struct PositionShader
 {
   glm::vec3 operator()(const Varying& v, std::int32_t, bool) const { return v.P; }
+  bool UsesColor() const { return false; }
 };
 
 ClipVertex Ortho(float x, float y, float z = 0.f)
@@ -347,6 +348,7 @@ TEST(Rasterizer, BackFacesAreFlaggedOrCulled)
     {
       return glm::vec3(front ? 1.f : 2.f);
     }
+    bool UsesColor() const { return false; }
   };
   // Clockwise on screen: a back face.
   std::vector<ClipVertex> v{ Ortho(-0.5f, -0.5f), Ortho(0.f, 0.5f), Ortho(0.5f, -0.5f) };
