@@ -2,7 +2,12 @@
 the ranks equals the serial result. The source gives each rank a wedge of a sphere and, when a
 filter asks for ghost levels, a ring of ghost cells around it (as a ghost-aware reader would):
 Gouraud values at piece boundaries must then equal the serial ones (1e-12); flat values are
-piece-invariant. The serial reference is the wrapped VTK filter on the whole sphere."""
+piece-invariant; Phong Normals' point normals equal the serial ones. The serial references are
+the wrapped VTK filters on the whole sphere.
+
+(ParaView 5.11's own pipelines do not deliver ghost cells to polydata filters: after D3 +
+ExtractSurface, RedistributeDataSet or GhostCellsGenerator, even its Generate Surface Normals
+differs from serial by ~0.1 at piece boundaries. Hence the ghost-aware source here.)"""
 import builtins
 import os
 import builtins
@@ -12,7 +17,7 @@ from paraview.simple import *  # noqa: F403  (shadows max/min/abs with numpy's: 
 from paraview import servermanager as sm
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 
-from phongshading import vtkPhongIntensityFilter
+from phongshading import vtkOpenMeshNormals, vtkPhongIntensityFilter
 
 LoadPlugin(sys.argv[1], ns=globals())
 RESOLUTION = (40, 20)
@@ -120,7 +125,38 @@ for mode, association in (("Gouraud", "points"), ("Flat", "cells")):
     if mode == "Gouraud":
         check(shared > 10, "the data really were split (%d points on both ranks)" % shared)
 
-print("%d passed, %d failed" % (5 - len(failures), len(failures)))
+# Phong Normals: point normals at piece boundaries equal the serial ones too.
+normals = PhongNormalsOpenMesh(Input=wedges, Splitting=0, VertexNormalWeighting="Angle")
+parallel = sm.Fetch(normals)
+serial_sphere = vtkSphereSource()
+serial_sphere.SetRadius(1)
+serial_sphere.SetThetaResolution(RESOLUTION[0])
+serial_sphere.SetPhiResolution(RESOLUTION[1])
+reference = vtkOpenMeshNormals()
+reference.SetInputConnection(serial_sphere.GetOutputPort())
+reference.SetSplitting(False)
+reference.SetVertexNormalWeightingToAngle()
+reference.Update()
+
+
+def normals_by_position(data):
+    arr = data.GetPointData().GetArray("Normals")
+    used = set()
+    for c in owned_cells(data):
+        ids = data.GetCell(c).GetPointIds()
+        used.update(ids.GetId(k) for k in range(ids.GetNumberOfIds()))
+    table = {}
+    for i in used:
+        table.setdefault(tuple(round(x, 9) for x in data.GetPoint(i)), []).append(arr.GetTuple3(i))
+    return table
+
+
+truth = normals_by_position(reference.GetOutput())
+ours = normals_by_position(parallel)
+worst = builtins.max(builtins.max(builtins.abs(a - b) for a, b in zip(v, truth[k][0])) for k, vs in ours.items() for v in vs)
+check(worst <= 1e-12, "Phong Normals: parallel equals serial (max difference %g)" % worst)
+
+print("%d passed, %d failed" % (6 - len(failures), len(failures)))
 if failures:
     # An exception makes pvbatch exit non-zero after a clean MPI shutdown (sys.exit or
     # os._exit on rank 0 would leave the other rank waiting).
