@@ -17,12 +17,12 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="LightPosition" command="SetLightPosition" number_of_elements="12" repeat_command="1" use_index="1" number_of_elements_per_command="3"
         default_values="0 0 1 0 0 1 0 0 1 0 0 1">
-        
+        <DoubleRangeDomain name="range"/>
         <Documentation>Position of lights 1-4 (x y z each). Default: (0, 0, 1).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="LightFocalPoint" command="SetLightFocalPoint" number_of_elements="12" repeat_command="1" use_index="1" number_of_elements_per_command="3"
         default_values="0 0 0 0 0 0 0 0 0 0 0 0">
-        
+        <DoubleRangeDomain name="range"/>
         <Documentation>Focal point of lights 1-4: directional lights shine from position towards it; it is a spot light's axis. Default: (0, 0, 0).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="LightColor" command="SetLightColor" number_of_elements="12" repeat_command="1" use_index="1" number_of_elements_per_command="3"
