@@ -12,7 +12,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 packages=(cmake g++ make pkg-config
   paraview paraview-dev python3-paraview libopenmpi-dev libglew-dev
   libopenmesh-dev libglm-dev libtbb-dev googletest libgtest-dev openmpi-bin
-  xvfb xauth)
+  python3-numpy xvfb xauth)
 
 install_missing() {
   local missing=()
