@@ -111,10 +111,12 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
   const std::int64_t step = std::int64_t(1) << SubPixelBits, half = step / 2;
 
   // Window coordinates of a clip-space vertex: NDC, viewport, snap to 8 sub-pixel bits.
+  auto flags = [&](const glm::vec4& c) {
+    const bool clip = !(c.z >= -c.w && std::fabs(c.x) <= gx * c.w && std::fabs(c.y) <= gy * c.w);
+    return static_cast<std::uint8_t>(outcode(c) | (clip ? NeedsClip : 0));
+  };
   auto project = [&](const glm::vec4& c) {
     Screen v;
-    v.Outcode = static_cast<std::uint8_t>(outcode(c));
-    v.Clip = !(c.z >= -c.w && std::fabs(c.x) <= gx * c.w && std::fabs(c.y) <= gy * c.w);
     if (!(c.w > 0.0f))
     {
       v.X = v.Y = 0;
@@ -122,17 +124,21 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
       return v; // behind the eye: only the clipper's new vertices are drawn
     }
     v.InvW = 1.0f / c.w;
-    v.X = static_cast<std::int32_t>(std::lround((c.x * v.InvW * 0.5f + 0.5f) * W * step));
-    v.Y = static_cast<std::int32_t>(std::lround((c.y * v.InvW * 0.5f + 0.5f) * H * step));
+    // Round half away from zero (std::lround's rule), inline: lround is a library call.
+    auto snap = [](float f) { return static_cast<std::int32_t>(f + (f >= 0.0f ? 0.5f : -0.5f)); };
+    v.X = snap((c.x * v.InvW * 0.5f + 0.5f) * W * step);
+    v.Y = snap((c.y * v.InvW * 0.5f + 0.5f) * H * step);
     v.Z = c.z * v.InvW * 0.5f + 0.5f;
     return v;
   };
   this->Projected.resize(vertices.size());
+  this->Flags.resize(vertices.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.size(), 8192),
     [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i)
       {
         this->Projected[i] = project(vertices[i].Clip);
+        this->Flags[i] = flags(vertices[i].Clip);
       }
     });
 
@@ -206,13 +212,13 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
       for (std::size_t t = begin; t < end; ++t)
       {
         const Triangle& tri = triangles[t];
-        const Screen &a = this->Projected[tri.Index[0]], &b = this->Projected[tri.Index[1]],
-                     &d = this->Projected[tri.Index[2]];
-        if (a.Outcode & b.Outcode & d.Outcode)
+        const std::uint8_t fa = this->Flags[tri.Index[0]], fb_ = this->Flags[tri.Index[1]],
+                           fd = this->Flags[tri.Index[2]];
+        if (fa & fb_ & fd & ~NeedsClip)
         {
           continue; // entirely outside one frustum plane
         }
-        if (!a.Clip && !b.Clip && !d.Clip)
+        if (!((fa | fb_ | fd) & NeedsClip))
         {
           emit(tri.Index[0], tri.Index[1], tri.Index[2], tri.Face);
           continue;

@@ -105,15 +105,16 @@ public:
   static constexpr int SubPixelBits = 8;
   static constexpr int GuardBandPixels = 8192; ///< beyond the viewport on every side
 
-  /// A vertex in window space: fixed-point x, y (8 sub-pixel bits), depth, 1/w; `Clip` set
-  /// when the vertex needs clipping (behind the near plane or outside the guard band).
+  /// A vertex in window space: fixed-point x, y (8 sub-pixel bits), depth, 1/w. 16 bytes, so
+  /// the tile loop's random vertex reads stay within a quarter cache line.
   struct Screen
   {
     std::int32_t X, Y;
     float Z, InvW;
-    std::uint8_t Outcode; ///< frustum planes the vertex is outside
-    bool Clip;
   };
+  /// Per projected vertex: the frustum planes it is outside (bits 0-5) and NeedsClip (bit 7,
+  /// behind the near plane or outside the guard band).
+  static constexpr std::uint8_t NeedsClip = 0x80;
   /// A triangle ready for edge functions: counter-clockwise vertex indices (into the draw's
   /// vertices, or from their count on into its chunk's clipped extras) and a pixel box.
   struct Setup
@@ -138,6 +139,7 @@ private:
     const std::vector<Triangle>& triangles, const Options& options);
   std::vector<Chunk> Chunks;
   std::vector<Screen> Projected; ///< window coordinates of the draw's vertices, once each
+  std::vector<std::uint8_t> Flags; ///< their outcodes and NeedsClip
   int TilesX = 0, TilesY = 0;
 };
 
