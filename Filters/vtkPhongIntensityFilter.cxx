@@ -300,31 +300,14 @@ bool vtkPhongIntensityFilter::ValidateParameters()
 {
   const double coefficients[4] = { this->Ambient, this->Diffuse, this->Specular,
     this->SpecularPower };
-  if (!vtkPhongScene::IsFiniteNonNegative(coefficients, 4))
+  const double* const colors[4] = { this->AmbientColor, this->DiffuseColor, this->SpecularColor,
+    this->AmbientLightColor };
+  std::string error;
+  if (!vtkPhongScene::ValidateMaterial(coefficients, colors, error) ||
+    !vtkPhongScene::ValidateLights(this->Internals->Lights, error))
   {
-    vtkErrorMacro("Ambient, Diffuse, Specular and SpecularPower must be finite and >= 0 (got "
-      << this->Ambient << ", " << this->Diffuse << ", " << this->Specular << ", "
-      << this->SpecularPower << ").");
+    vtkErrorMacro("Invalid parameters: " << error << ".");
     return false;
-  }
-  if (!vtkPhongScene::IsFiniteNonNegative(this->AmbientColor, 3) || !vtkPhongScene::IsFiniteNonNegative(this->DiffuseColor, 3) ||
-    !vtkPhongScene::IsFiniteNonNegative(this->SpecularColor, 3) || !vtkPhongScene::IsFiniteNonNegative(this->AmbientLightColor, 3))
-  {
-    vtkErrorMacro("Colours must be finite and >= 0.");
-    return false;
-  }
-  vtkCollectionSimpleIterator it;
-  this->Internals->Lights->InitTraversal(it);
-  int index = 0;
-  while (vtkLight* light = this->Internals->Lights->GetNextLight(it))
-  {
-    std::string error;
-    if (!vtkPhongScene::Validate(light, error))
-    {
-      vtkErrorMacro("Light " << index << ": " << error << ".");
-      return false;
-    }
-    ++index;
   }
   return true;
 }

@@ -140,3 +140,41 @@ vtkLight* vtkPhongScene::LightAt(vtkLightCollection* lights, int i, std::string&
   }
   return vtkLight::SafeDownCast(lights->GetItemAsObject(i));
 }
+
+bool vtkPhongScene::ValidateMaterial(
+  const double coefficients[4], const double* const colors[4], std::string& error)
+{
+  if (!IsFiniteNonNegative(coefficients, 4))
+  {
+    error = "Ambient, Diffuse, Specular and SpecularPower must be finite and >= 0 (got " +
+      std::to_string(coefficients[0]) + ", " + std::to_string(coefficients[1]) + ", " +
+      std::to_string(coefficients[2]) + ", " + std::to_string(coefficients[3]) + ")";
+    return false;
+  }
+  for (int c = 0; c < 4; ++c)
+  {
+    if (!IsFiniteNonNegative(colors[c], 3))
+    {
+      error = "colours must be finite and >= 0";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool vtkPhongScene::ValidateLights(vtkLightCollection* lights, std::string& error)
+{
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  int index = 0;
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!Validate(light, error))
+    {
+      error = "light " + std::to_string(index) + ": " + error;
+      return false;
+    }
+    ++index;
+  }
+  return true;
+}

@@ -44,6 +44,14 @@ public:
   /// outside [0, 16). Lets filters set lights by index (ParaView properties, scripts).
   static vtkLight* LightAt(vtkLightCollection* lights, int i, std::string& error);
 
+  /// False (with a reason) for a material the equation cannot use: ka, kd, ks, n and the
+  /// colours (Ca, Cd, Cs, Ia) must be finite and non-negative.
+  static bool ValidateMaterial(const double coefficients[4], const double* const colors[4],
+    std::string& error);
+
+  /// Validate() for every light of the collection; the reason names the light's index.
+  static bool ValidateLights(vtkLightCollection* lights, std::string& error);
+
   /// True when all n values are finite and >= 0 (coefficients, colours, attenuation).
   static bool IsFiniteNonNegative(const double* values, int n);
 };

@@ -133,12 +133,13 @@ int vtkPhongSoftwareImageFilter::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   const double coefficients[4] = { this->Ambient, this->Diffuse, this->Specular, this->SpecularPower };
-  if (!vtkPhongScene::IsFiniteNonNegative(coefficients, 4) ||
-    !vtkPhongScene::IsFiniteNonNegative(this->AmbientColor, 3) ||
-    !vtkPhongScene::IsFiniteNonNegative(this->DiffuseColor, 3) ||
-    !vtkPhongScene::IsFiniteNonNegative(this->SpecularColor, 3))
+  const double* const colors[4] = { this->AmbientColor, this->DiffuseColor, this->SpecularColor,
+    this->AmbientLightColor };
+  std::string error;
+  if (!vtkPhongScene::ValidateMaterial(coefficients, colors, error) ||
+    !vtkPhongScene::ValidateLights(this->Internals->Lights, error))
   {
-    vtkErrorMacro("Material coefficients and colours must be finite and >= 0.");
+    vtkErrorMacro("Invalid parameters: " << error << ".");
     return 0;
   }
 
@@ -156,19 +157,11 @@ int vtkPhongSoftwareImageFilter::RequestData(
   camera->SetClippingRange(0.01 * this->ParallelScale, 1e6); // refined below from the bounds
   vtkCollectionSimpleIterator it;
   this->Internals->Lights->InitTraversal(it);
-  int index = 0;
   while (vtkLight* light = this->Internals->Lights->GetNextLight(it))
   {
-    std::string error;
-    if (!vtkPhongScene::Validate(light, error))
-    {
-      vtkErrorMacro("Light " << index << ": " << error << ".");
-      return 0;
-    }
     renderer->AddLight(light);
-    ++index;
   }
-  if (index == 0)
+  if (this->Internals->Lights->GetNumberOfItems() == 0)
   {
     vtkNew<vtkLight> head; // no light set: one headlight, like vtkRenderer's automatic light
     head->SetLightTypeToHeadlight();

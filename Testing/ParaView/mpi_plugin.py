@@ -77,12 +77,12 @@ def owned_cells(data):
     return [c for c in range(data.GetNumberOfCells()) if ghosts is None or ghosts.GetValue(c) == 0]
 
 
-def by_position(data, association):
-    """Values of PhongIntensity keyed by point position (points) or cell centre (cells), over
-    the points and cells of non-ghost cells."""
+def by_position(data, association, name="PhongIntensity"):
+    """Values of array `name` keyed by point position (points) or cell centre (cells), over the
+    points and cells of non-ghost cells."""
     values = {}
     if association == "points":
-        arr = data.GetPointData().GetArray("PhongIntensity")
+        arr = data.GetPointData().GetArray(name)
         used = set()
         for c in owned_cells(data):
             ids = data.GetCell(c).GetPointIds()
@@ -90,7 +90,7 @@ def by_position(data, association):
         for i in used:
             values.setdefault(tuple(round(x, 9) for x in data.GetPoint(i)), []).append(arr.GetTuple3(i))
     else:
-        arr = data.GetCellData().GetArray("PhongIntensity")
+        arr = data.GetCellData().GetArray(name)
         for c in owned_cells(data):
             ids = data.GetCell(c).GetPointIds()
             n = ids.GetNumberOfIds()
@@ -139,20 +139,8 @@ reference.SetVertexNormalWeightingToAngle()
 reference.Update()
 
 
-def normals_by_position(data):
-    arr = data.GetPointData().GetArray("Normals")
-    used = set()
-    for c in owned_cells(data):
-        ids = data.GetCell(c).GetPointIds()
-        used.update(ids.GetId(k) for k in range(ids.GetNumberOfIds()))
-    table = {}
-    for i in used:
-        table.setdefault(tuple(round(x, 9) for x in data.GetPoint(i)), []).append(arr.GetTuple3(i))
-    return table
-
-
-truth = normals_by_position(reference.GetOutput())
-ours = normals_by_position(parallel)
+truth = by_position(reference.GetOutput(), "points", "Normals")
+ours = by_position(parallel, "points", "Normals")
 worst = builtins.max(builtins.max(builtins.abs(a - b) for a, b in zip(v, truth[k][0])) for k, vs in ours.items() for v in vs)
 check(worst <= 1e-12, "Phong Normals: parallel equals serial (max difference %g)" % worst)
 
