@@ -140,8 +140,31 @@ struct MeshCache
   phong::FaceGeometry Faces;          ///< object-space face normals and centroids
   std::vector<float> Points, Normals; ///< object-space xyz as floats (normals: if the data has them)
   std::vector<Triangle> Shared;       ///< the triangles over shared point ids
+  bool ClosedOutward = false;         ///< closed, consistently outward (see isClosedAndOutward)
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
   std::string Error;
 };
+
+/// Back faces of a closed, outward surface are hidden when the whole surface lies beyond the
+/// near plane (the eye is outside it and nothing is cut open) and the actor does not mirror it.
+bool BackFacesHidden(const MeshCache& mesh, const glm::dmat4& model, const glm::dmat4& mvp)
+{
+  if (!mesh.ClosedOutward || glm::determinant(glm::dmat3(model)) <= 0.0)
+  {
+    return false;
+  }
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const glm::dvec4 p(mesh.Bounds[corner & 1], mesh.Bounds[2 + ((corner >> 1) & 1)],
+      mesh.Bounds[4 + ((corner >> 2) & 1)], 1.0);
+    const glm::dvec4 c = mvp * p;
+    if (!(c.w > 0.0) || !(c.z > -c.w))
+    {
+      return false;
+    }
+  }
+  return true;
+}
 
 template <typename F>
 void ParallelFor(std::size_t n, F&& f)
@@ -194,6 +217,8 @@ struct vtkPhongSoftwareRenderer::Internals
       }
       c.CellOf.push_back(faces.InputCell(static_cast<vtkIdType>(f)));
     }
+    c.ClosedOutward = phong::isClosedAndOutward(v);
+    pd->GetBounds(c.Bounds);
     c.Shared.resize(c.FaceOf.size());
     for (std::size_t t = 0; t < c.FaceOf.size(); ++t)
     {
@@ -379,7 +404,8 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   }
   const auto t1 = Clock::now();
   Options options;
-  options.CullBackFaces = settings.CullBackFaces;
+  options.CullBackFaces = settings.CullBackFaces ||
+    (settings.SkipHiddenBackFaces && BackFacesHidden(mesh, model, mvp));
   const Statistics stats = this->Raster.draw(this->FB, this->Vertices,
     shared ? mesh.Shared : this->Triangles, PassShader{ mode, &lighting, &this->FaceColors }, options);
   report.SetupMs += std::chrono::duration<double, std::milli>(t1 - t0).count();

@@ -44,6 +44,9 @@ public:
   {
     bool VTKCompatible = true;    ///< VTK 9.2's equation (pixel-comparable) or the textbook one
     bool CullBackFaces = false;
+    /// Skip back faces where they cannot be seen: closed, outward-facing surfaces lying wholly
+    /// beyond the near plane (their front faces hide them). Halves the triangles of such meshes.
+    bool SkipHiddenBackFaces = true;
     int ShadingOverride = FROM_PROPERTY;
     bool BlinnPhong = false;      ///< textbook equation: N·H instead of R·V
   };

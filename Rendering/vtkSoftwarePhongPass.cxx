@@ -109,6 +109,7 @@ void Prepare2DProps(vtkRenderer* ren)
 vtkSoftwarePhongPass::vtkSoftwarePhongPass()
   : VTKCompatible(1)
   , CullBackFaces(0)
+  , SkipHiddenBackFaces(1)
   , ShadingOverride(FROM_PROPERTY)
   , Internals(new vtkInternals)
 {
@@ -152,6 +153,7 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   vtkPhongSoftwareRenderer::Settings settings;
   settings.VTKCompatible = this->VTKCompatible != 0;
   settings.CullBackFaces = this->CullBackFaces != 0;
+  settings.SkipHiddenBackFaces = this->SkipHiddenBackFaces != 0;
   settings.ShadingOverride = this->ShadingOverride;
   const auto start = std::chrono::steady_clock::now();
   const vtkPhongSoftwareRenderer::Report report = in.Software.Render(ren, width, height, settings);
@@ -334,6 +336,7 @@ void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
   static const char* modes[] = { "FromProperty", "Flat", "Gouraud", "Phong" };
   os << indent << "VTKCompatible: " << (this->VTKCompatible ? "On" : "Off") << "\n";
   os << indent << "CullBackFaces: " << (this->CullBackFaces ? "On" : "Off") << "\n";
+  os << indent << "SkipHiddenBackFaces: " << (this->SkipHiddenBackFaces ? "On" : "Off") << "\n";
   os << indent << "ShadingOverride: " << modes[this->ShadingOverride + 1] << "\n";
   os << indent << "LastCPUTime: " << this->LastCPUTime << " ms\n";
   os << indent << "LastUploadTime: " << this->LastUploadTime << " ms\n";

@@ -64,6 +64,15 @@ public:
   ///@}
 
   ///@{
+  /// Skip the back faces of closed, outward-facing surfaces that lie wholly beyond the near
+  /// plane: their own front faces hide them, so the image is the same (up to depth ties on
+  /// silhouette pixels) at about half the triangle work. The default value is On.
+  vtkSetMacro(SkipHiddenBackFaces, vtkTypeBool);
+  vtkGetMacro(SkipHiddenBackFaces, vtkTypeBool);
+  vtkBooleanMacro(SkipHiddenBackFaces, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// Force one shading method for every actor, or FROM_PROPERTY to use each property's
   /// Interpolation. The default value is FROM_PROPERTY.
   vtkSetClampMacro(ShadingOverride, int, FROM_PROPERTY, PHONG);
@@ -95,6 +104,7 @@ protected:
 
   vtkTypeBool VTKCompatible;
   vtkTypeBool CullBackFaces;
+  vtkTypeBool SkipHiddenBackFaces;
   int ShadingOverride;
   double LastCPUTime = 0.0;
   double LastUploadTime = 0.0;

@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace phong
@@ -95,6 +96,74 @@ void computeFaceGeometry(const PolygonMeshView& m, bool withCentroids, FaceGeome
   });
   out.NumberOfDegenerateFaces =
     static_cast<std::size_t>(std::count(out.Areas.begin(), out.Areas.end(), 0.0));
+}
+
+// ---------------------------------------------------------------------------------------------
+bool isClosedAndOutward(const PolygonMeshView& m)
+{
+  const std::size_t np = m.NumberOfPoints, nf = m.NumberOfFaces;
+  if (nf == 0)
+  {
+    return false;
+  }
+  // Outgoing edges per vertex (CSR), then each edge must be unique with a unique reverse.
+  std::vector<long long> first(np + 1, 0);
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    for (long long k = m.Offsets[f]; k < m.Offsets[f + 1]; ++k)
+    {
+      ++first[m.Connectivity[k] + 1];
+    }
+  }
+  for (std::size_t v = 0; v < np; ++v)
+  {
+    first[v + 1] += first[v];
+  }
+  std::vector<long long> fill(first.begin(), first.end() - 1), target(static_cast<std::size_t>(first[np]));
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    const long long b = m.Offsets[f], n = m.Offsets[f + 1] - b;
+    if (n < 3)
+    {
+      return false;
+    }
+    for (long long k = 0; k < n; ++k)
+    {
+      const long long from = m.Connectivity[b + k], to = m.Connectivity[b + (k + 1) % n];
+      target[fill[from]++] = to;
+    }
+  }
+  auto count = [&](long long from, long long to) {
+    return std::count(target.begin() + first[from], target.begin() + first[from + 1], to);
+  };
+  std::atomic<bool> closed{ true };
+  parallelFor(np, [&](std::size_t v) {
+    for (long long e = first[v]; e < first[v + 1] && closed.load(std::memory_order_relaxed); ++e)
+    {
+      const long long to = target[e];
+      if (to == static_cast<long long>(v) || count(v, to) != 1 || count(to, v) != 1)
+      {
+        closed = false;
+      }
+    }
+  });
+  if (!closed)
+  {
+    return false;
+  }
+  // Signed volume (divergence theorem over the faces' fans): positive when facing outward.
+  long double volume = 0;
+  for (std::size_t f = 0; f < nf; ++f)
+  {
+    const long long b = m.Offsets[f], n = m.Offsets[f + 1] - b;
+    const Vec3d p0 = load(m.Points, m.Connectivity[b]);
+    for (long long k = 1; k + 1 < n; ++k)
+    {
+      volume += OpenMesh::dot(p0, OpenMesh::cross(load(m.Points, m.Connectivity[b + k]),
+                                     load(m.Points, m.Connectivity[b + k + 1])));
+    }
+  }
+  return volume > 0;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -59,6 +59,12 @@ struct FaceGeometry
 /// Computes face normals and areas (and centroids when `withCentroids`), in parallel.
 void computeFaceGeometry(const PolygonMeshView& mesh, bool withCentroids, FaceGeometry& out);
 
+/// True when the faces form closed, consistently oriented surfaces facing outward: every
+/// directed edge a→b appears once and b→a once, and the enclosed signed volume is positive.
+/// Seen from outside, such a surface's back faces are always hidden by its front faces, so a
+/// renderer may skip them (the check runs in parallel, O(corners × valence)).
+bool isClosedAndOutward(const PolygonMeshView& mesh);
+
 /// What building the halfedge mesh had to do with the input.
 struct BuildReport
 {

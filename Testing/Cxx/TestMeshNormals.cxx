@@ -293,3 +293,23 @@ TEST(MeshNormals, SameBitsForOneAndTwoThreads)
   };
   EXPECT_EQ(run(1), run(2));
 }
+
+TEST(MeshNormals, ClosedOutwardSurfacesAreRecognised)
+{
+  Soup closed = cube();
+  EXPECT_TRUE(phong::isClosedAndOutward(closed.view()));
+  EXPECT_TRUE(phong::isClosedAndOutward(bumpySphere(24, 12, 5).view()));
+  Soup open = cube();
+  open.conn.resize(open.off[5]); // drop the x=1 face: a hole
+  open.off.resize(6);
+  EXPECT_FALSE(phong::isClosedAndOutward(open.view()));
+  Soup inward = cube();
+  for (size_t f = 0; f + 1 < inward.off.size(); ++f)
+  {
+    std::reverse(inward.conn.begin() + inward.off[f], inward.conn.begin() + inward.off[f + 1]);
+  }
+  EXPECT_FALSE(phong::isClosedAndOutward(inward.view())) << "closed, but facing inward";
+  Soup flipped = cube();
+  std::reverse(flipped.conn.begin(), flipped.conn.begin() + 4); // one face against the others
+  EXPECT_FALSE(phong::isClosedAndOutward(flipped.view()));
+}

@@ -477,3 +477,44 @@ TEST(SoftwareImageFilter, RendersWithoutAWindow)
   image->Update();
   EXPECT_EQ(errors, 1);
 }
+
+TEST_F(RenderTest, SoftwarePass_SkippingHiddenBackFacesChangesNothingVisible)
+{
+  auto closedSphere = [](vtkRenderer* r) {
+    vtkNew<vtkSphereSource> sphere; // closed and outward: its back faces are never visible
+    sphere->SetThetaResolution(64);
+    sphere->SetPhiResolution(32);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetInterpolationToPhong();
+    actor->GetProperty()->SetSpecular(0.4);
+    r->AddActor(actor);
+  };
+  auto render = [&](bool skip, double dolly) {
+    vtkNew<vtkSoftwarePhongPass> pass;
+    pass->SetSkipHiddenBackFaces(skip);
+    return Render([&](vtkRenderer* r) {
+      closedSphere(r);
+      r->ResetCamera();
+      r->GetActiveCamera()->Dolly(dolly);
+      r->ResetCameraClippingRange();
+    }, pass);
+  };
+  // Outside: the same image (up to depth ties on a handful of silhouette pixels).
+  vtkNew<vtkPhongImageDifference> d;
+  d->SetInputData(0, render(true, 1.0));
+  d->SetInputData(1, render(false, 1.0));
+  d->SetBackground(26, 38, 51);
+  d->Update();
+  EXPECT_GT(d->GetNumberOfCoveredPixels(), W * H / 10);
+  EXPECT_LE(d->GetNumberOfCoveredPixels() - static_cast<vtkIdType>(d->GetFractionWithinTolerance() * d->GetNumberOfCoveredPixels() + 0.5), 5);
+  EXPECT_EQ(d->GetNumberOfCoverageMismatches(), 0);
+  // Inside the sphere only back faces are visible: they must still be drawn.
+  vtkSmartPointer<vtkImageData> inside = render(true, 40.0);
+  vtkDataArray* px = inside->GetPointData()->GetScalars();
+  const double centre[3] = { px->GetComponent((H / 2) * W + W / 2, 0), px->GetComponent((H / 2) * W + W / 2, 1),
+    px->GetComponent((H / 2) * W + W / 2, 2) };
+  EXPECT_FALSE(centre[0] == 26 && centre[1] == 38 && centre[2] == 51) << "inside view shows the background";
+}
