@@ -104,11 +104,33 @@ inline Vec3<T> reflectAbout(const Vec3<T>& l, const Vec3<T>& n, T NoL)
   return T(2) * NoL * n - l;
 }
 
-/// max(c, 0)^n, with 0^0 = 1 as std::pow defines it; shininess is never negative here.
+/// x^n for x >= 0: whole exponents up to 1024 (the usual shininess) by repeated squaring,
+/// a handful of multiplications instead of a pow() call, within a few ulp of std::pow; others
+/// through std::pow. 0^0 = 1, as std::pow defines it.
+template <typename T>
+inline T powNonNegative(T x, T n)
+{
+  if (n >= T(0) && n <= T(1024) && n == static_cast<T>(static_cast<int>(n)))
+  {
+    T result(1), base = x;
+    for (int e = static_cast<int>(n); e > 0; e >>= 1)
+    {
+      if (e & 1)
+      {
+        result *= base;
+      }
+      base *= base;
+    }
+    return result;
+  }
+  return std::pow(x, n);
+}
+
+/// max(c, 0)^n; shininess is never negative here.
 template <typename T>
 inline T specularLobe(T c, T n)
 {
-  return std::pow(c > T(0) ? c : T(0), n);
+  return powNonNegative(c > T(0) ? c : T(0), n);
 }
 
 /// Phong's specular term: max(R·V, 0)^n.
@@ -144,7 +166,7 @@ inline T spotFactor(const Light<T>& light, const Vec3<T>& toPoint)
   }
   const T coneDot = glm::dot(toPoint, light.Direction);
   const T cosCone = std::cos(light.ConeAngle * T(3.14159265358979323846264338327950288L) / T(180));
-  return coneDot >= cosCone ? std::pow(coneDot, light.Exponent) : T(0);
+  return coneDot >= cosCone ? powNonNegative(coneDot, light.Exponent) : T(0);
 }
 
 /// Direction from the point towards the light (unit or zero) and the light's attenuation there.
@@ -228,7 +250,7 @@ inline Vec3<T> shadeVTK(const Material<T>& m, const Scene<T>& s, const Vec3<T>& 
   {
     const T NoZ = glm::dot(n, s.Eye.Direction);
     const T df = NoZ > T(1e-6) ? NoZ : T(1e-6);
-    const T sf = wantSpecular ? std::pow(df, m.SpecularPower) : T(0);
+    const T sf = wantSpecular ? powNonNegative(df, m.SpecularPower) : T(0);
     return ambient + s.Lights[0].Color * (df * kdCd + sf * ksCs);
   }
   // Per-point eye vector, as VTK's shader; only the specular term needs it.
@@ -249,7 +271,7 @@ inline Vec3<T> shadeVTK(const Material<T>& m, const Scene<T>& s, const Vec3<T>& 
     if (wantSpecular)
     {
       const T RoV = glm::dot(reflectAbout(l, n, glm::dot(n, l)), v);
-      specular += att * std::pow(RoV > T(1e-5) ? RoV : T(1e-5), m.SpecularPower) * light.Color;
+      specular += att * powNonNegative(RoV > T(1e-5) ? RoV : T(1e-5), m.SpecularPower) * light.Color;
     }
   }
   return ambient + diffuse * kdCd + specular * ksCs;

@@ -370,3 +370,30 @@ TEST(PhongLighting, NoSpecularWorkWhenKsIsZero)
   const V I = phong::shade(m, sceneOf(lights), V(0), V(0, 0, 1));
   EXPECT_NEAR(I.x, 0.0 + 1.0 * glm::normalize(V(0.2, 0.3, 1)).z, 1e-15);
 }
+
+TEST(PhongLighting, WholeExponentsMatchStdPow)
+{
+  // The repeated-squaring path against std::pow in long double, with underflow and 0^0.
+  double worst = 0;
+  for (int n : { 0, 1, 2, 3, 7, 30, 128, 1000, 1024 })
+  {
+    for (double x : { 0.0, 1e-300, 1e-5, 0.3, 0.5, 0.9, 0.999999, 1.0 })
+    {
+      const long double exact = std::pow(static_cast<long double>(x), static_cast<long double>(n));
+      const double got = phong::powNonNegative(x, double(n));
+      ASSERT_TRUE(std::isfinite(got));
+      if (exact > 1e-300L)
+      {
+        worst = std::max(worst, double(std::fabs((got - exact) / exact)));
+      }
+      else
+      {
+        EXPECT_LE(got, 1e-299);
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-13);
+  EXPECT_EQ(phong::powNonNegative(0.0, 0.0), 1.0);
+  EXPECT_NEAR(phong::powNonNegative(0.5, 2.5), std::pow(0.5, 2.5), 1e-16); // non-integer: std::pow
+  EXPECT_NEAR(phong::powNonNegative(0.7f, 30.f), std::pow(0.7f, 30.f), 2e-6f * std::pow(0.7f, 30.f));
+}
