@@ -217,10 +217,10 @@ int vtkPhongSoftwareImageFilter::RequestData(
   intensity->SetNumberOfTuples(n);
   depth->SetName("Depth");
   depth->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < 3 * n; ++i)
+  std::copy(fb.Color.begin(), fb.Color.end(), intensity->GetPointer(0));
+  for (vtkIdType i = 0; i < n; ++i) // RGBA8 kept by the rasteriser -> RGB
   {
-    intensity->SetValue(i, fb.Color[i]);
-    color->SetValue(i, phong::toByte(fb.Color[i]));
+    std::copy_n(&fb.Bytes[4 * i], 3, color->GetPointer(3 * i));
   }
   std::copy(fb.Depth.begin(), fb.Depth.end(), depth->GetPointer(0));
   output->GetPointData()->SetScalars(color);

@@ -49,6 +49,7 @@ public:
     bool SkipHiddenBackFaces = true;
     int ShadingOverride = FROM_PROPERTY;
     bool BlinnPhong = false;      ///< textbook equation: N·H instead of R·V
+    bool Bytes = true;            ///< also keep the framebuffer's RGBA8 (for display)
   };
 
   /// What the last Render() drew, and what it cost.

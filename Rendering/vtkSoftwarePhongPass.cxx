@@ -26,9 +26,6 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <chrono>
 #include <vector>
 
@@ -55,7 +52,6 @@ struct vtkSoftwarePhongPass::vtkInternals
   vtkNew<vtkRenderPassCollection> Passes;
 
   vtkPhongSoftwareRenderer Software;
-  std::vector<unsigned char> Rgba;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   vtkNew<vtkTextureObject> ColorTexture, DepthTexture;
   vtkNew<vtkImageData> HDR, Depth;
@@ -173,24 +169,11 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   // exactly our bytes), depth as float.
   const auto t0 = std::chrono::steady_clock::now();
   const phong::raster::Framebuffer& fb = in.Software.GetFramebuffer();
-  const std::size_t n = static_cast<std::size_t>(width) * height;
-  in.Rgba.resize(4 * n);
-  unsigned char* rgba = in.Rgba.data();
   // Only the rectangle the draws touched differs from the background vtkCameraPass already
-  // cleared to (same colour, depth 1): convert, upload and draw just that.
+  // cleared to (same colour, depth 1): upload and draw just that. The bytes were written by the
+  // fragments themselves (Framebuffer::Bytes).
+  const unsigned char* rgba = fb.Bytes.data();
   const int rx0 = fb.MinX, ry0 = fb.MinY, rw = fb.MaxX - fb.MinX + 1, rh = fb.MaxY - fb.MinY + 1;
-  tbb::parallel_for(tbb::blocked_range<int>(ry0, ry0 + std::max(rh, 0), 16), [&](const tbb::blocked_range<int>& r) {
-    for (int row = r.begin(); row != r.end(); ++row)
-    {
-      for (std::size_t i = static_cast<std::size_t>(row) * width + rx0, e = i + rw; i < e; ++i)
-      {
-        rgba[4 * i] = phong::toByte(fb.Color[3 * i]);
-        rgba[4 * i + 1] = phong::toByte(fb.Color[3 * i + 1]);
-        rgba[4 * i + 2] = phong::toByte(fb.Color[3 * i + 2]);
-        rgba[4 * i + 3] = 255;
-      }
-    }
-  });
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!window)
   {
@@ -220,7 +203,7 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
       glPixelStorei(GL_UNPACK_ROW_LENGTH, width);
       in.ColorTexture->Bind();
       glTexSubImage2D(GL_TEXTURE_2D, 0, rx0, ry0, rw, rh, GL_RGBA, GL_UNSIGNED_BYTE,
-        in.Rgba.data() + 4 * (static_cast<std::size_t>(ry0) * width + rx0));
+        rgba + 4 * (static_cast<std::size_t>(ry0) * width + rx0));
       in.DepthTexture->Bind();
       glTexSubImage2D(GL_TEXTURE_2D, 0, rx0, ry0, rw, rh, GL_DEPTH_COMPONENT, GL_FLOAT,
         fb.Depth.data() + static_cast<std::size_t>(ry0) * width + rx0);
@@ -229,24 +212,8 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   }
   else
   {
-    // New size: the whole image (untouched pixels as the background) once.
-    const unsigned char bg[3] = { phong::toByte(fb.Color[0]), phong::toByte(fb.Color[1]),
-      phong::toByte(fb.Color[2]) };
-    if (!(rx0 == 0 && ry0 == 0 && rw == width && rh == height))
-    {
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        const int px = static_cast<int>(i % width), py = static_cast<int>(i / width);
-        if (px < rx0 || px >= rx0 + rw || py < ry0 || py >= ry0 + rh)
-        {
-          rgba[4 * i] = bg[0];
-          rgba[4 * i + 1] = bg[1];
-          rgba[4 * i + 2] = bg[2];
-          rgba[4 * i + 3] = 255;
-        }
-      }
-    }
-    in.ColorTexture->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, in.Rgba.data());
+    // New size: the whole image once (untouched pixels hold the background's bytes).
+    in.ColorTexture->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(rgba));
     in.DepthTexture->CreateDepthFromRaw(width, height, vtkTextureObject::Float32, VTK_FLOAT,
       const_cast<float*>(fb.Depth.data()));
   }

@@ -6,6 +6,6 @@ target_include_directories(PhongShadingRaster PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/PhongShading>)
 target_compile_features(PhongShadingRaster PUBLIC cxx_std_17)
-target_link_libraries(PhongShadingRaster PUBLIC glm::glm TBB::tbb)
+target_link_libraries(PhongShadingRaster PUBLIC PhongShading::Core glm::glm TBB::tbb)
 install(FILES Rasterizer.h RasterizerTile.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/PhongShading)
 install(TARGETS PhongShadingRaster EXPORT PhongShading ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

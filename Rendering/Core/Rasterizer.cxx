@@ -1,5 +1,7 @@
 #include "Rasterizer.h"
 
+#include "PhongLighting.h" // for phong::toByte
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -11,9 +13,10 @@ namespace phong
 namespace raster
 {
 
-void Framebuffer::resize(int width, int height, bool countHits)
+void Framebuffer::resize(int width, int height, bool countHits, bool withBytes)
 {
-  if (width != this->Width || height != this->Height)
+  const std::size_t bytes = withBytes ? 4 * static_cast<std::size_t>(width) * height : 0;
+  if (width != this->Width || height != this->Height || bytes != this->Bytes.size())
   {
     this->Cleared = false; // new storage: the next clear() must cover everything
   }
@@ -24,6 +27,7 @@ void Framebuffer::resize(int width, int height, bool countHits)
   this->Depth.resize(n);
   this->Face.resize(n);
   this->Hits.assign(countHits ? n : 0, 0);
+  this->Bytes.resize(bytes);
 }
 
 void Framebuffer::clear(const glm::vec3& background)
@@ -38,6 +42,9 @@ void Framebuffer::clear(const glm::vec3& background)
   this->MaxX = this->MaxY = -1;
   this->Background = background;
   this->Cleared = true;
+  const bool bytes = !this->Bytes.empty();
+  const std::uint8_t bg[4] = { phong::toByte(background.x), phong::toByte(background.y),
+    phong::toByte(background.z), 255 };
   if (x0 > x1 || y0 > y1)
   {
     return;
@@ -53,6 +60,10 @@ void Framebuffer::clear(const glm::vec3& background)
         this->Color[3 * i + 2] = background.z;
         this->Depth[i] = 1.0f;
         this->Face[i] = -1;
+        if (bytes)
+        {
+          std::copy(bg, bg + 4, &this->Bytes[4 * i]);
+        }
         if (hits)
         {
           this->Hits[i] = 0;

@@ -15,6 +15,8 @@
  */
 #pragma once
 
+#include "PhongLighting.h" // for phong::toByte
+
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -61,11 +63,14 @@ struct Framebuffer
   std::vector<float> Depth;        ///< window depth in [0,1]; 1 where nothing was drawn
   std::vector<std::int32_t> Face;  ///< face id of the visible fragment, −1 for background
   std::vector<std::uint16_t> Hits; ///< fragments that passed coverage, when CountHits is set
+  /// RGBA8 of Color as an 8-bit framebuffer holds it (phong::toByte), kept up to date by every
+  /// fragment when enabled in resize(): what a display needs, without a conversion pass.
+  std::vector<std::uint8_t> Bytes;
   /// Pixels any draw since the last clear() may have touched: [MinX, MaxX] × [MinY, MaxY],
   /// empty (MinX > MaxX) after a clear. Everything outside is still the background.
   int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;
 
-  void resize(int width, int height, bool countHits = false);
+  void resize(int width, int height, bool countHits = false, bool withBytes = false);
   void clear(const glm::vec3& background);
 
 private:

@@ -66,6 +66,7 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<ClipVertex>& vert
   }
   const std::uint32_t nVertices = static_cast<std::uint32_t>(vertices.size());
   const int nTiles = this->TilesX * this->TilesY;
+  const bool bytes = !fb.Bytes.empty();
   std::vector<std::size_t> fragments(static_cast<std::size_t>(nTiles), 0);
 
   tbb::parallel_for(tbb::blocked_range<int>(0, nTiles, 1), [&](const tbb::blocked_range<int>& r) {
@@ -159,6 +160,13 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<ClipVertex>& vert
               fb.Color[3 * pixel + 2] = c.z;
               fb.Depth[pixel] = z;
               fb.Face[pixel] = s.Face;
+              if (bytes)
+              {
+                std::uint8_t* b = &fb.Bytes[4 * pixel];
+                b[0] = phong::toByte(c.x);
+                b[1] = phong::toByte(c.y);
+                b[2] = phong::toByte(c.z);
+              }
               ++count;
             }
           }
