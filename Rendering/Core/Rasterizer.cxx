@@ -190,8 +190,9 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
         // Pixels whose centre can be inside: ceil((min − ½)/1) … floor((max − ½)/1).
         const std::int64_t minX = std::min({ a.X, b.X, d.X }), maxX = std::max({ a.X, b.X, d.X });
         const std::int64_t minY = std::min({ a.Y, b.Y, d.Y }), maxY = std::max({ a.Y, b.Y, d.Y });
-        auto ceilDiv = [&](std::int64_t v) { return v >= 0 ? (v + step - 1) / step : -((-v) / step); };
-        auto floorDiv = [&](std::int64_t v) { return v >= 0 ? v / step : -((-v + step - 1) / step); };
+        // Floor and ceiling of v / 2^SubPixelBits: arithmetic shifts round towards −∞.
+        auto floorDiv = [](std::int64_t v) { return v >> SubPixelBits; };
+        auto ceilDiv = [](std::int64_t v) { return (v + (std::int64_t(1) << SubPixelBits) - 1) >> SubPixelBits; };
         const std::int64_t x0 = std::max<std::int64_t>(0, ceilDiv(minX - half));
         const std::int64_t x1 = std::min<std::int64_t>(fb.Width - 1, floorDiv(maxX - half));
         const std::int64_t y0 = std::max<std::int64_t>(0, ceilDiv(minY - half));
@@ -210,9 +211,9 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
         chunk.MinY = std::min<int>(chunk.MinY, static_cast<int>(y0));
         chunk.MaxX = std::max<int>(chunk.MaxX, static_cast<int>(x1));
         chunk.MaxY = std::max<int>(chunk.MaxY, static_cast<int>(y1));
-        for (std::int64_t ty = y0 / TileSize; ty <= y1 / TileSize; ++ty)
+        for (int ty = static_cast<int>(y0) / TileSize; ty <= static_cast<int>(y1) / TileSize; ++ty)
         {
-          for (std::int64_t tx = x0 / TileSize; tx <= x1 / TileSize; ++tx)
+          for (int tx = static_cast<int>(x0) / TileSize; tx <= static_cast<int>(x1) / TileSize; ++tx)
           {
             chunk.Bins[static_cast<std::size_t>(ty) * this->TilesX + tx].push_back(id);
           }
