@@ -421,7 +421,9 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
 {
   Report report;
   Internals& in = *this->I;
-  in.FB.resize(width, height, false, settings.Bytes);
+  Framebuffer::Planes planes;
+  planes.Bytes = settings.Bytes;
+  in.FB.resize(width, height, planes);
   in.FB.clear(ToVec(renderer->GetBackground()));
   vtkCamera* camera = renderer->GetActiveCamera();
   const double aspect = height > 0 ? double(width) / double(height) : 1.0;

@@ -13,10 +13,12 @@ namespace phong
 namespace raster
 {
 
-void Framebuffer::resize(int width, int height, bool countHits, bool withBytes)
+void Framebuffer::resize(int width, int height, const Planes& planes)
 {
-  const std::size_t bytes = withBytes ? 4 * static_cast<std::size_t>(width) * height : 0;
-  if (width != this->Width || height != this->Height || bytes != this->Bytes.size())
+  const std::size_t n0 = static_cast<std::size_t>(width) * height;
+  const std::size_t bytes = planes.Bytes ? 4 * n0 : 0, faces = planes.Faces ? n0 : 0;
+  if (width != this->Width || height != this->Height || bytes != this->Bytes.size() ||
+    faces != this->Face.size())
   {
     this->Cleared = false; // new storage: the next clear() must cover everything
   }
@@ -25,8 +27,8 @@ void Framebuffer::resize(int width, int height, bool countHits, bool withBytes)
   const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   this->Color.resize(3 * n);
   this->Depth.resize(n);
-  this->Face.resize(n);
-  this->Hits.assign(countHits ? n : 0, 0);
+  this->Face.resize(faces);
+  this->Hits.assign(planes.Hits ? n : 0, 0);
   this->Bytes.resize(bytes);
 }
 
@@ -42,7 +44,7 @@ void Framebuffer::clear(const glm::vec3& background)
   this->MaxX = this->MaxY = -1;
   this->Background = background;
   this->Cleared = true;
-  const bool bytes = !this->Bytes.empty();
+  const bool bytes = !this->Bytes.empty(), faces = !this->Face.empty();
   const std::uint8_t bg[4] = { phong::toByte(background.x), phong::toByte(background.y),
     phong::toByte(background.z), 255 };
   if (x0 > x1 || y0 > y1)
@@ -59,7 +61,10 @@ void Framebuffer::clear(const glm::vec3& background)
         this->Color[3 * i + 1] = background.y;
         this->Color[3 * i + 2] = background.z;
         this->Depth[i] = 1.0f;
-        this->Face[i] = -1;
+        if (faces)
+        {
+          this->Face[i] = -1;
+        }
         if (bytes)
         {
           std::copy(bg, bg + 4, &this->Bytes[4 * i]);

@@ -61,7 +61,7 @@ struct Framebuffer
   int Width = 0, Height = 0;
   std::vector<float> Color;        ///< 3 floats per pixel, unclamped
   std::vector<float> Depth;        ///< window depth in [0,1]; 1 where nothing was drawn
-  std::vector<std::int32_t> Face;  ///< face id of the visible fragment, −1 for background
+  std::vector<std::int32_t> Face;  ///< face id of the visible fragment, −1 for background (if enabled)
   std::vector<std::uint16_t> Hits; ///< fragments that passed coverage, when CountHits is set
   /// RGBA8 of Color as an 8-bit framebuffer holds it (phong::toByte), kept up to date by every
   /// fragment when enabled in resize(): what a display needs, without a conversion pass.
@@ -70,7 +70,15 @@ struct Framebuffer
   /// empty (MinX > MaxX) after a clear. Everything outside is still the background.
   int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;
 
-  void resize(int width, int height, bool countHits = false, bool withBytes = false);
+  /// Which optional planes to keep besides Color and Depth.
+  struct Planes
+  {
+    bool Hits = false;  ///< count every covered sample (watertightness tests)
+    bool Bytes = false; ///< RGBA8 for display
+    bool Faces = false; ///< face id per pixel
+  };
+  void resize(int width, int height, const Planes& planes);
+  void resize(int width, int height) { this->resize(width, height, Planes{}); }
   void clear(const glm::vec3& background);
 
 private:

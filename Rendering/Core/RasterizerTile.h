@@ -66,7 +66,7 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<ClipVertex>& vert
   }
   const std::uint32_t nVertices = static_cast<std::uint32_t>(vertices.size());
   const int nTiles = this->TilesX * this->TilesY;
-  const bool bytes = !fb.Bytes.empty();
+  const bool bytes = !fb.Bytes.empty(), faces = !fb.Face.empty();
   std::vector<std::size_t> fragments(static_cast<std::size_t>(nTiles), 0);
 
   tbb::parallel_for(tbb::blocked_range<int>(0, nTiles, 1), [&](const tbb::blocked_range<int>& r) {
@@ -159,7 +159,10 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<ClipVertex>& vert
               fb.Color[3 * pixel + 1] = c.y;
               fb.Color[3 * pixel + 2] = c.z;
               fb.Depth[pixel] = z;
-              fb.Face[pixel] = s.Face;
+              if (faces)
+              {
+                fb.Face[pixel] = s.Face;
+              }
               if (bytes)
               {
                 std::uint8_t* b = &fb.Bytes[4 * pixel];

@@ -19,6 +19,15 @@ struct PositionShader
   bool UsesColor() const { return false; }
 };
 
+/// Face ids always (the tests read them), sample counts when asked.
+Framebuffer::Planes Planes(bool hits)
+{
+  Framebuffer::Planes p;
+  p.Hits = hits;
+  p.Faces = true;
+  return p;
+}
+
 ClipVertex Ortho(float x, float y, float z = 0.f)
 {
   ClipVertex c;
@@ -46,7 +55,7 @@ TEST(Rasterizer, ThousandTriangleFanHitsEveryPixelOnce)
     t.push_back({ { 0u, std::uint32_t(1 + i), std::uint32_t(1 + (i + 1) % n) }, i });
   }
   Framebuffer fb;
-  fb.resize(W, H, true);
+  fb.resize(W, H, Planes(true));
   fb.clear(glm::vec3(0));
   Options o;
   o.CountHits = true;
@@ -115,7 +124,7 @@ TEST(Rasterizer, JitteredGridIsWatertight)
     }
   }
   Framebuffer fb;
-  fb.resize(W, H, true);
+  fb.resize(W, H, Planes(true));
   fb.clear(glm::vec3(0));
   Options o;
   o.CountHits = true;
@@ -156,7 +165,7 @@ TEST(Rasterizer, PerspectiveCorrectOnATiltedPlane)
   }
   std::vector<Triangle> t{ { { 0, 1, 2 }, 0 }, { { 0, 2, 3 }, 1 } };
   Framebuffer fb;
-  fb.resize(W, H);
+  fb.resize(W, H, Planes(false));
   fb.clear(glm::vec3(0));
   Rasterizer r;
   r.draw(fb, v, t, PositionShader{}, Options{});
@@ -206,7 +215,7 @@ TEST(Rasterizer, NearPlaneClipsTrianglesBehindTheEye)
   ASSERT_LT(v[0].Clip.w, 0.f); // behind the eye
   std::vector<Triangle> t{ { { 0, 1, 2 }, 7 } };
   Framebuffer fb;
-  fb.resize(W, H);
+  fb.resize(W, H, Planes(false));
   fb.clear(glm::vec3(0));
   Rasterizer r;
   const Statistics st = r.draw(fb, v, t, PositionShader{}, Options{});
@@ -257,7 +266,7 @@ TEST(Rasterizer, SameImageForOneAndTwoThreads)
   auto render = [&](int threads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     Framebuffer fb;
-    fb.resize(333, 222);
+    fb.resize(333, 222, Planes(false));
     fb.clear(glm::vec3(0.1f));
     Rasterizer r;
     r.draw(fb, v, t, PositionShader{}, Options{});
@@ -294,7 +303,7 @@ TEST(Rasterizer, EdgesThroughPixelCentresAreOwnedOnce)
     }
   }
   Framebuffer fb;
-  fb.resize(W, H, true);
+  fb.resize(W, H, Planes(true));
   fb.clear(glm::vec3(0));
   Options o;
   o.CountHits = true;
@@ -320,7 +329,7 @@ TEST(Rasterizer, GuardBandClipsHugeTrianglesWithoutCracks)
   std::vector<ClipVertex> v{ Ortho(-1000.f, -1000.f), Ortho(1000.f, -1000.f), Ortho(0.f, 1000.f) };
   std::vector<Triangle> t{ { { 0, 1, 2 }, 3 } };
   Framebuffer fb;
-  fb.resize(W, H, true);
+  fb.resize(W, H, Planes(true));
   fb.clear(glm::vec3(0));
   Options o;
   o.CountHits = true;
@@ -354,7 +363,7 @@ TEST(Rasterizer, BackFacesAreFlaggedOrCulled)
   std::vector<ClipVertex> v{ Ortho(-0.5f, -0.5f), Ortho(0.f, 0.5f), Ortho(0.5f, -0.5f) };
   std::vector<Triangle> t{ { { 0, 1, 2 }, 0 } };
   Framebuffer fb;
-  fb.resize(40, 40);
+  fb.resize(40, 40, Planes(false));
   Rasterizer r;
   for (bool cull : { false, true })
   {
