@@ -165,8 +165,8 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
     in.Warned = true;
   }
 
-  // Upload: colour rounded to bytes as an 8-bit framebuffer stores it (so the window holds
-  // exactly our bytes), depth as float.
+  // Upload: the colour bytes (rounded as an 8-bit framebuffer stores them, so the window holds
+  // exactly our bytes) and the depth as float.
   const auto t0 = std::chrono::steady_clock::now();
   const phong::raster::Framebuffer& fb = in.Software.GetFramebuffer();
   // Only the rectangle the draws touched differs from the background vtkCameraPass already
@@ -174,6 +174,12 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   // fragments themselves (Framebuffer::Bytes).
   const unsigned char* rgba = fb.Bytes.data();
   const int rx0 = fb.MinX, ry0 = fb.MinY, rw = fb.MaxX - fb.MinX + 1, rh = fb.MaxY - fb.MinY + 1;
+  if (rw <= 0 || rh <= 0)
+  {
+    this->LastUploadTime = 0.0;
+    Prepare2DProps(ren);
+    return; // nothing drawn: the background vtkCameraPass cleared to is the image
+  }
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!window)
   {
@@ -196,19 +202,15 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   if (in.ColorTexture->GetHandle() && static_cast<int>(in.ColorTexture->GetWidth()) == width &&
     static_cast<int>(in.ColorTexture->GetHeight()) == height)
   {
-    // Same size as last frame: overwrite the storage instead of reallocating it.
     // Same size as last frame: overwrite the touched rectangle instead of reallocating.
-    if (rw > 0 && rh > 0)
-    {
-      glPixelStorei(GL_UNPACK_ROW_LENGTH, width);
-      in.ColorTexture->Bind();
-      glTexSubImage2D(GL_TEXTURE_2D, 0, rx0, ry0, rw, rh, GL_RGBA, GL_UNSIGNED_BYTE,
-        rgba + 4 * (static_cast<std::size_t>(ry0) * width + rx0));
-      in.DepthTexture->Bind();
-      glTexSubImage2D(GL_TEXTURE_2D, 0, rx0, ry0, rw, rh, GL_DEPTH_COMPONENT, GL_FLOAT,
-        fb.Depth.data() + static_cast<std::size_t>(ry0) * width + rx0);
-      glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    }
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, width);
+    in.ColorTexture->Bind();
+    glTexSubImage2D(GL_TEXTURE_2D, 0, rx0, ry0, rw, rh, GL_RGBA, GL_UNSIGNED_BYTE,
+      rgba + 4 * (static_cast<std::size_t>(ry0) * width + rx0));
+    in.DepthTexture->Bind();
+    glTexSubImage2D(GL_TEXTURE_2D, 0, rx0, ry0, rw, rh, GL_DEPTH_COMPONENT, GL_FLOAT,
+      fb.Depth.data() + static_cast<std::size_t>(ry0) * width + rx0);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   }
   else
   {
@@ -229,14 +231,6 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   vtkOpenGLState::ScopedglViewport viewportSaver(state);
   vtkOpenGLState::ScopedglScissor scissorBoxSaver(state);
   state->vtkglViewport(x, y, width, height);
-  state->vtkglScissor(x, y, width, height);
-  if (rw <= 0 || rh <= 0)
-  {
-    in.DepthTexture->Deactivate();
-    in.ColorTexture->Deactivate();
-    Prepare2DProps(ren);
-    return; // nothing drawn: the cleared background is the image
-  }
   // The quad still spans the viewport (texture coordinates), the scissor keeps it to the rectangle.
   vtkOpenGLState::ScopedglEnableDisable scissorSaver(state, GL_SCISSOR_TEST);
   state->vtkglEnable(GL_SCISSOR_TEST);
