@@ -191,106 +191,15 @@ void vtkPhongIntensityFilter::SetViewerFocalPoint(double x, double y, double z)
 
 vtkLight* vtkPhongIntensityFilter::GetLight(int i)
 {
-  std::string error;
-  vtkLight* light = vtkPhongScene::LightAt(this->Internals->Lights, i, error);
-  if (!light)
-  {
-    vtkErrorMacro("Cannot use light " << i << ": " << error << ".");
-  }
-  return light;
+  return vtkPhongScene::LightAt(this->Internals->Lights, i, this);
 }
 
-// Each indexed setter changes the light, whose MTime GetMTime() includes.
-void vtkPhongIntensityFilter::SetLightSwitch(int i, int on)
-{
-  if (vtkLight* l = this->GetLight(i))
-  {
-    l->SetSwitch(on);
-  }
-}
-
-void vtkPhongIntensityFilter::SetLightType(int i, int type)
-{
-  if (vtkLight* l = this->GetLight(i))
-  {
-    l->SetLightType(type);
-  }
-}
-
-void vtkPhongIntensityFilter::SetLightPositional(int i, int positional)
-{
-  if (vtkLight* l = this->GetLight(i))
-  {
-    l->SetPositional(positional);
-  }
-}
-
-void vtkPhongIntensityFilter::SetLightPosition(int i, double x, double y, double z)
-{
-  if (vtkLight* l = this->GetLight(i))
-  {
-    l->SetPosition(x, y, z);
-  }
-}
-
-void vtkPhongIntensityFilter::SetLightFocalPoint(int i, double x, double y, double z)
-{
-  if (vtkLight* l = this->GetLight(i))
-  {
-    l->SetFocalPoint(x, y, z);
-  }
-}
-
-void vtkPhongIntensityFilter::SetLightColor(int i, double r, double g, double b)
-{
-  if (vtkLight* l = this->GetLight(i))
-  {
-    l->SetDiffuseColor(r, g, b);
-  }
-}
-
-void vtkPhongIntensityFilter::SetLightIntensity(int i, double intensity)
-{
-  if (vtkLight* l = this->GetLight(i))
-  {
-    l->SetIntensity(intensity);
-  }
-}
-
-void vtkPhongIntensityFilter::SetLightAttenuation(int i, double a0, double a1, double a2)
-{
-  if (vtkLight* l = this->GetLight(i))
-  {
-    l->SetAttenuationValues(a0, a1, a2);
-  }
-}
-
-void vtkPhongIntensityFilter::SetLightConeAngle(int i, double degrees)
-{
-  if (vtkLight* l = this->GetLight(i))
-  {
-    l->SetConeAngle(degrees);
-  }
-}
-
-void vtkPhongIntensityFilter::SetLightExponent(int i, double exponent)
-{
-  if (vtkLight* l = this->GetLight(i))
-  {
-    l->SetExponent(exponent);
-  }
-}
+vtkPhongLightSettersMacro(vtkPhongIntensityFilter)
 
 vtkMTimeType vtkPhongIntensityFilter::GetMTime()
 {
-  vtkMTimeType t = this->Superclass::GetMTime();
-  t = std::max(t, this->Internals->Lights->GetMTime());
-  vtkCollectionSimpleIterator it;
-  this->Internals->Lights->InitTraversal(it);
-  while (vtkLight* light = this->Internals->Lights->GetNextLight(it))
-  {
-    t = std::max(t, light->GetMTime());
-  }
+  vtkMTimeType t =
+    std::max(this->Superclass::GetMTime(), vtkPhongScene::LightsMTime(this->Internals->Lights));
   t = std::max(t, this->Internals->ActiveCamera()->GetMTime());
   return t;
 }

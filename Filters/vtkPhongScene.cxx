@@ -6,6 +6,7 @@
 #include "vtkNew.h"
 #include "vtkMatrix4x4.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -125,11 +126,11 @@ bool vtkPhongScene::IsFiniteNonNegative(const double* values, int n)
   return true;
 }
 
-vtkLight* vtkPhongScene::LightAt(vtkLightCollection* lights, int i, std::string& error)
+vtkLight* vtkPhongScene::LightAt(vtkLightCollection* lights, int i, vtkObject* owner)
 {
   if (i < 0 || i >= 16)
   {
-    error = "light index " + std::to_string(i) + " is out of range [0, 16)";
+    vtkErrorWithObjectMacro(owner, "Cannot use light " << i << ": the index is out of range [0, 16).");
     return nullptr;
   }
   while (lights->GetNumberOfItems() <= i)
@@ -177,4 +178,16 @@ bool vtkPhongScene::ValidateLights(vtkLightCollection* lights, std::string& erro
     ++index;
   }
   return true;
+}
+
+vtkMTimeType vtkPhongScene::LightsMTime(vtkLightCollection* lights)
+{
+  vtkMTimeType t = lights->GetMTime();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    t = std::max(t, light->GetMTime());
+  }
+  return t;
 }

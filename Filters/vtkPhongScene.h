@@ -16,12 +16,14 @@
 
 #include "PhongLighting.h"             // for phong::Light
 #include "phongshadingFiltersModule.h" // for export macro
+#include "vtkType.h"                   // for vtkMTimeType
 
 #include <string> // for error text
 
 class vtkCamera;
 class vtkLight;
 class vtkLightCollection;
+class vtkObject;
 
 class PHONGSHADINGFILTERS_EXPORT vtkPhongScene
 {
@@ -40,9 +42,12 @@ public:
   /// position equal to focal point.
   static bool Validate(vtkLight* light, std::string& error);
 
-  /// Light i of `lights`, appending default scene lights up to it; nullptr (with `error` set)
-  /// outside [0, 16). Lets filters set lights by index (ParaView properties, scripts).
-  static vtkLight* LightAt(vtkLightCollection* lights, int i, std::string& error);
+  /// Light i of `lights`, appending default scene lights up to it; nullptr, with an error
+  /// reported by `owner`, outside [0, 16). Lets filters set lights by index (ParaView, scripts).
+  static vtkLight* LightAt(vtkLightCollection* lights, int i, vtkObject* owner);
+
+  /// The latest modification time of the collection and of its lights.
+  static vtkMTimeType LightsMTime(vtkLightCollection* lights);
 
   /// False (with a reason) for a material the equation cannot use: ka, kd, ks, n and the
   /// colours (Ca, Cd, Cs, Ia) must be finite and non-negative.
@@ -55,5 +60,28 @@ public:
   /// True when all n values are finite and >= 0 (coefficients, colours, attenuation).
   static bool IsFiniteNonNegative(const double* values, int n);
 };
+
+/// Defines the indexed light setters (SetLightSwitch … SetLightExponent) of a filter class that
+/// has GetLight(int); each changes the light, whose MTime the filter's GetMTime() includes.
+#define vtkPhongLightSetter(Class, Name, Call, Args, Values)                                    \
+  void Class::SetLight##Name Args                                                                \
+  {                                                                                              \
+    if (vtkLight* light = this->GetLight(i))                                                     \
+    {                                                                                            \
+      light->Call Values;                                                                        \
+    }                                                                                            \
+  }
+#define vtkPhongLightSettersMacro(Class)                                                         \
+  vtkPhongLightSetter(Class, Switch, SetSwitch, (int i, int on), (on))                           \
+  vtkPhongLightSetter(Class, Type, SetLightType, (int i, int type), (type))                      \
+  vtkPhongLightSetter(Class, Positional, SetPositional, (int i, int positional), (positional))   \
+  vtkPhongLightSetter(Class, Position, SetPosition, (int i, double x, double y, double z), (x, y, z)) \
+  vtkPhongLightSetter(Class, FocalPoint, SetFocalPoint, (int i, double x, double y, double z), (x, y, z)) \
+  vtkPhongLightSetter(Class, Color, SetDiffuseColor, (int i, double r, double g, double b), (r, g, b)) \
+  vtkPhongLightSetter(Class, Intensity, SetIntensity, (int i, double intensity), (intensity))    \
+  vtkPhongLightSetter(Class, Attenuation, SetAttenuationValues,                                  \
+    (int i, double a0, double a1, double a2), (a0, a1, a2))                                      \
+  vtkPhongLightSetter(Class, ConeAngle, SetConeAngle, (int i, double degrees), (degrees))        \
+  vtkPhongLightSetter(Class, Exponent, SetExponent, (int i, double exponent), (exponent))
 
 #endif

@@ -72,46 +72,14 @@ vtkLightCollection* vtkPhongSoftwareImageFilter::GetLights()
 
 vtkLight* vtkPhongSoftwareImageFilter::GetLight(int i)
 {
-  std::string error;
-  vtkLight* light = vtkPhongScene::LightAt(this->Internals->Lights, i, error);
-  if (!light)
-  {
-    vtkErrorMacro("Cannot use light " << i << ": " << error << ".");
-  }
-  return light;
+  return vtkPhongScene::LightAt(this->Internals->Lights, i, this);
 }
 
-// Each indexed setter changes the light, whose MTime GetMTime() includes.
-#define PHONG_LIGHT_SETTER(Name, Call, Args, Values)                                             \
-  void vtkPhongSoftwareImageFilter::SetLight##Name Args                                          \
-  {                                                                                              \
-    if (vtkLight* l = this->GetLight(i))                                                         \
-    {                                                                                            \
-      l->Call Values;                                                                            \
-    }                                                                                            \
-  }
-PHONG_LIGHT_SETTER(Switch, SetSwitch, (int i, int on), (on))
-PHONG_LIGHT_SETTER(Type, SetLightType, (int i, int type), (type))
-PHONG_LIGHT_SETTER(Positional, SetPositional, (int i, int positional), (positional))
-PHONG_LIGHT_SETTER(Position, SetPosition, (int i, double x, double y, double z), (x, y, z))
-PHONG_LIGHT_SETTER(FocalPoint, SetFocalPoint, (int i, double x, double y, double z), (x, y, z))
-PHONG_LIGHT_SETTER(Color, SetDiffuseColor, (int i, double r, double g, double b), (r, g, b))
-PHONG_LIGHT_SETTER(Intensity, SetIntensity, (int i, double intensity), (intensity))
-PHONG_LIGHT_SETTER(Attenuation, SetAttenuationValues, (int i, double a0, double a1, double a2), (a0, a1, a2))
-PHONG_LIGHT_SETTER(ConeAngle, SetConeAngle, (int i, double degrees), (degrees))
-PHONG_LIGHT_SETTER(Exponent, SetExponent, (int i, double exponent), (exponent))
-#undef PHONG_LIGHT_SETTER
+vtkPhongLightSettersMacro(vtkPhongSoftwareImageFilter)
 
 vtkMTimeType vtkPhongSoftwareImageFilter::GetMTime()
 {
-  vtkMTimeType t = std::max(this->Superclass::GetMTime(), this->Internals->Lights->GetMTime());
-  vtkCollectionSimpleIterator it;
-  this->Internals->Lights->InitTraversal(it);
-  while (vtkLight* light = this->Internals->Lights->GetNextLight(it))
-  {
-    t = std::max(t, light->GetMTime());
-  }
-  return t;
+  return std::max(this->Superclass::GetMTime(), vtkPhongScene::LightsMTime(this->Internals->Lights));
 }
 
 int vtkPhongSoftwareImageFilter::RequestInformation(
