@@ -73,6 +73,12 @@ struct ActorLighting
   const phong::Scene<float>* Scene = nullptr;
   bool Lighting = true, VTKCompatible = true, TwoSided = true, ScalarColors = false;
 
+  /// Whether Shade() reads its point (else any point will do).
+  bool ReadsPosition() const
+  {
+    return this->Lighting && phong::readsPosition(this->VTKCompatible, *this->Scene);
+  }
+
   /// Colour of a surface point; `color` (scalar colour) replaces Ca and Cd when ScalarColors.
   Vec3 Shade(const Vec3& p, Vec3 n, bool front, const Vec3& color) const
   {
@@ -100,31 +106,51 @@ struct ActorLighting
   }
 };
 
-/// Fragment shader of one draw: picks the face colour (flat), the interpolated colour
-/// (Gouraud) or evaluates the equation on the interpolated normal (Phong).
+/// The vertex stage's outputs, one entry per vertex, each filled only when the mode reads it.
+struct VertexOutputs
+{
+  std::vector<glm::vec4> Clip;
+  std::vector<Vec3> Positions, Normals; ///< world space (Phong; positions if the lighting reads them)
+  std::vector<Vec3> FrontColors;        ///< Gouraud: lit front colour; Phong: scalar colour
+  std::vector<Vec3> BackColors;         ///< Gouraud: lit back colour
+};
+
+/// Fragment shader of one draw: picks the face colour (flat), interpolates the vertex colour
+/// (Gouraud) or evaluates the equation on the interpolated position and normal (Phong).
 struct PassShader
 {
   int Mode;
   const ActorLighting* Lighting;
-  const std::vector<Vec3>* FaceColors; // 2 per face: front, back
+  const Vec3* FaceColors; // 2 per face: front, back
+  const VertexOutputs* Out;
 
-  /// Gouraud reads the interpolated colours, Phong only for scalar colours.
-  bool UsesColor() const
+  /// Asks for what operator() will read of three vertices (the rasteriser calls this first).
+  void prefetch(const std::uint32_t* index) const
   {
-    return this->Mode == vtkPhongSoftwareRenderer::GOURAUD ||
-      (this->Mode != vtkPhongSoftwareRenderer::FLAT && this->Lighting->ScalarColors);
+    const Vec3* data = this->Mode == vtkPhongSoftwareRenderer::PHONG ? this->Out->Normals.data()
+      : this->Mode == vtkPhongSoftwareRenderer::GOURAUD             ? this->Out->FrontColors.data()
+                                                                    : nullptr;
+    for (int k = 0; data && k < 3; ++k)
+    {
+#if defined(__GNUC__) || defined(__clang__)
+      __builtin_prefetch(data + index[k]);
+#endif
+    }
   }
 
-  Vec3 operator()(const Varying& v, std::int32_t face, bool front) const
+  Vec3 operator()(const Fragment& f) const
   {
     switch (this->Mode)
     {
       case vtkPhongSoftwareRenderer::FLAT:
-        return (*this->FaceColors)[2 * static_cast<std::size_t>(face) + (front ? 0 : 1)];
+        return this->FaceColors[2 * static_cast<std::size_t>(f.Face) + (f.Front ? 0 : 1)];
       case vtkPhongSoftwareRenderer::GOURAUD:
-        return front ? v.FrontColor : v.BackColor;
+        return interpolate(f.Front ? this->Out->FrontColors.data() : this->Out->BackColors.data(), f);
       default:
-        return this->Lighting->Shade(v.P, phong::safeNormalize(v.N), front, v.FrontColor);
+        return this->Lighting->Shade(
+          this->Out->Positions.empty() ? Vec3(0.f) : interpolate(this->Out->Positions.data(), f),
+          phong::safeNormalize(interpolate(this->Out->Normals.data(), f)), f.Front,
+          this->Lighting->ScalarColors ? interpolate(this->Out->FrontColors.data(), f) : Vec3(1.f));
     }
   }
 };
@@ -183,7 +209,7 @@ struct vtkPhongSoftwareRenderer::Internals
 {
   Framebuffer FB;
   Rasterizer Raster;
-  std::vector<ClipVertex> Vertices;
+  VertexOutputs Out;
   std::vector<Triangle> Triangles;
   std::vector<Vec3> FaceColors;
   std::map<vtkPolyData*, MeshCache> Meshes;
@@ -302,63 +328,65 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   const glm::dmat4 model = ToGlm(actor->GetMatrix());
   const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(model)));
   const glm::dmat4 mvp = viewProjection * model;
-  vtkDataArray* points = pd->GetPoints()->GetData();
   vtkDataArray* pointNormals = mode != FLAT ? pd->GetPointData()->GetNormals() : nullptr;
-  // Shared vertices when every attribute is per point; else one vertex per triangle corner.
-  const bool shared = pointNormals && (!colors || cellFlag == 0);
+  // Shared vertices when every attribute is per point (flat shading reads none: its colours are
+  // per face); else one vertex per triangle corner.
+  const bool shared = mode == FLAT || (pointNormals && (!colors || cellFlag == 0));
   const std::size_t nTriangles = mesh.FaceOf.size();
   const std::size_t nVertices = shared ? static_cast<std::size_t>(pd->GetNumberOfPoints()) : 3 * nTriangles;
-  this->Vertices.resize(nVertices);
+  // Only what the mode reads: positions and normals for Phong, colours for Gouraud and for
+  // Phong's scalar colours.
+  const bool perPixel = mode == PHONG, perVertexColor = mode == GOURAUD || (perPixel && lighting.ScalarColors);
+  VertexOutputs& out = this->Out;
+  out.Clip.resize(nVertices);
+  const bool perPixelPosition = perPixel && lighting.ReadsPosition();
+  out.Positions.resize(perPixelPosition ? nVertices : 0);
+  out.Normals.resize(perPixel ? nVertices : 0);
+  out.FrontColors.resize(perVertexColor ? nVertices : 0);
+  out.BackColors.resize(mode == GOURAUD ? nVertices : 0);
   this->Triangles.resize(shared ? 0 : nTriangles);
-  auto world = [&](vtkIdType i) {
-    double p[3];
-    points->GetTuple(i, p);
-    return glm::dvec3(model * glm::dvec4(p[0], p[1], p[2], 1.0));
-  };
-  auto worldNormal = [&](const glm::dvec3& n) { return Vec3(glm::normalize(normalMatrix * n)); };
-  auto faceNormal = [&](std::size_t f) {
+  const glm::mat4 mvpF(mvp), modelF(model);
+  const glm::mat3 normalF(normalMatrix);
+  const float* P = mesh.Points.data();
+  auto faceNormal = [&](std::size_t f) { // per face, not per vertex: in double
     const double* n = &mesh.Faces.Normals[3 * f];
-    return n[0] == 0 && n[1] == 0 && n[2] == 0 ? Vec3(0.f) : worldNormal({ n[0], n[1], n[2] });
+    return n[0] == 0 && n[1] == 0 && n[2] == 0
+      ? Vec3(0.f)
+      : Vec3(glm::normalize(normalMatrix * glm::dvec3(n[0], n[1], n[2])));
   };
-  auto makeVertex = [&](ClipVertex& out, vtkIdType point, const Vec3& n, const Vec3& color) {
-    double p[3];
-    points->GetTuple(point, p);
-    out.Clip = glm::vec4(mvp * glm::dvec4(p[0], p[1], p[2], 1.0));
-    out.V.P = Vec3(world(point));
-    out.V.N = n;
-    if (mode == GOURAUD)
+  // Vertex i of the draw at input point `point`, with object-space normal `n` and colour.
+  auto makeVertex = [&](std::size_t i, std::size_t point, const Vec3& n, const Vec3& color) {
+    const glm::vec4 p(P[3 * point], P[3 * point + 1], P[3 * point + 2], 1.f);
+    out.Clip[i] = mvpF * p;
+    if (mode == FLAT)
     {
-      out.V.FrontColor = lighting.Shade(out.V.P, n, true, color);
-      out.V.BackColor = lighting.Shade(out.V.P, n, false, color);
+      return;
     }
-    else
+    const Vec3 world(modelF * p);
+    if (perPixel)
     {
-      out.V.FrontColor = color; // Phong: the scalar colour, shaded per pixel
+      if (perPixelPosition)
+      {
+        out.Positions[i] = world;
+      }
+      out.Normals[i] = n;
+      if (perVertexColor)
+      {
+        out.FrontColors[i] = color; // the scalar colour, lit per pixel
+      }
+      return;
     }
+    out.FrontColors[i] = lighting.Shade(world, n, true, color);
+    out.BackColors[i] = lighting.Shade(world, n, false, color);
   };
-  if (shared)
+  const float* N = mesh.Normals.data();
+  auto pointNormal = [&](std::size_t point) {
+    return phong::safeNormalize(normalF * Vec3(N[3 * point], N[3 * point + 1], N[3 * point + 2]));
+  };
+  if (shared) // the hot path: one pass over the points, raw float arrays, float matrices
   {
-    // The hot path: raw float arrays, float matrices, one pass over the points.
-    const glm::mat4 mvpF(mvp), modelF(model);
-    const glm::mat3 normalF(normalMatrix);
-    const float* P = mesh.Points.data();
-    const float* N = mesh.Normals.data();
     ParallelFor(nVertices, [&](std::size_t i) {
-      const glm::vec4 p(P[3 * i], P[3 * i + 1], P[3 * i + 2], 1.f);
-      ClipVertex& out = this->Vertices[i];
-      out.Clip = mvpF * p;
-      out.V.P = Vec3(modelF * p);
-      out.V.N = phong::safeNormalize(normalF * Vec3(N[3 * i], N[3 * i + 1], N[3 * i + 2]));
-      const Vec3 color = colorOf(static_cast<vtkIdType>(i));
-      if (mode == GOURAUD)
-      {
-        out.V.FrontColor = lighting.Shade(out.V.P, out.V.N, true, color);
-        out.V.BackColor = lighting.Shade(out.V.P, out.V.N, false, color);
-      }
-      else
-      {
-        out.V.FrontColor = color;
-      }
+      makeVertex(i, i, mode == FLAT ? Vec3(0.f) : pointNormal(i), colorOf(static_cast<vtkIdType>(i)));
     });
   }
   else ParallelFor(nTriangles, [&](std::size_t t) {
@@ -367,17 +395,11 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
     tri.Face = face;
     for (int k = 0; k < 3; ++k)
     {
-      const vtkIdType point = mesh.Corners[3 * t + k];
-      Vec3 n = faceNormal(static_cast<std::size_t>(face));
-      if (pointNormals)
-      {
-        double pn[3];
-        pointNormals->GetTuple(point, pn);
-        n = worldNormal({ pn[0], pn[1], pn[2] });
-      }
-      const Vec3 color = cellFlag == 1 ? colorOf(mesh.CellOf[face]) : colorOf(point);
+      const std::size_t point = mesh.Corners[3 * t + k];
+      const Vec3 n = pointNormals ? pointNormal(point) : faceNormal(static_cast<std::size_t>(face));
+      const Vec3 color = cellFlag == 1 ? colorOf(mesh.CellOf[face]) : colorOf(static_cast<vtkIdType>(point));
       tri.Index[k] = static_cast<std::uint32_t>(3 * t + k);
-      makeVertex(this->Vertices[3 * t + k], point, n, color);
+      makeVertex(3 * t + k, point, n, color);
     }
   });
   if (mode == FLAT)
@@ -406,8 +428,8 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   Options options;
   options.CullBackFaces = settings.CullBackFaces ||
     (settings.SkipHiddenBackFaces && BackFacesHidden(mesh, model, mvp));
-  const Statistics stats = this->Raster.draw(this->FB, this->Vertices,
-    shared ? mesh.Shared : this->Triangles, PassShader{ mode, &lighting, &this->FaceColors }, options);
+  const Statistics stats = this->Raster.draw(this->FB, out.Clip, shared ? mesh.Shared : this->Triangles,
+    PassShader{ mode, &lighting, this->FaceColors.data(), &out }, options);
   report.SetupMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
   report.RasterMs += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
   report.Triangles += stats.TrianglesIn;

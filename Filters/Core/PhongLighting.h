@@ -233,26 +233,28 @@ inline Vec3<T> shade(const Material<T>& m, const Scene<T>& s, const Vec3<T>& p, 
   return ambient + sum;
 }
 
-/// What VTK 9.2's OpenGL2 shader computes (vtkOpenGLPolyDataMapper::ReplaceShaderLight), for
-/// image comparison. Differences from shade(): no Ia; the headlight-only shortcut (diffuse
-/// max(1e-6, N·z), specular diffuse^n against the view axis z); otherwise sign(df)-gated Phong
-/// against the per-point eye vector with VTK's floor of 1e-5 on R·V; n is assumed already
-/// flipped for back faces by the caller, as gl_FrontFacing does. No clamping (the framebuffer
-/// clamps).
+/// shadeVTK()'s headlight-only shortcut: diffuse max(1e-6, N·z), specular diffuse^n. Small, so
+/// that per-pixel callers inline it.
 template <typename T>
-inline Vec3<T> shadeVTK(const Material<T>& m, const Scene<T>& s, const Vec3<T>& p, const Vec3<T>& n)
+inline Vec3<T> shadeVTKHeadlight(const Material<T>& m, const Scene<T>& s, const Vec3<T>& n)
+{
+  const Vec3<T> ambient = m.Ambient * m.AmbientColor;
+  const Vec3<T> kdCd = m.Diffuse * m.DiffuseColor;
+  const Vec3<T> ksCs = m.Specular * m.SpecularColor;
+  const T NoZ = glm::dot(n, s.Eye.Direction);
+  const T df = NoZ > T(1e-6) ? NoZ : T(1e-6);
+  const T sf = m.Specular != T(0) ? powNonNegative(df, m.SpecularPower) : T(0); // none when ks = 0
+  return ambient + s.Lights[0].Color * (df * kdCd + sf * ksCs);
+}
+
+/// shadeVTK() with its lights: sign(df)-gated diffuse, Phong specular with VTK's 1e-5 floor.
+template <typename T>
+inline Vec3<T> shadeVTKLights(const Material<T>& m, const Scene<T>& s, const Vec3<T>& p, const Vec3<T>& n)
 {
   const Vec3<T> ambient = m.Ambient * m.AmbientColor;
   const Vec3<T> kdCd = m.Diffuse * m.DiffuseColor;
   const Vec3<T> ksCs = m.Specular * m.SpecularColor;
   const bool wantSpecular = m.Specular != T(0); // no specular work when ks = 0
-  if (s.VTKHeadlightOnly && s.NumberOfLights == 1)
-  {
-    const T NoZ = glm::dot(n, s.Eye.Direction);
-    const T df = NoZ > T(1e-6) ? NoZ : T(1e-6);
-    const T sf = wantSpecular ? powNonNegative(df, m.SpecularPower) : T(0);
-    return ambient + s.Lights[0].Color * (df * kdCd + sf * ksCs);
-  }
   // Per-point eye vector, as VTK's shader; only the specular term needs it.
   const Vec3<T> v = wantSpecular ? safeNormalize(s.Eye.Position - p) : Vec3<T>(0);
   Vec3<T> diffuse(0), specular(0);
@@ -277,6 +279,30 @@ inline Vec3<T> shadeVTK(const Material<T>& m, const Scene<T>& s, const Vec3<T>& 
   return ambient + diffuse * kdCd + specular * ksCs;
 }
 
+/// What VTK 9.2's OpenGL2 shader computes (vtkOpenGLPolyDataMapper::ReplaceShaderLight), for
+/// image comparison. Differences from shade(): no Ia; the headlight-only shortcut (diffuse
+/// max(1e-6, N·z), specular diffuse^n against the view axis z); otherwise sign(df)-gated Phong
+/// against the per-point eye vector with VTK's floor of 1e-5 on R·V; n is assumed already
+/// flipped for back faces by the caller, as gl_FrontFacing does. No clamping (the framebuffer
+/// clamps).
+template <typename T>
+inline Vec3<T> shadeVTK(const Material<T>& m, const Scene<T>& s, const Vec3<T>& p, const Vec3<T>& n)
+{
+  if (s.VTKHeadlightOnly && s.NumberOfLights == 1)
+  {
+    return shadeVTKHeadlight(m, s, n);
+  }
+  return shadeVTKLights(m, s, p, n);
+}
+
+/// Whether the equation reads the surface point at all: VTK's headlight-only shortcut does not,
+/// so a caller can skip computing (interpolating) positions.
+template <typename T>
+inline bool readsPosition(bool vtkCompatible, const Scene<T>& s)
+{
+  return !(vtkCompatible && s.VTKHeadlightOnly && s.NumberOfLights == 1);
+}
+
 /// Either equation, picked at run time (filters and the render pass call this one).
 template <typename T>
 inline Vec3<T> evaluate(bool vtkCompatible, const Material<T>& m, const Scene<T>& s,
@@ -291,11 +317,11 @@ template <typename T>
 inline unsigned char toByte(T c)
 {
   const float clamped = c > T(0) ? (c < T(1) ? static_cast<float>(c) : 1.0f) : 0.0f; // NaN -> 0
+  // Adding and subtracting 2^23 rounds 0 <= r < 2^23 to an integer under the default IEEE
+  // rounding (nearest, ties to even): no branch, no library call. Needs no -ffast-math.
   const float r = clamped * 255.0f;
-  int i = static_cast<int>(r); // r >= 0: truncation is floor (inline, unlike nearbyint)
-  const float fraction = r - static_cast<float>(i);
-  i += fraction > 0.5f || (fraction == 0.5f && (i & 1));
-  return static_cast<unsigned char>(i);
+  const float rounded = (r + 8388608.0f) - 8388608.0f;
+  return static_cast<unsigned char>(static_cast<int>(rounded));
 }
 
 } // namespace phong

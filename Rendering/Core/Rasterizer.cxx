@@ -87,15 +87,17 @@ int outcode(const glm::vec4& c)
     (c.z > c.w) << 5;
 }
 
-/// Sutherland–Hodgman against one plane, `distance` ≥ 0 inside; varyings interpolate linearly.
+/// Sutherland–Hodgman against one plane, `distance` ≥ 0 inside; the source-vertex weights
+/// interpolate linearly, as positions do.
 template <typename Distance>
-void clipPolygon(std::vector<ClipVertex>& poly, std::vector<ClipVertex>& scratch, Distance distance)
+void clipPolygon(std::vector<Rasterizer::ClippedVertex>& poly, std::vector<Rasterizer::ClippedVertex>& scratch,
+  Distance distance)
 {
   scratch.clear();
   for (std::size_t i = 0; i < poly.size(); ++i)
   {
-    const ClipVertex& a = poly[i];
-    const ClipVertex& b = poly[(i + 1) % poly.size()];
+    const Rasterizer::ClippedVertex& a = poly[i];
+    const Rasterizer::ClippedVertex& b = poly[(i + 1) % poly.size()];
     const float da = distance(a.Clip), db = distance(b.Clip);
     if (da >= 0)
     {
@@ -104,14 +106,19 @@ void clipPolygon(std::vector<ClipVertex>& poly, std::vector<ClipVertex>& scratch
     if ((da >= 0) != (db >= 0))
     {
       const float t = da / (da - db);
-      scratch.push_back({ a.Clip + t * (b.Clip - a.Clip), lerp(a.V, b.V, t) });
+      Rasterizer::ClippedVertex v{ a.Clip + t * (b.Clip - a.Clip), {}, a.Source };
+      for (int j = 0; j < 3; ++j)
+      {
+        v.Weight[j] = a.Weight[j] + t * (b.Weight[j] - a.Weight[j]);
+      }
+      scratch.push_back(v);
     }
   }
   poly.swap(scratch);
 }
 } // namespace
 
-void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& vertices,
+void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip,
   const std::vector<Triangle>& triangles, const Options& options)
 {
   this->TilesX = (fb.Width + TileSize - 1) / TileSize;
@@ -121,7 +128,7 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
   // The chunking depends on the triangle count only, never on the number of threads.
   const std::size_t nChunks = std::min<std::size_t>(64, n / 8192 + 1);
   this->Chunks.resize(nChunks);
-  const std::uint32_t nVertices = static_cast<std::uint32_t>(vertices.size());
+  const std::uint32_t nVertices = static_cast<std::uint32_t>(clip.size());
   const float W = static_cast<float>(fb.Width), H = static_cast<float>(fb.Height);
   const float gx = 1.0f + 2.0f * GuardBandPixels / W, gy = 1.0f + 2.0f * GuardBandPixels / H;
   const std::int64_t step = std::int64_t(1) << SubPixelBits, half = step / 2;
@@ -147,19 +154,19 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
     v.Z = c.z * v.InvW * 0.5f + 0.5f;
     return v;
   };
-  this->Projected.resize(vertices.size());
-  this->Flags.resize(vertices.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.size(), 8192),
+  this->Projected.resize(clip.size());
+  this->Flags.resize(clip.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, clip.size(), 8192),
     [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i)
       {
-        this->Projected[i] = project(vertices[i].Clip);
-        this->Flags[i] = flags(vertices[i].Clip);
+        this->Projected[i] = project(clip[i]);
+        this->Flags[i] = flags(clip[i]);
       }
     });
 
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nChunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-    std::vector<ClipVertex> poly, scratch;
+    std::vector<ClippedVertex> poly, scratch;
     for (std::size_t c = r.begin(); c != r.end(); ++c)
     {
       Chunk& chunk = this->Chunks[c];
@@ -211,6 +218,10 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
         s.MinY = static_cast<std::int16_t>(y0);
         s.MaxY = static_cast<std::int16_t>(y1);
         const std::uint32_t id = static_cast<std::uint32_t>(chunk.Triangles.size());
+        if (id >= TileBuffers::IndexMask)
+        {
+          return; // beyond 2^26 triangles in one chunk (> 4·10^9 in a draw): not drawn
+        }
         chunk.Triangles.push_back(s);
         chunk.MinX = std::min<int>(chunk.MinX, static_cast<int>(x0));
         chunk.MinY = std::min<int>(chunk.MinY, static_cast<int>(y0));
@@ -241,9 +252,11 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
           continue;
         }
         // Crosses the near plane (or leaves the guard band): clip in homogeneous space,
-        // where varyings are linear, then fan-triangulate.
+        // where positions and vertex weights are linear, then fan-triangulate.
         ++chunk.Clipped;
-        poly.assign({ vertices[tri.Index[0]], vertices[tri.Index[1]], vertices[tri.Index[2]] });
+        const std::uint32_t source = static_cast<std::uint32_t>(t);
+        poly.assign({ { clip[tri.Index[0]], { 1, 0, 0 }, source }, { clip[tri.Index[1]], { 0, 1, 0 }, source },
+          { clip[tri.Index[2]], { 0, 0, 1 }, source } });
         clipPolygon(poly, scratch, [](const glm::vec4& p) { return p.z + p.w; });
         clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gx * p.w - p.x; });
         clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gx * p.w + p.x; });
@@ -254,7 +267,7 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
           continue;
         }
         const std::uint32_t first = nVertices + static_cast<std::uint32_t>(chunk.Extra.size());
-        for (const ClipVertex& v : poly)
+        for (const ClippedVertex& v : poly)
         {
           chunk.Extra.push_back(v);
           chunk.ExtraScreen.push_back(project(v.Clip)); // inside the clip planes now
@@ -266,6 +279,112 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<ClipVertex>& ver
       }
     }
   });
+}
+
+std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, int tile, TileBuffers& tb, const Options& options) const
+{
+  const int tx0 = (tile % this->TilesX) * TileSize, ty0 = (tile / this->TilesX) * TileSize;
+  const int tx1 = std::min(tx0 + TileSize, fb.Width) - 1, ty1 = std::min(ty0 + TileSize, fb.Height) - 1;
+  tb.X0 = tx0;
+  tb.Y0 = ty0;
+  tb.MinX = tx1 + 1;
+  tb.MinY = ty1 + 1;
+  tb.MaxX = tb.MaxY = -1;
+  const auto binned = [tile](const Chunk& c) { return !c.Bins[static_cast<std::size_t>(tile)].empty(); };
+  if (std::none_of(this->Chunks.begin(), this->Chunks.end(), binned))
+  {
+    return 0;
+  }
+  const std::size_t n = static_cast<std::size_t>(TileSize) * TileSize;
+  tb.Depth.resize(n);
+  tb.L0.resize(n);
+  tb.L1.resize(n);
+  tb.Ref.resize(n);
+  for (int y = ty0; y <= ty1; ++y) // this draw starts from the frame's depth, with no fragments
+  {
+    const std::size_t row = static_cast<std::size_t>(y - ty0) * TileSize;
+    std::copy_n(&fb.Depth[static_cast<std::size_t>(y) * fb.Width + tx0], tx1 - tx0 + 1, &tb.Depth[row]);
+    std::fill_n(&tb.Ref[row], tx1 - tx0 + 1, TileBuffers::None);
+  }
+  const std::uint32_t nVertices = static_cast<std::uint32_t>(this->Projected.size());
+  const std::int64_t step = std::int64_t(1) << SubPixelBits, half = step / 2;
+  std::size_t count = 0;
+  for (std::size_t c = 0; c < this->Chunks.size(); ++c) // submission order: deterministic depth ties
+  {
+    const Chunk& chunk = this->Chunks[c];
+    for (std::uint32_t t : chunk.Bins[static_cast<std::size_t>(tile)])
+    {
+      const Setup& s = chunk.Triangles[t];
+      const int x0 = std::max<int>(s.MinX, tx0), x1 = std::min<int>(s.MaxX, tx1);
+      const int y0 = std::max<int>(s.MinY, ty0), y1 = std::min<int>(s.MaxY, ty1);
+      if (x0 > x1 || y0 > y1)
+      {
+        continue;
+      }
+      const Screen* q[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        q[k] = s.Index[k] < nVertices ? &this->Projected[s.Index[k]] : &chunk.ExtraScreen[s.Index[k] - nVertices];
+      }
+      const std::uint32_t ref = static_cast<std::uint32_t>(c) << TileBuffers::IndexBits | t;
+      const float Z[3] = { q[0]->Z, q[1]->Z, q[2]->Z };
+      const std::int64_t X0 = q[0]->X, Y0 = q[0]->Y, X1 = q[1]->X, Y1 = q[1]->Y, X2 = q[2]->X, Y2 = q[2]->Y;
+      const std::int64_t b0 = detail::fillBias(X1, Y1, X2, Y2);
+      const std::int64_t b1 = detail::fillBias(X2, Y2, X0, Y0);
+      const std::int64_t b2 = detail::fillBias(X0, Y0, X1, Y1);
+      const std::int64_t d0 = -(Y2 - Y1) * step, d1 = -(Y0 - Y2) * step, d2 = -(Y1 - Y0) * step;
+      float invArea = 0.0f; // only once a sample is covered: many small triangles cover none
+      bool visible = false;
+      for (int y = y0; y <= y1; ++y)
+      {
+        const std::int64_t py = y * step + half, px0 = x0 * step + half; // pixel centres
+        // Edge functions at the row's first sample, then stepped by one pixel.
+        std::int64_t e0 = detail::edge(X1, Y1, X2, Y2, px0, py) + b0;
+        std::int64_t e1 = detail::edge(X2, Y2, X0, Y0, px0, py) + b1;
+        std::int64_t e2 = detail::edge(X0, Y0, X1, Y1, px0, py) + b2;
+        const std::size_t row = static_cast<std::size_t>(y - ty0) * TileSize - tx0;
+        for (int x = x0; x <= x1; ++x, e0 += d0, e1 += d1, e2 += d2)
+        {
+          if ((e0 | e1 | e2) < 0)
+          {
+            continue; // outside (or on an edge the fill rule gives to the neighbour)
+          }
+          if (options.CountHits)
+          {
+            ++fb.Hits[static_cast<std::size_t>(y) * fb.Width + x];
+          }
+          if (invArea == 0.0f)
+          {
+            invArea = 1.0f / static_cast<float>(detail::edge(X0, Y0, X1, Y1, X2, Y2)); // > 0
+          }
+          // Screen-space barycentrics (bias removed), then depth, affine in screen space.
+          const float l0 = static_cast<float>(e0 - b0) * invArea;
+          const float l1 = static_cast<float>(e1 - b1) * invArea;
+          const float l2 = 1.0f - l0 - l1;
+          const float z = l0 * Z[0] + l1 * Z[1] + l2 * Z[2];
+          const std::size_t i = row + x;
+          if (z < 0.0f || z > 1.0f || (options.DepthTest && z > tb.Depth[i]))
+          {
+            continue; // beyond the far plane, or hidden (LEQUAL passes ties)
+          }
+          tb.Depth[i] = z;
+          tb.Ref[i] = ref;
+          tb.L0[i] = l0;
+          tb.L1[i] = l1;
+          visible = true;
+          ++count;
+        }
+      }
+      if (visible)
+      {
+        tb.MinX = std::min(tb.MinX, x0);
+        tb.MinY = std::min(tb.MinY, y0);
+        tb.MaxX = std::max(tb.MaxX, x1);
+        tb.MaxY = std::max(tb.MaxY, y1);
+      }
+    }
+  }
+  return count;
 }
 
 } // namespace raster

@@ -3,10 +3,12 @@
  * \brief A CPU triangle rasteriser in the spirit of tinyrenderer's our_gl, made watertight and
  *        parallel (no VTK).
  *
- * Stages, one line each in rasterizeTile():
- *   clip space → (near-plane and guard-band clipping) → NDC → window coordinates snapped to
- *   8 sub-pixel bits → edge functions with the top-left fill rule → barycentrics →
- *   perspective-correct varyings → depth test (LEQUAL) → shader → colour and depth writes.
+ * Stages: clip space → (near-plane and guard-band clipping) → NDC → window coordinates
+ * snapped to 8 sub-pixel bits → per tile, rasterizeTile(): edge functions with the top-left
+ * fill rule → barycentrics → depth test (LEQUAL) into a visibility buffer → shadeTile():
+ * perspective-correct weights of the visible fragment → shader → colour and depth writes.
+ * Deferring the shading to the visible fragment shades every pixel once, and the vertex data
+ * the shader reads is its own (no varyings copied through the rasteriser).
  *
  * The screen is cut into 64×64 tiles; triangles are set up and binned in a fixed number of
  * chunks (independent of the thread count) and each tile replays its chunks in submission
@@ -18,6 +20,7 @@
 #include "PhongLighting.h" // for phong::toByte
 
 #include <glm/vec3.hpp>
+#include <tbb/enumerable_thread_specific.h>
 #include <glm/vec4.hpp>
 
 #include <cstdint>
@@ -28,32 +31,32 @@ namespace phong
 namespace raster
 {
 
-/// What is interpolated across a triangle: position and normal (for per-pixel lighting) and the
-/// front/back colours (for Gouraud). Linear in clip space, so clipping can interpolate it too.
-struct Varying
-{
-  glm::vec3 P{ 0.f }, N{ 0.f }, FrontColor{ 0.f }, BackColor{ 0.f };
-};
-
-inline Varying lerp(const Varying& a, const Varying& b, float t)
-{
-  return { a.P + t * (b.P - a.P), a.N + t * (b.N - a.N), a.FrontColor + t * (b.FrontColor - a.FrontColor),
-    a.BackColor + t * (b.BackColor - a.BackColor) };
-}
-
-/// A vertex after the vertex stage.
-struct ClipVertex
-{
-  glm::vec4 Clip{ 0.f }; ///< clip-space position (OpenGL convention: −w ≤ z ≤ w is visible)
-  Varying V;
-};
-
 /// A triangle of vertex indices with the id the shader is told (a face id).
 struct Triangle
 {
   std::uint32_t Index[3];
   std::int32_t Face;
 };
+
+/// A visible pixel, as the shader sees it: the draw's vertices it lies between, with their
+/// perspective-correct weights (summing to 1; for the part of a clipped triangle too), and the
+/// triangle's face id and facing. The shader keeps its own per-vertex attributes and
+/// interpolates the ones it needs (interpolate()), so the rasteriser moves only positions.
+struct Fragment
+{
+  std::uint32_t Index[3];
+  float Weight[3];
+  std::int32_t Face;
+  bool Front;
+};
+
+/// An attribute (float, glm vector) of the three vertices at a fragment.
+template <typename A>
+inline A interpolate(const A* attribute, const Fragment& f)
+{
+  return f.Weight[0] * attribute[f.Index[0]] + f.Weight[1] * attribute[f.Index[1]] +
+    f.Weight[2] * attribute[f.Index[2]];
+}
 
 /// Float RGB colour and window depth, bottom row first.
 struct Framebuffer
@@ -99,19 +102,21 @@ struct Statistics
   std::size_t TrianglesIn = 0, TrianglesClipped = 0, TrianglesRasterized = 0, Fragments = 0;
 };
 
-/// The per-fragment shader: colour from the interpolated varyings, the face id and the facing.
-/// (tinyrenderer's IShader::fragment, as a template parameter so the hot loop inlines it.)
-///   glm::vec3 operator()(const Varying& v, std::int32_t face, bool frontFacing) const;
-///   bool UsesColor() const; // whether v.FrontColor / v.BackColor are read (else not interpolated)
+/// The per-fragment shader, called once per pixel with the fragment left visible by the draw
+/// (tinyrenderer's IShader::fragment, as a template parameter so the loop inlines it):
+///   glm::vec3 operator()(const Fragment& f) const;
+/// and optionally, a hint called for every visible fragment of a tile before the shading:
+///   void prefetch(const std::uint32_t* index) const; // fetch what operator() reads of them
 
 /// Triangle set-up and binning for one draw; rasterize() then shades every tile.
 class Rasterizer
 {
 public:
   /// Draws the triangles into fb with `shader`; may be called several times per frame (one
-  /// call per actor); depth testing spans calls.
+  /// call per actor); depth testing spans calls. `clip` holds the vertices' clip-space
+  /// positions (OpenGL convention: −w ≤ z ≤ w is visible).
   template <typename Shader>
-  Statistics draw(Framebuffer& fb, const std::vector<ClipVertex>& vertices,
+  Statistics draw(Framebuffer& fb, const std::vector<glm::vec4>& clip,
     const std::vector<Triangle>& triangles, const Shader& shader, const Options& options);
 
   static constexpr int TileSize = 64;
@@ -137,20 +142,50 @@ public:
     std::int16_t MinX, MinY, MaxX, MaxY;
     bool Front;
   };
+  /// A vertex made by clipping: its clip position and its weights of the source triangle's
+  /// three vertices (linear in clip space, so they interpolate like any attribute).
+  struct ClippedVertex
+  {
+    glm::vec4 Clip;
+    float Weight[3];
+    std::uint32_t Source; ///< index of the clipped triangle in the draw's triangles
+  };
   struct Chunk
   {
     std::vector<Setup> Triangles;
-    std::vector<ClipVertex> Extra;                 ///< vertices made by clipping
+    std::vector<ClippedVertex> Extra;              ///< vertices made by clipping
     std::vector<Screen> ExtraScreen;               ///< and their window coordinates
     std::vector<std::vector<std::uint32_t>> Bins;  ///< per tile: indices into Triangles
     std::size_t Clipped = 0;
     int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;  ///< union of its triangles' pixel boxes
   };
 
+  /// One tile's visibility buffer for one draw: depth, and for each pixel the visible
+  /// fragment's triangle (chunk and index) and screen-space barycentrics. Rasterising into it
+  /// first and shading afterwards shades each pixel once, from L1/L2-resident buffers.
+  struct TileBuffers
+  {
+    static constexpr int IndexBits = 26; ///< triangle index within its chunk (≤ 64 chunks)
+    static constexpr std::uint32_t IndexMask = (1u << IndexBits) - 1;
+    static constexpr std::uint32_t None = 0xFFFFFFFFu; ///< no fragment of this draw
+    int X0 = 0, Y0 = 0;                            ///< the tile's first pixel
+    int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;  ///< pixels that may hold a fragment
+    std::vector<float> Depth, L0, L1;              ///< TileSize² each, row by row
+    std::vector<std::uint32_t> Ref;
+  };
+
 private:
-  void setup(const Framebuffer& fb, const std::vector<ClipVertex>& vertices,
+  void setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip,
     const std::vector<Triangle>& triangles, const Options& options);
+  /// Coverage and depth of one tile into tb; returns the fragments that passed the depth test.
+  std::size_t rasterizeTile(Framebuffer& fb, int tile, TileBuffers& tb, const Options& options) const;
+  /// Shades the visible fragments of tb and writes them into fb.
+  template <typename Shader>
+  void shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangles, const TileBuffers& tb,
+    const Shader& shader) const;
+
   std::vector<Chunk> Chunks;
+  tbb::enumerable_thread_specific<TileBuffers> Scratch; ///< one visibility buffer per thread
   std::vector<Screen> Projected; ///< window coordinates of the draw's vertices, once each
   std::vector<std::uint8_t> Flags; ///< their outcodes and NeedsClip
   int TilesX = 0, TilesY = 0;

@@ -13,10 +13,26 @@ using namespace phong::raster;
 
 namespace
 {
+/// Clip positions, and the position each vertex carries as its attribute.
+struct Mesh
+{
+  std::vector<glm::vec4> Clip;
+  std::vector<glm::vec3> P;
+  void Add(const glm::vec4& clip, const glm::vec3& p)
+  {
+    this->Clip.push_back(clip);
+    this->P.push_back(p);
+  }
+  /// Orthographic: clip = NDC = the position.
+  void Ortho(float x, float y, float z = 0.f) { this->Add(glm::vec4(x, y, z, 1.f), glm::vec3(x, y, z)); }
+  std::size_t Size() const { return this->Clip.size(); }
+};
+
+/// Colour = the interpolated position attribute.
 struct PositionShader
 {
-  glm::vec3 operator()(const Varying& v, std::int32_t, bool) const { return v.P; }
-  bool UsesColor() const { return false; }
+  const Mesh& M;
+  glm::vec3 operator()(const Fragment& f) const { return interpolate(this->M.P.data(), f); }
 };
 
 /// Face ids always (the tests read them), sample counts when asked.
@@ -26,14 +42,6 @@ Framebuffer::Planes Planes(bool hits)
   p.Hits = hits;
   p.Faces = true;
   return p;
-}
-
-ClipVertex Ortho(float x, float y, float z = 0.f)
-{
-  ClipVertex c;
-  c.Clip = glm::vec4(x, y, z, 1.f);
-  c.V.P = glm::vec3(x, y, z);
-  return c;
 }
 
 /// Pixel centre (x+½, y+½) in NDC.
@@ -46,12 +54,13 @@ glm::vec2 CentreNdc(int x, int y, int w, int h)
 TEST(Rasterizer, ThousandTriangleFanHitsEveryPixelOnce)
 {
   const int W = 301, H = 257, n = 1000;
-  std::vector<ClipVertex> v{ Ortho(0.013f, -0.021f) };
+  Mesh v;
+  v.Ortho(0.013f, -0.021f);
   std::vector<Triangle> t;
   const float pi = std::acos(-1.f);
   for (int i = 0; i < n; ++i)
   {
-    v.push_back(Ortho(0.9f * std::cos(2 * pi * i / n), 0.9f * std::sin(2 * pi * i / n)));
+    v.Ortho(0.9f * std::cos(2 * pi * i / n), 0.9f * std::sin(2 * pi * i / n));
     t.push_back({ { 0u, std::uint32_t(1 + i), std::uint32_t(1 + (i + 1) % n) }, i });
   }
   Framebuffer fb;
@@ -61,7 +70,7 @@ TEST(Rasterizer, ThousandTriangleFanHitsEveryPixelOnce)
   o.CountHits = true;
   o.DepthTest = false;
   Rasterizer r;
-  r.draw(fb, v, t, PositionShader{}, o);
+  r.draw(fb, v.Clip, t, PositionShader{ v }, o);
   int inside = 0, maxHits = 0;
   for (int y = 0; y < H; ++y)
   {
@@ -92,7 +101,7 @@ TEST(Rasterizer, JitteredGridIsWatertight)
   const int W = 400, H = 300, nx = 37, ny = 23;
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> jitter(-0.2f, 0.2f); // small enough to keep every quad convex
-  std::vector<ClipVertex> v;
+  Mesh v;
   for (int j = 0; j <= ny; ++j)
   {
     for (int i = 0; i <= nx; ++i)
@@ -100,7 +109,7 @@ TEST(Rasterizer, JitteredGridIsWatertight)
       const bool border = i == 0 || j == 0 || i == nx || j == ny;
       const float x = -0.8f + 1.6f * (i + (border ? 0.f : jitter(rng))) / nx;
       const float y = -0.8f + 1.6f * (j + (border ? 0.f : jitter(rng))) / ny;
-      v.push_back(Ortho(x, y));
+      v.Ortho(x, y);
     }
   }
   std::vector<Triangle> t;
@@ -129,7 +138,7 @@ TEST(Rasterizer, JitteredGridIsWatertight)
   Options o;
   o.CountHits = true;
   Rasterizer r;
-  r.draw(fb, v, t, PositionShader{}, o);
+  r.draw(fb, v.Clip, t, PositionShader{ v }, o);
   long expected = 0, total = 0;
   for (int y = 0; y < H; ++y)
   {
@@ -155,20 +164,17 @@ TEST(Rasterizer, PerspectiveCorrectOnATiltedPlane)
   // position must be the ray–plane intersection (affine interpolation misses by up to ~10%).
   const int W = 160, H = 120;
   const glm::mat4 proj = glm::perspective(glm::radians(60.f), float(W) / H, 0.5f, 100.f);
-  std::vector<ClipVertex> v;
+  Mesh v;
   for (glm::vec3 p : { glm::vec3(-20, -1, -1), glm::vec3(20, -1, -1), glm::vec3(20, -1, -60), glm::vec3(-20, -1, -60) })
   {
-    ClipVertex c;
-    c.Clip = proj * glm::vec4(p, 1.f);
-    c.V.P = p;
-    v.push_back(c);
+    v.Add(proj * glm::vec4(p, 1.f), p);
   }
   std::vector<Triangle> t{ { { 0, 1, 2 }, 0 }, { { 0, 2, 3 }, 1 } };
   Framebuffer fb;
   fb.resize(W, H, Planes(false));
   fb.clear(glm::vec3(0));
   Rasterizer r;
-  r.draw(fb, v, t, PositionShader{}, Options{});
+  r.draw(fb, v.Clip, t, PositionShader{ v }, Options{});
   const glm::mat4 inv = glm::inverse(proj);
   double worst = 0;
   int covered = 0;
@@ -204,21 +210,18 @@ TEST(Rasterizer, NearPlaneClipsTrianglesBehindTheEye)
   // correctly interpolated, and nothing smeared above the horizon.
   const int W = 200, H = 100;
   const glm::mat4 proj = glm::perspective(glm::radians(50.f), float(W) / H, 0.1f, 50.f);
-  std::vector<ClipVertex> v;
+  Mesh v;
   for (glm::vec3 p : { glm::vec3(-30, -1, 20), glm::vec3(30, -1, 20), glm::vec3(0, -1, -40) })
   {
-    ClipVertex c;
-    c.Clip = proj * glm::vec4(p, 1.f);
-    c.V.P = p;
-    v.push_back(c);
+    v.Add(proj * glm::vec4(p, 1.f), p);
   }
-  ASSERT_LT(v[0].Clip.w, 0.f); // behind the eye
+  ASSERT_LT(v.Clip[0].w, 0.f); // behind the eye
   std::vector<Triangle> t{ { { 0, 1, 2 }, 7 } };
   Framebuffer fb;
   fb.resize(W, H, Planes(false));
   fb.clear(glm::vec3(0));
   Rasterizer r;
-  const Statistics st = r.draw(fb, v, t, PositionShader{}, Options{});
+  const Statistics st = r.draw(fb, v.Clip, t, PositionShader{ v }, Options{});
   EXPECT_EQ(st.TrianglesClipped, 1u);
   const glm::mat4 inv = glm::inverse(proj);
   for (int y = 0; y < H; ++y)
@@ -251,15 +254,15 @@ TEST(Rasterizer, SameImageForOneAndTwoThreads)
 {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(-1.2f, 1.2f);
-  std::vector<ClipVertex> v;
+  Mesh v;
   std::vector<Triangle> t;
   for (int i = 0; i < 30000; ++i)
   {
-    const std::uint32_t b = static_cast<std::uint32_t>(v.size());
+    const std::uint32_t b = static_cast<std::uint32_t>(v.Size());
     const glm::vec3 c(u(rng), u(rng), u(rng) * 0.8f);
     for (int k = 0; k < 3; ++k)
     {
-      v.push_back(Ortho(c.x + 0.1f * u(rng), c.y + 0.1f * u(rng), c.z));
+      v.Ortho(c.x + 0.1f * u(rng), c.y + 0.1f * u(rng), c.z);
     }
     t.push_back({ { b, b + 1, b + 2 }, i });
   }
@@ -269,7 +272,7 @@ TEST(Rasterizer, SameImageForOneAndTwoThreads)
     fb.resize(333, 222, Planes(false));
     fb.clear(glm::vec3(0.1f));
     Rasterizer r;
-    r.draw(fb, v, t, PositionShader{}, Options{});
+    r.draw(fb, v.Clip, t, PositionShader{ v }, Options{});
     return fb;
   };
   const Framebuffer a = render(1), b = render(2);
@@ -283,13 +286,13 @@ TEST(Rasterizer, EdgesThroughPixelCentresAreOwnedOnce)
   // Vertices on pixel centres every 8 pixels: every edge (horizontal, vertical and diagonal)
   // runs through sample points, so only the top-left rule keeps the count at one.
   const int W = 64, H = 64, n = 7;
-  std::vector<ClipVertex> v;
+  Mesh v;
   for (int j = 0; j <= n; ++j)
   {
     for (int i = 0; i <= n; ++i)
     {
       const glm::vec2 p = CentreNdc(4 + 8 * i, 4 + 8 * j, W, H);
-      v.push_back(Ortho(p.x, p.y));
+      v.Ortho(p.x, p.y);
     }
   }
   std::vector<Triangle> t;
@@ -308,7 +311,7 @@ TEST(Rasterizer, EdgesThroughPixelCentresAreOwnedOnce)
   Options o;
   o.CountHits = true;
   Rasterizer r;
-  r.draw(fb, v, t, PositionShader{}, o);
+  r.draw(fb, v.Clip, t, PositionShader{ v }, o);
   for (int y = 4; y <= 4 + 8 * n; ++y)
   {
     for (int x = 4; x <= 4 + 8 * n; ++x)
@@ -326,7 +329,10 @@ TEST(Rasterizer, GuardBandClipsHugeTrianglesWithoutCracks)
   // A triangle reaching 1000 viewports beyond the screen: clipped to the guard band, it must
   // still cover every pixel exactly once and interpolate exactly (orthographic: affine).
   const int W = 120, H = 90;
-  std::vector<ClipVertex> v{ Ortho(-1000.f, -1000.f), Ortho(1000.f, -1000.f), Ortho(0.f, 1000.f) };
+  Mesh v;
+  v.Ortho(-1000.f, -1000.f);
+  v.Ortho(1000.f, -1000.f);
+  v.Ortho(0.f, 1000.f);
   std::vector<Triangle> t{ { { 0, 1, 2 }, 3 } };
   Framebuffer fb;
   fb.resize(W, H, Planes(true));
@@ -334,7 +340,7 @@ TEST(Rasterizer, GuardBandClipsHugeTrianglesWithoutCracks)
   Options o;
   o.CountHits = true;
   Rasterizer r;
-  const Statistics st = r.draw(fb, v, t, PositionShader{}, o);
+  const Statistics st = r.draw(fb, v.Clip, t, PositionShader{ v }, o);
   EXPECT_EQ(st.TrianglesClipped, 1u);
   for (int y = 0; y < H; ++y)
   {
@@ -353,14 +359,13 @@ TEST(Rasterizer, BackFacesAreFlaggedOrCulled)
 {
   struct FacingShader
   {
-    glm::vec3 operator()(const Varying&, std::int32_t, bool front) const
-    {
-      return glm::vec3(front ? 1.f : 2.f);
-    }
-    bool UsesColor() const { return false; }
+    glm::vec3 operator()(const Fragment& f) const { return glm::vec3(f.Front ? 1.f : 2.f); }
   };
   // Clockwise on screen: a back face.
-  std::vector<ClipVertex> v{ Ortho(-0.5f, -0.5f), Ortho(0.f, 0.5f), Ortho(0.5f, -0.5f) };
+  Mesh v;
+  v.Ortho(-0.5f, -0.5f);
+  v.Ortho(0.f, 0.5f);
+  v.Ortho(0.5f, -0.5f);
   std::vector<Triangle> t{ { { 0, 1, 2 }, 0 } };
   Framebuffer fb;
   fb.resize(40, 40, Planes(false));
@@ -370,7 +375,7 @@ TEST(Rasterizer, BackFacesAreFlaggedOrCulled)
     fb.clear(glm::vec3(0));
     Options o;
     o.CullBackFaces = cull;
-    const Statistics st = r.draw(fb, v, t, FacingShader{}, o);
+    const Statistics st = r.draw(fb, v.Clip, t, FacingShader{}, o);
     const size_t centre = 20 * 40 + 20;
     EXPECT_EQ(fb.Color[3 * centre], cull ? 0.f : 2.f);
     EXPECT_EQ(st.Fragments > 0, !cull);
