@@ -87,6 +87,23 @@ int outcode(const glm::vec4& c)
     (c.z > c.w) << 5;
 }
 
+/// The pixels whose centre a triangle's box can contain, clamped to the width × height screen,
+/// as {x0, y0, x1, y1}: ceil(min − ½) … floor(max − ½) in pixels. False when there are none.
+inline bool pixelBox(const Rasterizer::Screen& a, const Rasterizer::Screen& b, const Rasterizer::Screen& d, int width,
+  int height, int box[4])
+{
+  constexpr std::int32_t half = 1 << (Rasterizer::SubPixelBits - 1), one = 1 << Rasterizer::SubPixelBits;
+  // Floor and ceiling of v / 2^SubPixelBits: arithmetic shifts round towards −∞. Snapped
+  // coordinates lie within the guard band, far from overflowing 32 bits.
+  const std::int32_t minX = std::min({ a.X, b.X, d.X }), maxX = std::max({ a.X, b.X, d.X });
+  const std::int32_t minY = std::min({ a.Y, b.Y, d.Y }), maxY = std::max({ a.Y, b.Y, d.Y });
+  box[0] = std::max(0, (minX - half + one - 1) >> Rasterizer::SubPixelBits);
+  box[1] = std::max(0, (minY - half + one - 1) >> Rasterizer::SubPixelBits);
+  box[2] = std::min(width - 1, (maxX - half) >> Rasterizer::SubPixelBits);
+  box[3] = std::min(height - 1, (maxY - half) >> Rasterizer::SubPixelBits);
+  return box[0] <= box[2] && box[1] <= box[3];
+}
+
 /// Sutherland–Hodgman against one plane, `distance` ≥ 0 inside; the source-vertex weights
 /// interpolate linearly, as positions do.
 template <typename Distance>
@@ -170,10 +187,10 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip
     for (std::size_t c = r.begin(); c != r.end(); ++c)
     {
       Chunk& chunk = this->Chunks[c];
-      chunk.Triangles.clear();
+      chunk.Clipped.clear();
       chunk.Extra.clear();
       chunk.ExtraScreen.clear();
-      chunk.Clipped = 0;
+      chunk.Binned = chunk.ClippedSources = 0;
       chunk.MinX = fb.Width;
       chunk.MinY = fb.Height;
       chunk.MaxX = chunk.MaxY = -1;
@@ -182,61 +199,32 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip
       {
         bin.clear();
       }
-      auto screen = [&](std::uint32_t i) -> const Screen& {
-        return i < nVertices ? this->Projected[i] : chunk.ExtraScreen[i - nVertices];
-      };
-      // Facing, culling, bounding box and binning of one triangle of projected vertices.
-      auto emit = [&](std::uint32_t i0, std::uint32_t i1, std::uint32_t i2, std::int32_t face) {
-        const Screen &a = screen(i0), &b = screen(i1), &d = screen(i2);
+      // Culling and binning of one triangle of window-space vertices a, b, d.
+      auto bin = [&](Ref ref, const Screen& a, const Screen& b, const Screen& d) {
         const std::int64_t area = detail::edge(a.X, a.Y, b.X, b.Y, d.X, d.Y);
-        if (area == 0 || (area < 0 && options.CullBackFaces))
+        int box[4];
+        if (area == 0 || (area < 0 && options.CullBackFaces) || !pixelBox(a, b, d, fb.Width, fb.Height, box))
         {
           return; // covers no sample, or culled
         }
-        Setup s;
-        s.Front = area > 0;
-        s.Index[0] = i0;
-        s.Index[1] = s.Front ? i1 : i2; // counter-clockwise for the edge functions
-        s.Index[2] = s.Front ? i2 : i1;
-        s.Face = face;
-        // Pixels whose centre can be inside: ceil((min − ½)/1) … floor((max − ½)/1).
-        const std::int64_t minX = std::min({ a.X, b.X, d.X }), maxX = std::max({ a.X, b.X, d.X });
-        const std::int64_t minY = std::min({ a.Y, b.Y, d.Y }), maxY = std::max({ a.Y, b.Y, d.Y });
-        // Floor and ceiling of v / 2^SubPixelBits: arithmetic shifts round towards −∞.
-        auto floorDiv = [](std::int64_t v) { return v >> SubPixelBits; };
-        auto ceilDiv = [](std::int64_t v) { return (v + (std::int64_t(1) << SubPixelBits) - 1) >> SubPixelBits; };
-        const std::int64_t x0 = std::max<std::int64_t>(0, ceilDiv(minX - half));
-        const std::int64_t x1 = std::min<std::int64_t>(fb.Width - 1, floorDiv(maxX - half));
-        const std::int64_t y0 = std::max<std::int64_t>(0, ceilDiv(minY - half));
-        const std::int64_t y1 = std::min<std::int64_t>(fb.Height - 1, floorDiv(maxY - half));
-        if (x0 > x1 || y0 > y1)
+        ref |= area < 0 ? BackBit : 0;
+        ++chunk.Binned;
+        chunk.MinX = std::min(chunk.MinX, box[0]);
+        chunk.MinY = std::min(chunk.MinY, box[1]);
+        chunk.MaxX = std::max(chunk.MaxX, box[2]);
+        chunk.MaxY = std::max(chunk.MaxY, box[3]);
+        for (int ty = box[1] / TileSize; ty <= box[3] / TileSize; ++ty)
         {
-          return;
-        }
-        s.MinX = static_cast<std::int16_t>(x0);
-        s.MaxX = static_cast<std::int16_t>(x1);
-        s.MinY = static_cast<std::int16_t>(y0);
-        s.MaxY = static_cast<std::int16_t>(y1);
-        const std::uint32_t id = static_cast<std::uint32_t>(chunk.Triangles.size());
-        if (id >= TileBuffers::IndexMask)
-        {
-          return; // beyond 2^26 triangles in one chunk (> 4·10^9 in a draw): not drawn
-        }
-        chunk.Triangles.push_back(s);
-        chunk.MinX = std::min<int>(chunk.MinX, static_cast<int>(x0));
-        chunk.MinY = std::min<int>(chunk.MinY, static_cast<int>(y0));
-        chunk.MaxX = std::max<int>(chunk.MaxX, static_cast<int>(x1));
-        chunk.MaxY = std::max<int>(chunk.MaxY, static_cast<int>(y1));
-        for (int ty = static_cast<int>(y0) / TileSize; ty <= static_cast<int>(y1) / TileSize; ++ty)
-        {
-          for (int tx = static_cast<int>(x0) / TileSize; tx <= static_cast<int>(x1) / TileSize; ++tx)
+          for (int tx = box[0] / TileSize; tx <= box[2] / TileSize; ++tx)
           {
-            chunk.Bins[static_cast<std::size_t>(ty) * this->TilesX + tx].push_back(id);
+            chunk.Bins[static_cast<std::size_t>(ty) * this->TilesX + tx].push_back(ref);
           }
         }
       };
 
-      const std::size_t begin = n * c / nChunks, end = n * (c + 1) / nChunks;
+      // Triangles past 2^30 are not drawn: their index would read as a flag.
+      const std::size_t last = std::min<std::size_t>(n, BackBit);
+      const std::size_t begin = last * c / nChunks, end = last * (c + 1) / nChunks;
       for (std::size_t t = begin; t < end; ++t)
       {
         const Triangle& tri = triangles[t];
@@ -248,12 +236,13 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip
         }
         if (!((fa | fb_ | fd) & NeedsClip))
         {
-          emit(tri.Index[0], tri.Index[1], tri.Index[2], tri.Face);
+          bin(static_cast<Ref>(t), this->Projected[tri.Index[0]], this->Projected[tri.Index[1]],
+            this->Projected[tri.Index[2]]);
           continue;
         }
         // Crosses the near plane (or leaves the guard band): clip in homogeneous space,
         // where positions and vertex weights are linear, then fan-triangulate.
-        ++chunk.Clipped;
+        ++chunk.ClippedSources;
         const std::uint32_t source = static_cast<std::uint32_t>(t);
         poly.assign({ { clip[tri.Index[0]], { 1, 0, 0 }, source }, { clip[tri.Index[1]], { 0, 1, 0 }, source },
           { clip[tri.Index[2]], { 0, 0, 1 }, source } });
@@ -262,11 +251,11 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip
         clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gx * p.w + p.x; });
         clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gy * p.w - p.y; });
         clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gy * p.w + p.y; });
-        if (poly.size() < 3)
+        if (poly.size() < 3 || chunk.Clipped.size() + poly.size() >= ClippedIndexMask)
         {
-          continue;
+          continue; // nothing left (or beyond 2^24 clipped triangles in one chunk: not drawn)
         }
-        const std::uint32_t first = nVertices + static_cast<std::uint32_t>(chunk.Extra.size());
+        const std::uint32_t first = static_cast<std::uint32_t>(chunk.Extra.size());
         for (const ClippedVertex& v : poly)
         {
           chunk.Extra.push_back(v);
@@ -274,14 +263,17 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip
         }
         for (std::uint32_t k = 1; k + 1 < poly.size(); ++k)
         {
-          emit(first, first + k, first + k + 1, tri.Face);
+          const Ref ref = ClippedBit | static_cast<Ref>(c) << ChunkShift | static_cast<Ref>(chunk.Clipped.size());
+          chunk.Clipped.push_back({ { first, first + k, first + k + 1 }, tri.Face });
+          bin(ref, chunk.ExtraScreen[first], chunk.ExtraScreen[first + k], chunk.ExtraScreen[first + k + 1]);
         }
       }
     }
   });
 }
 
-std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, int tile, TileBuffers& tb, const Options& options) const
+std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangle>& triangles, int tile,
+  TileBuffers& tb, const Options& options) const
 {
   const int tx0 = (tile % this->TilesX) * TileSize, ty0 = (tile / this->TilesX) * TileSize;
   const int tx1 = std::min(tx0 + TileSize, fb.Width) - 1, ty1 = std::min(ty0 + TileSize, fb.Height) - 1;
@@ -299,36 +291,31 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, int tile, TileBuffers& tb
   tb.Depth.resize(n);
   tb.L0.resize(n);
   tb.L1.resize(n);
-  tb.Ref.resize(n);
+  tb.Triangle.resize(n);
   for (int y = ty0; y <= ty1; ++y) // this draw starts from the frame's depth, with no fragments
   {
     const std::size_t row = static_cast<std::size_t>(y - ty0) * TileSize;
     std::copy_n(&fb.Depth[static_cast<std::size_t>(y) * fb.Width + tx0], tx1 - tx0 + 1, &tb.Depth[row]);
-    std::fill_n(&tb.Ref[row], tx1 - tx0 + 1, TileBuffers::None);
+    std::fill_n(&tb.Triangle[row], tx1 - tx0 + 1, None);
   }
-  const std::uint32_t nVertices = static_cast<std::uint32_t>(this->Projected.size());
   const std::int64_t step = std::int64_t(1) << SubPixelBits, half = step / 2;
   std::size_t count = 0;
-  for (std::size_t c = 0; c < this->Chunks.size(); ++c) // submission order: deterministic depth ties
+  for (const Chunk& chunk : this->Chunks) // submission order: deterministic depth ties
   {
-    const Chunk& chunk = this->Chunks[c];
-    for (std::uint32_t t : chunk.Bins[static_cast<std::size_t>(tile)])
+    for (const Ref ref : chunk.Bins[static_cast<std::size_t>(tile)])
     {
-      const Setup& s = chunk.Triangles[t];
-      const int x0 = std::max<int>(s.MinX, tx0), x1 = std::min<int>(s.MaxX, tx1);
-      const int y0 = std::max<int>(s.MinY, ty0), y1 = std::min<int>(s.MaxY, ty1);
+      const Resolved r = this->resolve(ref, triangles);
+      int box[4];
+      pixelBox(*r.Q[0], *r.Q[1], *r.Q[2], fb.Width, fb.Height, box);
+      const int x0 = std::max(box[0], tx0), x1 = std::min(box[2], tx1);
+      const int y0 = std::max(box[1], ty0), y1 = std::min(box[3], ty1);
       if (x0 > x1 || y0 > y1)
       {
         continue;
       }
-      const Screen* q[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        q[k] = s.Index[k] < nVertices ? &this->Projected[s.Index[k]] : &chunk.ExtraScreen[s.Index[k] - nVertices];
-      }
-      const std::uint32_t ref = static_cast<std::uint32_t>(c) << TileBuffers::IndexBits | t;
-      const float Z[3] = { q[0]->Z, q[1]->Z, q[2]->Z };
-      const std::int64_t X0 = q[0]->X, Y0 = q[0]->Y, X1 = q[1]->X, Y1 = q[1]->Y, X2 = q[2]->X, Y2 = q[2]->Y;
+      const float Z[3] = { r.Q[0]->Z, r.Q[1]->Z, r.Q[2]->Z };
+      const std::int64_t X0 = r.Q[0]->X, Y0 = r.Q[0]->Y, X1 = r.Q[1]->X, Y1 = r.Q[1]->Y, X2 = r.Q[2]->X,
+                         Y2 = r.Q[2]->Y;
       const std::int64_t b0 = detail::fillBias(X1, Y1, X2, Y2);
       const std::int64_t b1 = detail::fillBias(X2, Y2, X0, Y0);
       const std::int64_t b2 = detail::fillBias(X0, Y0, X1, Y1);
@@ -368,7 +355,7 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, int tile, TileBuffers& tb
             continue; // beyond the far plane, or hidden (LEQUAL passes ties)
           }
           tb.Depth[i] = z;
-          tb.Ref[i] = ref;
+          tb.Triangle[i] = ref;
           tb.L0[i] = l0;
           tb.L1[i] = l1;
           visible = true;

@@ -133,15 +133,6 @@ public:
   /// Per projected vertex: the frustum planes it is outside (bits 0-5) and NeedsClip (bit 7,
   /// behind the near plane or outside the guard band).
   static constexpr std::uint8_t NeedsClip = 0x80;
-  /// A triangle ready for edge functions: counter-clockwise vertex indices (into the draw's
-  /// vertices, or from their count on into its chunk's clipped extras) and a pixel box.
-  struct Setup
-  {
-    std::uint32_t Index[3];
-    std::int32_t Face;
-    std::int16_t MinX, MinY, MaxX, MaxY;
-    bool Front;
-  };
   /// A vertex made by clipping: its clip position and its weights of the source triangle's
   /// three vertices (linear in clip space, so they interpolate like any attribute).
   struct ClippedVertex
@@ -150,35 +141,56 @@ public:
     float Weight[3];
     std::uint32_t Source; ///< index of the clipped triangle in the draw's triangles
   };
+  /// A binned triangle, and a visible pixel's triangle: a triangle of the draw (its index), or
+  /// ClippedBit | chunk << ChunkShift | index of a triangle made by clipping in that chunk;
+  /// with BackBit when it is clockwise on screen (so facing is decided once, at set-up).
+  using Ref = std::uint32_t;
+  static constexpr Ref ClippedBit = 0x80000000u, BackBit = 0x40000000u;
+  static constexpr Ref IndexMask = BackBit - 1;               ///< draw triangles: < 2^30
+  static constexpr int ChunkShift = 24;                       ///< ≤ 64 chunks
+  static constexpr Ref ClippedIndexMask = (1u << ChunkShift) - 1;
+  static constexpr Ref None = 0xFFFFFFFFu;                    ///< no triangle (no such chunk)
+
   struct Chunk
   {
-    std::vector<Setup> Triangles;
+    std::vector<Triangle> Clipped;                 ///< triangles made by clipping, over Extra
     std::vector<ClippedVertex> Extra;              ///< vertices made by clipping
     std::vector<Screen> ExtraScreen;               ///< and their window coordinates
-    std::vector<std::vector<std::uint32_t>> Bins;  ///< per tile: indices into Triangles
-    std::size_t Clipped = 0;
+    std::vector<std::vector<Ref>> Bins;            ///< per tile, in submission order
+    std::size_t Binned = 0, ClippedSources = 0;    ///< triangles binned; triangles clipped
     int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;  ///< union of its triangles' pixel boxes
   };
 
+  /// A triangle as the edge functions see it: window-space vertices counter-clockwise, the
+  /// vertex indices behind them (the draw's, or its chunk's Extra when clipped), face, facing.
+  struct Resolved
+  {
+    const Screen* Q[3];
+    std::uint32_t Index[3];
+    const Chunk* ClippedIn; ///< the chunk of a clipped triangle, else nullptr
+    std::int32_t Face;
+    bool Front;
+  };
+
   /// One tile's visibility buffer for one draw: depth, and for each pixel the visible
-  /// fragment's triangle (chunk and index) and screen-space barycentrics. Rasterising into it
-  /// first and shading afterwards shades each pixel once, from L1/L2-resident buffers.
+  /// fragment's triangle and screen-space barycentrics. Rasterising into it first and shading
+  /// afterwards shades each pixel once, from L1/L2-resident buffers.
   struct TileBuffers
   {
-    static constexpr int IndexBits = 26; ///< triangle index within its chunk (≤ 64 chunks)
-    static constexpr std::uint32_t IndexMask = (1u << IndexBits) - 1;
-    static constexpr std::uint32_t None = 0xFFFFFFFFu; ///< no fragment of this draw
     int X0 = 0, Y0 = 0;                            ///< the tile's first pixel
     int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;  ///< pixels that may hold a fragment
     std::vector<float> Depth, L0, L1;              ///< TileSize² each, row by row
-    std::vector<std::uint32_t> Ref;
+    std::vector<Ref> Triangle;
   };
 
 private:
   void setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip,
     const std::vector<Triangle>& triangles, const Options& options);
+  /// The triangle `ref` names, counter-clockwise.
+  Resolved resolve(Ref ref, const std::vector<Triangle>& triangles) const;
   /// Coverage and depth of one tile into tb; returns the fragments that passed the depth test.
-  std::size_t rasterizeTile(Framebuffer& fb, int tile, TileBuffers& tb, const Options& options) const;
+  std::size_t rasterizeTile(Framebuffer& fb, const std::vector<Triangle>& triangles, int tile,
+    TileBuffers& tb, const Options& options) const;
   /// Shades the visible fragments of tb and writes them into fb.
   template <typename Shader>
   void shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangles, const TileBuffers& tb,

@@ -65,9 +65,9 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<glm::vec4>& clip,
   bool empty = fb.MinX > fb.MaxX;
   for (const Chunk& c : this->Chunks)
   {
-    stats.TrianglesClipped += c.Clipped;
-    stats.TrianglesRasterized += c.Triangles.size();
-    if (!c.Triangles.empty()) // grow the touched rectangle by the chunk's
+    stats.TrianglesClipped += c.ClippedSources;
+    stats.TrianglesRasterized += c.Binned;
+    if (c.Binned > 0) // grow the touched rectangle by the chunk's
     {
       fb.MinX = empty ? c.MinX : std::min(fb.MinX, c.MinX);
       fb.MinY = empty ? c.MinY : std::min(fb.MinY, c.MinY);
@@ -84,7 +84,7 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<glm::vec4>& clip,
     TileBuffers& tb = this->Scratch.local();
     for (int tile = r.begin(); tile != r.end(); ++tile)
     {
-      fragments[static_cast<std::size_t>(tile)] = this->rasterizeTile(fb, tile, tb, options);
+      fragments[static_cast<std::size_t>(tile)] = this->rasterizeTile(fb, triangles, tile, tb, options);
       this->shadeTile(fb, triangles, tb, shader);
     }
   });
@@ -95,11 +95,29 @@ Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<glm::vec4>& clip,
   return stats;
 }
 
+inline Rasterizer::Resolved Rasterizer::resolve(Ref ref, const std::vector<Triangle>& triangles) const
+{
+  Resolved r;
+  const bool clipped = (ref & ClippedBit) != 0;
+  r.ClippedIn = clipped ? &this->Chunks[(ref & IndexMask) >> ChunkShift] : nullptr;
+  const Triangle& t = clipped ? r.ClippedIn->Clipped[ref & ClippedIndexMask] : triangles[ref & IndexMask];
+  const Screen* screen = clipped ? r.ClippedIn->ExtraScreen.data() : this->Projected.data();
+  r.Front = !(ref & BackBit);
+  r.Index[0] = t.Index[0];
+  r.Index[1] = r.Front ? t.Index[1] : t.Index[2]; // counter-clockwise for the edge functions
+  r.Index[2] = r.Front ? t.Index[2] : t.Index[1];
+  for (int k = 0; k < 3; ++k)
+  {
+    r.Q[k] = &screen[r.Index[k]];
+  }
+  r.Face = t.Face;
+  return r;
+}
+
 template <typename Shader>
 void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangles, const TileBuffers& tb,
   const Shader& shader) const
 {
-  const std::uint32_t nVertices = static_cast<std::uint32_t>(this->Projected.size());
   const bool bytes = !fb.Bytes.empty(), faces = !fb.Face.empty();
   // First ask for the vertex data of every visible fragment, then shade: the requests overlap
   // instead of each pixel waiting for its scattered vertices in turn.
@@ -107,14 +125,10 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
   {
     for (int x = tb.MinX; x <= tb.MaxX; ++x)
     {
-      const std::uint32_t ref = tb.Ref[(y - tb.Y0) * TileSize + (x - tb.X0)];
-      if (ref != TileBuffers::None)
+      const Ref ref = tb.Triangle[(y - tb.Y0) * TileSize + (x - tb.X0)];
+      if (!(ref & ClippedBit)) // also skips None
       {
-        const Setup& s = this->Chunks[ref >> TileBuffers::IndexBits].Triangles[ref & TileBuffers::IndexMask];
-        if (s.Index[0] < nVertices)
-        {
-          detail::prefetchVertices(shader, s.Index, 0);
-        }
+        detail::prefetchVertices(shader, triangles[ref & IndexMask].Index, 0);
       }
     }
   }
@@ -123,46 +137,34 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
     for (int x = tb.MinX; x <= tb.MaxX; ++x)
     {
       const int i = (y - tb.Y0) * TileSize + (x - tb.X0);
-      const std::uint32_t ref = tb.Ref[i];
-      if (ref == TileBuffers::None)
+      const Ref ref = tb.Triangle[i];
+      if (ref == None)
       {
         continue; // no fragment of this draw is visible here
       }
-      const Chunk& chunk = this->Chunks[ref >> TileBuffers::IndexBits];
-      const Setup& s = chunk.Triangles[ref & TileBuffers::IndexMask];
-      // A set-up triangle's vertices are all the draw's, or all made by clipping.
-      const bool clipped = s.Index[0] >= nVertices;
-      const ClippedVertex* e[3] = { nullptr, nullptr, nullptr };
-      float invW[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        if (clipped)
-        {
-          e[k] = &chunk.Extra[s.Index[k] - nVertices];
-          invW[k] = chunk.ExtraScreen[s.Index[k] - nVertices].InvW;
-        }
-        else
-        {
-          invW[k] = this->Projected[s.Index[k]].InvW;
-        }
-      }
+      const Resolved r = this->resolve(ref, triangles);
       // Perspective-correct weights: screen-space barycentrics over w, renormalised.
       const float l0 = tb.L0[i], l1 = tb.L1[i], l2 = 1.0f - l0 - l1;
-      const float w0 = l0 * invW[0], w1 = l1 * invW[1], w2 = l2 * invW[2];
+      const float w0 = l0 * r.Q[0]->InvW, w1 = l1 * r.Q[1]->InvW, w2 = l2 * r.Q[2]->InvW;
       const float norm = 1.0f / (w0 + w1 + w2);
       const float p0 = w0 * norm, p1 = w1 * norm, p2 = 1.0f - p0 - p1;
       Fragment f;
-      f.Face = s.Face;
-      f.Front = s.Front;
-      if (!clipped)
+      f.Face = r.Face;
+      f.Front = r.Front;
+      if (!r.ClippedIn)
       {
-        std::copy(s.Index, s.Index + 3, f.Index);
+        std::copy(r.Index, r.Index + 3, f.Index);
         f.Weight[0] = p0;
         f.Weight[1] = p1;
         f.Weight[2] = p2;
       }
       else // weights of the source triangle's vertices: clip space is linear in both
       {
+        const ClippedVertex* e[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          e[k] = &r.ClippedIn->Extra[r.Index[k]];
+        }
         std::copy(triangles[e[0]->Source].Index, triangles[e[0]->Source].Index + 3, f.Index);
         for (int j = 0; j < 3; ++j)
         {
@@ -177,7 +179,7 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
       fb.Depth[pixel] = tb.Depth[i];
       if (faces)
       {
-        fb.Face[pixel] = s.Face;
+        fb.Face[pixel] = r.Face;
       }
       if (bytes)
       {
