@@ -79,6 +79,24 @@ struct ActorLighting
     return this->Lighting && phong::readsPosition(this->VTKCompatible, *this->Scene);
   }
 
+  /// VTK's one-headlight shortcut applies (its "light complexity 1", VTK's default scene): the
+  /// per-pixel loop then calls phong::shadeVTKHeadlight() directly, inlined.
+  bool HeadlightOnly() const
+  {
+    return this->Lighting && this->VTKCompatible && !this->ScalarColors && this->Scene->VTKHeadlightOnly &&
+      this->Scene->NumberOfLights == 1;
+  }
+
+  /// Shade() when HeadlightOnly().
+  Vec3 Headlight(Vec3 n, bool front) const
+  {
+    if (!front && this->TwoSided)
+    {
+      n = -n; // gl_FrontFacing == false
+    }
+    return phong::shadeVTKHeadlight(front ? this->Front : this->Back, *this->Scene, n);
+  }
+
   /// Colour of a surface point; `color` (scalar colour) replaces Ca and Cd when ScalarColors.
   Vec3 Shade(const Vec3& p, Vec3 n, bool front, const Vec3& color) const
   {
@@ -135,6 +153,28 @@ struct PassShader
 #if defined(__GNUC__) || defined(__clang__)
       __builtin_prefetch(data + index[k]);
 #endif
+    }
+  }
+
+  /// A batch: the mode's branch once, the normals of all fragments, then their lighting.
+  void shade(const Fragment* f, int count, Vec3* colors) const
+  {
+    if (this->Mode != vtkPhongSoftwareRenderer::PHONG || !this->Lighting->HeadlightOnly())
+    {
+      for (int j = 0; j < count; ++j)
+      {
+        colors[j] = (*this)(f[j]);
+      }
+      return;
+    }
+    Vec3 normals[Rasterizer::ShadeBatch];
+    for (int j = 0; j < count; ++j)
+    {
+      normals[j] = phong::safeNormalize(interpolate(this->Out->Normals.data(), f[j]));
+    }
+    for (int j = 0; j < count; ++j)
+    {
+      colors[j] = this->Lighting->Headlight(normals[j], f[j].Front);
     }
   }
 

@@ -105,8 +105,10 @@ struct Statistics
 /// The per-fragment shader, called once per pixel with the fragment left visible by the draw
 /// (tinyrenderer's IShader::fragment, as a template parameter so the loop inlines it):
 ///   glm::vec3 operator()(const Fragment& f) const;
-/// and optionally, a hint called for every visible fragment of a tile before the shading:
-///   void prefetch(const std::uint32_t* index) const; // fetch what operator() reads of them
+/// and optionally
+///   void shade(const Fragment* f, int count, glm::vec3* colors) const; // ≤ ShadeBatch at once
+///   void prefetch(const std::uint32_t* index) const; // hint: fetch what shading reads of them
+/// (prefetch is called for every visible fragment of a tile before the tile is shaded).
 
 /// Triangle set-up and binning for one draw; rasterize() then shades every tile.
 class Rasterizer
@@ -120,6 +122,7 @@ public:
     const std::vector<Triangle>& triangles, const Shader& shader, const Options& options);
 
   static constexpr int TileSize = 64;
+  static constexpr int ShadeBatch = 64; ///< fragments per shade() call
   static constexpr int SubPixelBits = 8;
   static constexpr int GuardBandPixels = 8192; ///< beyond the viewport on every side
 

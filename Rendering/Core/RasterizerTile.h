@@ -39,6 +39,23 @@ inline void prefetchVertices(const Shader&, const std::uint32_t*, long)
 {
 }
 
+/// shader.shade(fragments, count, colors) when the shader shades batches, else operator() on
+/// each: a batch lets a shader decide its branches once and keep independent pixels in flight.
+template <typename Shader>
+inline auto shadeBatch(const Shader& shader, const Fragment* f, int count, glm::vec3* colors, int)
+  -> decltype(shader.shade(f, count, colors), void())
+{
+  shader.shade(f, count, colors);
+}
+template <typename Shader>
+inline void shadeBatch(const Shader& shader, const Fragment* f, int count, glm::vec3* colors, long)
+{
+  for (int j = 0; j < count; ++j)
+  {
+    colors[j] = shader(f[j]);
+  }
+}
+
 /// Edge function of a→b at p (all fixed point): > 0 on the left of a→b (inside a CCW triangle).
 inline std::int64_t edge(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by,
   std::int64_t px, std::int64_t py)
@@ -132,6 +149,36 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
       }
     }
   }
+  // Visible fragments in batches: shade a batch, then write it.
+  Fragment f[ShadeBatch];
+  glm::vec3 colors[ShadeBatch];
+  std::size_t pixels[ShadeBatch];
+  float depths[ShadeBatch];
+  int n = 0;
+  auto flush = [&]() {
+    detail::shadeBatch(shader, f, n, colors, 0);
+    for (int j = 0; j < n; ++j)
+    {
+      const std::size_t pixel = pixels[j];
+      const glm::vec3& c = colors[j];
+      fb.Color[3 * pixel] = c.x;
+      fb.Color[3 * pixel + 1] = c.y;
+      fb.Color[3 * pixel + 2] = c.z;
+      fb.Depth[pixel] = depths[j];
+      if (faces)
+      {
+        fb.Face[pixel] = f[j].Face;
+      }
+      if (bytes)
+      {
+        std::uint8_t* b = &fb.Bytes[4 * pixel];
+        b[0] = phong::toByte(c.x);
+        b[1] = phong::toByte(c.y);
+        b[2] = phong::toByte(c.z);
+      }
+    }
+    n = 0;
+  };
   for (int y = tb.MinY; y <= tb.MaxY; ++y)
   {
     for (int x = tb.MinX; x <= tb.MaxX; ++x)
@@ -148,15 +195,15 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
       const float w0 = l0 * r.Q[0]->InvW, w1 = l1 * r.Q[1]->InvW, w2 = l2 * r.Q[2]->InvW;
       const float norm = 1.0f / (w0 + w1 + w2);
       const float p0 = w0 * norm, p1 = w1 * norm, p2 = 1.0f - p0 - p1;
-      Fragment f;
-      f.Face = r.Face;
-      f.Front = r.Front;
+      Fragment& frag = f[n];
+      frag.Face = r.Face;
+      frag.Front = r.Front;
       if (!r.ClippedIn)
       {
-        std::copy(r.Index, r.Index + 3, f.Index);
-        f.Weight[0] = p0;
-        f.Weight[1] = p1;
-        f.Weight[2] = p2;
+        std::copy(r.Index, r.Index + 3, frag.Index);
+        frag.Weight[0] = p0;
+        frag.Weight[1] = p1;
+        frag.Weight[2] = p2;
       }
       else // weights of the source triangle's vertices: clip space is linear in both
       {
@@ -165,31 +212,21 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
         {
           e[k] = &r.ClippedIn->Extra[r.Index[k]];
         }
-        std::copy(triangles[e[0]->Source].Index, triangles[e[0]->Source].Index + 3, f.Index);
+        std::copy(triangles[e[0]->Source].Index, triangles[e[0]->Source].Index + 3, frag.Index);
         for (int j = 0; j < 3; ++j)
         {
-          f.Weight[j] = p0 * e[0]->Weight[j] + p1 * e[1]->Weight[j] + p2 * e[2]->Weight[j];
+          frag.Weight[j] = p0 * e[0]->Weight[j] + p1 * e[1]->Weight[j] + p2 * e[2]->Weight[j];
         }
       }
-      const glm::vec3 c = shader(f);
-      const std::size_t pixel = static_cast<std::size_t>(y) * fb.Width + x;
-      fb.Color[3 * pixel] = c.x;
-      fb.Color[3 * pixel + 1] = c.y;
-      fb.Color[3 * pixel + 2] = c.z;
-      fb.Depth[pixel] = tb.Depth[i];
-      if (faces)
+      pixels[n] = static_cast<std::size_t>(y) * fb.Width + x;
+      depths[n] = tb.Depth[i];
+      if (++n == ShadeBatch)
       {
-        fb.Face[pixel] = r.Face;
-      }
-      if (bytes)
-      {
-        std::uint8_t* b = &fb.Bytes[4 * pixel];
-        b[0] = phong::toByte(c.x);
-        b[1] = phong::toByte(c.y);
-        b[2] = phong::toByte(c.z);
+        flush();
       }
     }
   }
+  flush();
 }
 
 } // namespace raster
