@@ -82,12 +82,13 @@ struct Scene
 // ---------------------------------------------------------------------------------------------
 // The terms, each a small pure function named after the equation.
 
-/// Unit vector or zero: a zero-length input gives the zero vector, never NaN.
+/// Unit vector or zero: a zero-length input gives the zero vector, never NaN. One division
+/// and three products (within an ulp of three divisions, and much cheaper per pixel).
 template <typename T>
 inline Vec3<T> safeNormalize(const Vec3<T>& v)
 {
   const T len = glm::length(v);
-  return len > T(0) ? v / len : Vec3<T>(0);
+  return len > T(0) ? v * (T(1) / len) : Vec3<T>(0);
 }
 
 /// Lambert's cosine law: max(N·L, 0).

@@ -95,8 +95,8 @@ inline bool pixelBox(const Rasterizer::Screen& a, const Rasterizer::Screen& b, c
   constexpr std::int32_t half = 1 << (Rasterizer::SubPixelBits - 1), one = 1 << Rasterizer::SubPixelBits;
   // Floor and ceiling of v / 2^SubPixelBits: arithmetic shifts round towards −∞. Snapped
   // coordinates lie within the guard band, far from overflowing 32 bits.
-  const std::int32_t minX = std::min({ a.X, b.X, d.X }), maxX = std::max({ a.X, b.X, d.X });
-  const std::int32_t minY = std::min({ a.Y, b.Y, d.Y }), maxY = std::max({ a.Y, b.Y, d.Y });
+  const std::int32_t minX = std::min(std::min(a.X, b.X), d.X), maxX = std::max(std::max(a.X, b.X), d.X);
+  const std::int32_t minY = std::min(std::min(a.Y, b.Y), d.Y), maxY = std::max(std::max(a.Y, b.Y), d.Y);
   box[0] = std::max(0, (minX - half + one - 1) >> Rasterizer::SubPixelBits);
   box[1] = std::max(0, (minY - half + one - 1) >> Rasterizer::SubPixelBits);
   box[2] = std::min(width - 1, (maxX - half) >> Rasterizer::SubPixelBits);
@@ -164,8 +164,8 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip
       return v; // behind the eye: only the clipper's new vertices are drawn
     }
     v.InvW = 1.0f / c.w;
-    // Round half away from zero (std::lround's rule), inline: lround is a library call.
-    auto snap = [](float f) { return static_cast<std::int32_t>(f + (f >= 0.0f ? 0.5f : -0.5f)); };
+    // Round half away from zero (std::lround's rule) without a branch or a library call.
+    auto snap = [](float f) { return static_cast<std::int32_t>(f + std::copysign(0.5f, f)); };
     v.X = snap((c.x * v.InvW * 0.5f + 0.5f) * W * step);
     v.Y = snap((c.y * v.InvW * 0.5f + 0.5f) * H * step);
     v.Z = c.z * v.InvW * 0.5f + 0.5f;
@@ -190,15 +190,15 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip
       chunk.Clipped.clear();
       chunk.Extra.clear();
       chunk.ExtraScreen.clear();
-      chunk.Binned = chunk.ClippedSources = 0;
-      chunk.MinX = fb.Width;
-      chunk.MinY = fb.Height;
-      chunk.MaxX = chunk.MaxY = -1;
+      chunk.ClippedSources = 0;
       chunk.Bins.resize(nTiles);
       for (auto& bin : chunk.Bins)
       {
         bin.clear();
       }
+      // The chunk's counters in locals: the bins' stores cannot alias them.
+      std::size_t binned = 0;
+      int minX = fb.Width, minY = fb.Height, maxX = -1, maxY = -1;
       // Culling and binning of one triangle of window-space vertices a, b, d.
       auto bin = [&](Ref ref, const Screen& a, const Screen& b, const Screen& d) {
         const std::int64_t area = detail::edge(a.X, a.Y, b.X, b.Y, d.X, d.Y);
@@ -208,16 +208,24 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip
           return; // covers no sample, or culled
         }
         ref |= area < 0 ? BackBit : 0;
-        ++chunk.Binned;
-        chunk.MinX = std::min(chunk.MinX, box[0]);
-        chunk.MinY = std::min(chunk.MinY, box[1]);
-        chunk.MaxX = std::max(chunk.MaxX, box[2]);
-        chunk.MaxY = std::max(chunk.MaxY, box[3]);
-        for (int ty = box[1] / TileSize; ty <= box[3] / TileSize; ++ty)
+        ++binned;
+        minX = std::min(minX, box[0]);
+        minY = std::min(minY, box[1]);
+        maxX = std::max(maxX, box[2]);
+        maxY = std::max(maxY, box[3]);
+        const int tx0 = box[0] >> TileShift, tx1 = box[2] >> TileShift, ty0 = box[1] >> TileShift,
+                  ty1 = box[3] >> TileShift;
+        std::vector<Ref>* row = &chunk.Bins[static_cast<std::size_t>(ty0) * this->TilesX];
+        if (tx0 == tx1 && ty0 == ty1) // most triangles of a dense mesh
         {
-          for (int tx = box[0] / TileSize; tx <= box[2] / TileSize; ++tx)
+          row[tx0].push_back(ref);
+          return;
+        }
+        for (int ty = ty0; ty <= ty1; ++ty, row += this->TilesX)
+        {
+          for (int tx = tx0; tx <= tx1; ++tx)
           {
-            chunk.Bins[static_cast<std::size_t>(ty) * this->TilesX + tx].push_back(ref);
+            row[tx].push_back(ref);
           }
         }
       };
@@ -268,6 +276,11 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip
           bin(ref, chunk.ExtraScreen[first], chunk.ExtraScreen[first + k], chunk.ExtraScreen[first + k + 1]);
         }
       }
+      chunk.Binned = binned;
+      chunk.MinX = minX;
+      chunk.MinY = minY;
+      chunk.MaxX = maxX;
+      chunk.MaxY = maxY;
     }
   });
 }
@@ -300,6 +313,7 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
   }
   const std::int64_t step = std::int64_t(1) << SubPixelBits, half = step / 2;
   std::size_t count = 0;
+  int minX = tb.MinX, minY = tb.MinY, maxX = tb.MaxX, maxY = tb.MaxY; // locals: no aliasing
   for (const Chunk& chunk : this->Chunks) // submission order: deterministic depth ties
   {
     for (const Ref ref : chunk.Bins[static_cast<std::size_t>(tile)])
@@ -364,13 +378,17 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
       }
       if (visible)
       {
-        tb.MinX = std::min(tb.MinX, x0);
-        tb.MinY = std::min(tb.MinY, y0);
-        tb.MaxX = std::max(tb.MaxX, x1);
-        tb.MaxY = std::max(tb.MaxY, y1);
+        minX = std::min(minX, x0);
+        minY = std::min(minY, y0);
+        maxX = std::max(maxX, x1);
+        maxY = std::max(maxY, y1);
       }
     }
   }
+  tb.MinX = minX;
+  tb.MinY = minY;
+  tb.MaxX = maxX;
+  tb.MaxY = maxY;
   return count;
 }
 

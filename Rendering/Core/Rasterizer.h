@@ -121,7 +121,7 @@ public:
   Statistics draw(Framebuffer& fb, const std::vector<glm::vec4>& clip,
     const std::vector<Triangle>& triangles, const Shader& shader, const Options& options);
 
-  static constexpr int TileSize = 64;
+  static constexpr int TileShift = 6, TileSize = 1 << TileShift;
   static constexpr int ShadeBatch = 64; ///< fragments per shade() call
   static constexpr int SubPixelBits = 8;
   static constexpr int GuardBandPixels = 8192; ///< beyond the viewport on every side
