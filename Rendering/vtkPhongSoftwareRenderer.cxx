@@ -128,24 +128,42 @@ struct ActorLighting
 struct VertexOutputs
 {
   std::vector<glm::vec4> Clip;
-  std::vector<Vec3> Positions, Normals; ///< world space (Phong; positions if the lighting reads them)
-  std::vector<Vec3> FrontColors;        ///< Gouraud: lit front colour; Phong: scalar colour
-  std::vector<Vec3> BackColors;         ///< Gouraud: lit back colour
+  /// Phong with one vertex per corner: object-space positions and normals (with shared
+  /// vertices the shader reads the mesh's own).
+  std::vector<Vec3> CornerPoints, CornerNormals;
+  std::vector<Vec3> FrontColors; ///< Gouraud: lit front colour; Phong: scalar colour
+  std::vector<Vec3> BackColors;  ///< Gouraud: lit back colour
 };
 
 /// Fragment shader of one draw: picks the face colour (flat), interpolates the vertex colour
 /// (Gouraud) or evaluates the equation on the interpolated position and normal (Phong).
+/// Phong interpolates object-space attributes and transforms them per pixel, as VTK's
+/// shaders interpolate the unnormalised normalMatrix·normal: the vertex stage then only
+/// projects, and vertices of hidden faces cost no lighting work.
 struct PassShader
 {
   int Mode;
   const ActorLighting* Lighting;
-  const Vec3* FaceColors; // 2 per face: front, back
+  const Vec3* FaceColors;  ///< 2 per face: front, back
   const VertexOutputs* Out;
+  const Vec3* Points;      ///< Phong: object-space positions, null when the lighting reads none
+  const Vec3* Normals;     ///< Phong: object-space normals
+  glm::mat4 Model;         ///< object → world
+  glm::mat3 NormalMatrix;  ///< its inverse transpose
+
+  Vec3 WorldPoint(const Fragment& f) const
+  {
+    return this->Points ? Vec3(this->Model * glm::vec4(interpolate(this->Points, f), 1.f)) : Vec3(0.f);
+  }
+  Vec3 WorldNormal(const Fragment& f) const
+  {
+    return phong::safeNormalize(this->NormalMatrix * interpolate(this->Normals, f));
+  }
 
   /// Asks for what operator() will read of three vertices (the rasteriser calls this first).
   void prefetch(const std::uint32_t* index) const
   {
-    const Vec3* data = this->Mode == vtkPhongSoftwareRenderer::PHONG ? this->Out->Normals.data()
+    const Vec3* data = this->Mode == vtkPhongSoftwareRenderer::PHONG ? this->Normals
       : this->Mode == vtkPhongSoftwareRenderer::GOURAUD             ? this->Out->FrontColors.data()
                                                                     : nullptr;
     for (int k = 0; data && k < 3; ++k)
@@ -170,7 +188,7 @@ struct PassShader
     Vec3 normals[Rasterizer::ShadeBatch];
     for (int j = 0; j < count; ++j)
     {
-      normals[j] = phong::safeNormalize(interpolate(this->Out->Normals.data(), f[j]));
+      normals[j] = this->WorldNormal(f[j]);
     }
     for (int j = 0; j < count; ++j)
     {
@@ -187,9 +205,7 @@ struct PassShader
       case vtkPhongSoftwareRenderer::GOURAUD:
         return interpolate(f.Front ? this->Out->FrontColors.data() : this->Out->BackColors.data(), f);
       default:
-        return this->Lighting->Shade(
-          this->Out->Positions.empty() ? Vec3(0.f) : interpolate(this->Out->Positions.data(), f),
-          phong::safeNormalize(interpolate(this->Out->Normals.data(), f)), f.Front,
+        return this->Lighting->Shade(this->WorldPoint(f), this->WorldNormal(f), f.Front,
           this->Lighting->ScalarColors ? interpolate(this->Out->FrontColors.data(), f) : Vec3(1.f));
     }
   }
@@ -204,7 +220,7 @@ struct MeshCache
   std::vector<vtkIdType> CellOf;      ///< input cell id of each face (for cell colours)
   std::vector<long long> FaceOffsets, FacePoints; ///< the faces' point ids (CSR)
   phong::FaceGeometry Faces;          ///< object-space face normals and centroids
-  std::vector<float> Points, Normals; ///< object-space xyz as floats (normals: if the data has them)
+  std::vector<Vec3> Points, Normals;  ///< object space, as floats (normals: if the data has them)
   std::vector<Triangle> Shared;       ///< the triangles over shared point ids
   bool ClosedOutward = false;         ///< closed, consistently outward (see isClosedAndOutward)
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
@@ -290,16 +306,20 @@ struct vtkPhongSoftwareRenderer::Internals
     {
       c.Shared[t] = { { c.Corners[3 * t], c.Corners[3 * t + 1], c.Corners[3 * t + 2] }, c.FaceOf[t] };
     }
-    // Floats once per geometry change: the per-frame vertex loop reads raw arrays.
-    c.Points.assign(v.Points, v.Points + 3 * v.NumberOfPoints);
+    // Floats once per geometry change: the per-frame loops read raw arrays.
+    c.Points.resize(static_cast<std::size_t>(v.NumberOfPoints));
+    for (std::size_t i = 0; i < c.Points.size(); ++i)
+    {
+      c.Points[i] = Vec3(float(v.Points[3 * i]), float(v.Points[3 * i + 1]), float(v.Points[3 * i + 2]));
+    }
     if (vtkDataArray* n = pd->GetPointData()->GetNormals())
     {
-      c.Normals.resize(3 * static_cast<std::size_t>(n->GetNumberOfTuples()));
+      c.Normals.resize(static_cast<std::size_t>(n->GetNumberOfTuples()));
       for (vtkIdType i = 0; i < n->GetNumberOfTuples(); ++i)
       {
         double t[3];
         n->GetTuple(i, t);
-        std::copy(t, t + 3, &c.Normals[3 * i]);
+        c.Normals[i] = Vec3(float(t[0]), float(t[1]), float(t[2]));
       }
     }
     return c;
@@ -374,84 +394,79 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   const bool shared = mode == FLAT || (pointNormals && (!colors || cellFlag == 0));
   const std::size_t nTriangles = mesh.FaceOf.size();
   const std::size_t nVertices = shared ? static_cast<std::size_t>(pd->GetNumberOfPoints()) : 3 * nTriangles;
-  // Only what the mode reads: positions and normals for Phong, colours for Gouraud and for
-  // Phong's scalar colours.
+  Options options;
+  options.CullBackFaces = settings.CullBackFaces ||
+    (settings.SkipHiddenBackFaces && BackFacesHidden(mesh, model, mvp));
+  const bool backFaces = !options.CullBackFaces; // else no back-side lighting is needed
+  // Only what the mode reads: object-space points and normals per corner for Phong without
+  // shared vertices, colours for Gouraud and for Phong's scalar colours.
   const bool perPixel = mode == PHONG, perVertexColor = mode == GOURAUD || (perPixel && lighting.ScalarColors);
   VertexOutputs& out = this->Out;
   out.Clip.resize(nVertices);
-  const bool perPixelPosition = perPixel && lighting.ReadsPosition();
-  out.Positions.resize(perPixelPosition ? nVertices : 0);
-  out.Normals.resize(perPixel ? nVertices : 0);
+  out.CornerPoints.resize(perPixel && !shared ? nVertices : 0);
+  out.CornerNormals.resize(perPixel && !shared ? nVertices : 0);
   out.FrontColors.resize(perVertexColor ? nVertices : 0);
   out.BackColors.resize(mode == GOURAUD ? nVertices : 0);
   this->Triangles.resize(shared ? 0 : nTriangles);
   const glm::mat4 mvpF(mvp), modelF(model);
   const glm::mat3 normalF(normalMatrix);
-  const float* P = mesh.Points.data();
-  auto faceNormal = [&](std::size_t f) { // per face, not per vertex: in double
-    const double* n = &mesh.Faces.Normals[3 * f];
-    return n[0] == 0 && n[1] == 0 && n[2] == 0
-      ? Vec3(0.f)
-      : Vec3(glm::normalize(normalMatrix * glm::dvec3(n[0], n[1], n[2])));
-  };
+  const Vec3* P = mesh.Points.data();
+  const Vec3* N = mesh.Normals.data();
   // Vertex i of the draw at input point `point`, with object-space normal `n` and colour.
   auto makeVertex = [&](std::size_t i, std::size_t point, const Vec3& n, const Vec3& color) {
-    const glm::vec4 p(P[3 * point], P[3 * point + 1], P[3 * point + 2], 1.f);
+    const glm::vec4 p(P[point], 1.f);
     out.Clip[i] = mvpF * p;
-    if (mode == FLAT)
+    if (perVertexColor && mode != GOURAUD)
     {
-      return;
+      out.FrontColors[i] = color; // the scalar colour, lit per pixel
     }
-    const Vec3 world(modelF * p);
-    if (perPixel)
+    if (mode != GOURAUD)
     {
-      if (perPixelPosition)
-      {
-        out.Positions[i] = world;
-      }
-      out.Normals[i] = n;
-      if (perVertexColor)
-      {
-        out.FrontColors[i] = color; // the scalar colour, lit per pixel
-      }
-      return;
+      return; // flat and Phong light per face or per pixel
     }
-    out.FrontColors[i] = lighting.Shade(world, n, true, color);
-    out.BackColors[i] = lighting.Shade(world, n, false, color);
-  };
-  const float* N = mesh.Normals.data();
-  auto pointNormal = [&](std::size_t point) {
-    return phong::safeNormalize(normalF * Vec3(N[3 * point], N[3 * point + 1], N[3 * point + 2]));
+    const Vec3 world(modelF * p), normal = phong::safeNormalize(normalF * n);
+    out.FrontColors[i] = lighting.Shade(world, normal, true, color);
+    out.BackColors[i] = backFaces ? lighting.Shade(world, normal, false, color) : Vec3(0.f);
   };
   if (shared) // the hot path: one pass over the points, raw float arrays, float matrices
   {
     ParallelFor(nVertices, [&](std::size_t i) {
-      makeVertex(i, i, mode == FLAT ? Vec3(0.f) : pointNormal(i), colorOf(static_cast<vtkIdType>(i)));
+      makeVertex(i, i, mode == GOURAUD ? N[i] : Vec3(0.f), colorOf(static_cast<vtkIdType>(i)));
     });
   }
   else ParallelFor(nTriangles, [&](std::size_t t) {
     const std::int32_t face = mesh.FaceOf[t];
     Triangle& tri = this->Triangles[t];
     tri.Face = face;
+    const double* fn = &mesh.Faces.Normals[3 * static_cast<std::size_t>(face)];
     for (int k = 0; k < 3; ++k)
     {
       const std::size_t point = mesh.Corners[3 * t + k];
-      const Vec3 n = pointNormals ? pointNormal(point) : faceNormal(static_cast<std::size_t>(face));
+      const Vec3 n = pointNormals ? N[point] : Vec3(float(fn[0]), float(fn[1]), float(fn[2]));
       const Vec3 color = cellFlag == 1 ? colorOf(mesh.CellOf[face]) : colorOf(static_cast<vtkIdType>(point));
       tri.Index[k] = static_cast<std::uint32_t>(3 * t + k);
       makeVertex(3 * t + k, point, n, color);
+      if (perPixel)
+      {
+        out.CornerPoints[3 * t + k] = P[point];
+        out.CornerNormals[3 * t + k] = n;
+      }
     }
   });
   if (mode == FLAT)
   {
-    // One evaluation per face at its centroid: the seed's flat shading.
+    // One evaluation per face at its centroid: the seed's flat shading; the back side's only
+    // when back faces can be seen.
     const std::size_t nFaces = mesh.CellOf.size();
     this->FaceColors.resize(2 * nFaces);
+    const bool position = lighting.ReadsPosition();
     ParallelFor(nFaces, [&](std::size_t f) {
       const double* c = &mesh.Faces.Centroids[3 * f];
-      const Vec3 p(model * glm::dvec4(c[0], c[1], c[2], 1.0));
-      Vec3 color = cellFlag == 1 ? colorOf(mesh.CellOf[f]) : Vec3(0.f);
-      if (cellFlag != 1)
+      const double* n = &mesh.Faces.Normals[3 * f];
+      const Vec3 p = position ? Vec3(modelF * glm::vec4(float(c[0]), float(c[1]), float(c[2]), 1.f)) : Vec3(0.f);
+      const Vec3 normal = phong::safeNormalize(normalF * Vec3(float(n[0]), float(n[1]), float(n[2])));
+      Vec3 color = cellFlag == 1 ? colorOf(mesh.CellOf[f]) : Vec3(rgba ? 0.f : 1.f);
+      if (cellFlag != 1 && rgba)
       {
         // Point colours: their mean over the face (one colour per face, like its lighting).
         const long long b = mesh.FaceOffsets[f], e = mesh.FaceOffsets[f + 1];
@@ -460,16 +475,19 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
           color += colorOf(mesh.FacePoints[k]) / float(e - b);
         }
       }
-      this->FaceColors[2 * f] = lighting.Shade(p, faceNormal(f), true, color);
-      this->FaceColors[2 * f + 1] = lighting.Shade(p, faceNormal(f), false, color);
+      this->FaceColors[2 * f] = lighting.Shade(p, normal, true, color);
+      this->FaceColors[2 * f + 1] = backFaces ? lighting.Shade(p, normal, false, color) : Vec3(0.f);
     });
   }
   const auto t1 = Clock::now();
-  Options options;
-  options.CullBackFaces = settings.CullBackFaces ||
-    (settings.SkipHiddenBackFaces && BackFacesHidden(mesh, model, mvp));
-  const Statistics stats = this->Raster.draw(this->FB, out.Clip, shared ? mesh.Shared : this->Triangles,
-    PassShader{ mode, &lighting, this->FaceColors.data(), &out }, options);
+  PassShader shader{ mode, &lighting, this->FaceColors.data(), &out, nullptr, nullptr, modelF, normalF };
+  if (perPixel)
+  {
+    shader.Points = lighting.ReadsPosition() ? (shared ? P : out.CornerPoints.data()) : nullptr;
+    shader.Normals = shared ? N : out.CornerNormals.data();
+  }
+  const Statistics stats =
+    this->Raster.draw(this->FB, out.Clip, shared ? mesh.Shared : this->Triangles, shader, options);
   report.SetupMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
   report.RasterMs += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
   report.Triangles += stats.TrianglesIn;

@@ -314,6 +314,9 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
   const std::int64_t step = std::int64_t(1) << SubPixelBits, half = step / 2;
   std::size_t count = 0;
   int minX = tb.MinX, minY = tb.MinY, maxX = tb.MaxX, maxY = tb.MaxY; // locals: no aliasing
+  float *depth = tb.Depth.data(), *lambda0 = tb.L0.data(), *lambda1 = tb.L1.data();
+  Ref* visibleRef = tb.Triangle.data();
+  std::uint16_t* hits = fb.Hits.data();
   for (const Chunk& chunk : this->Chunks) // submission order: deterministic depth ties
   {
     for (const Ref ref : chunk.Bins[static_cast<std::size_t>(tile)])
@@ -333,47 +336,62 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
       const std::int64_t b0 = detail::fillBias(X1, Y1, X2, Y2);
       const std::int64_t b1 = detail::fillBias(X2, Y2, X0, Y0);
       const std::int64_t b2 = detail::fillBias(X0, Y0, X1, Y1);
-      const std::int64_t d0 = -(Y2 - Y1) * step, d1 = -(Y0 - Y2) * step, d2 = -(Y1 - Y0) * step;
       float invArea = 0.0f; // only once a sample is covered: many small triangles cover none
       bool visible = false;
-      for (int y = y0; y <= y1; ++y)
-      {
-        const std::int64_t py = y * step + half, px0 = x0 * step + half; // pixel centres
-        // Edge functions at the row's first sample, then stepped by one pixel.
-        std::int64_t e0 = detail::edge(X1, Y1, X2, Y2, px0, py) + b0;
-        std::int64_t e1 = detail::edge(X2, Y2, X0, Y0, px0, py) + b1;
-        std::int64_t e2 = detail::edge(X0, Y0, X1, Y1, px0, py) + b2;
-        const std::size_t row = static_cast<std::size_t>(y - ty0) * TileSize - tx0;
-        for (int x = x0; x <= x1; ++x, e0 += d0, e1 += d1, e2 += d2)
+      // A covered sample at (x, y), its edge functions e0, e1 without the bias: depth test,
+      // then the visibility buffer.
+      auto sample = [&](int x, int y, std::int64_t e0, std::int64_t e1) {
+        if (options.CountHits)
         {
-          if ((e0 | e1 | e2) < 0)
+          ++hits[static_cast<std::size_t>(y) * fb.Width + x];
+        }
+        if (invArea == 0.0f)
+        {
+          invArea = 1.0f / static_cast<float>(detail::edge(X0, Y0, X1, Y1, X2, Y2)); // > 0
+        }
+        // Screen-space barycentrics, then depth, affine in screen space.
+        const float l0 = static_cast<float>(e0) * invArea;
+        const float l1 = static_cast<float>(e1) * invArea;
+        const float l2 = 1.0f - l0 - l1;
+        const float z = l0 * Z[0] + l1 * Z[1] + l2 * Z[2];
+        const std::size_t i = static_cast<std::size_t>(y - ty0) * TileSize + (x - tx0);
+        if (z < 0.0f || z > 1.0f || (options.DepthTest && z > depth[i]))
+        {
+          return; // beyond the far plane, or hidden (LEQUAL passes ties)
+        }
+        depth[i] = z;
+        visibleRef[i] = ref;
+        lambda0[i] = l0;
+        lambda1[i] = l1;
+        visible = true;
+        ++count;
+      };
+      if (x0 == x1 && y0 == y1) // one candidate sample: most triangles of a dense mesh
+      {
+        const std::int64_t px = x0 * step + half, py = y0 * step + half;
+        const std::int64_t e0 = detail::edge(X1, Y1, X2, Y2, px, py), e1 = detail::edge(X2, Y2, X0, Y0, px, py);
+        if (((e0 + b0) | (e1 + b1) | (detail::edge(X0, Y0, X1, Y1, px, py) + b2)) >= 0)
+        {
+          sample(x0, y0, e0, e1);
+        }
+      }
+      else
+      {
+        const std::int64_t d0 = -(Y2 - Y1) * step, d1 = -(Y0 - Y2) * step, d2 = -(Y1 - Y0) * step;
+        for (int y = y0; y <= y1; ++y)
+        {
+          const std::int64_t py = y * step + half, px0 = x0 * step + half; // pixel centres
+          // Edge functions at the row's first sample, then stepped by one pixel.
+          std::int64_t e0 = detail::edge(X1, Y1, X2, Y2, px0, py) + b0;
+          std::int64_t e1 = detail::edge(X2, Y2, X0, Y0, px0, py) + b1;
+          std::int64_t e2 = detail::edge(X0, Y0, X1, Y1, px0, py) + b2;
+          for (int x = x0; x <= x1; ++x, e0 += d0, e1 += d1, e2 += d2)
           {
-            continue; // outside (or on an edge the fill rule gives to the neighbour)
+            if ((e0 | e1 | e2) >= 0) // else outside, or on an edge the fill rule gives away
+            {
+              sample(x, y, e0 - b0, e1 - b1);
+            }
           }
-          if (options.CountHits)
-          {
-            ++fb.Hits[static_cast<std::size_t>(y) * fb.Width + x];
-          }
-          if (invArea == 0.0f)
-          {
-            invArea = 1.0f / static_cast<float>(detail::edge(X0, Y0, X1, Y1, X2, Y2)); // > 0
-          }
-          // Screen-space barycentrics (bias removed), then depth, affine in screen space.
-          const float l0 = static_cast<float>(e0 - b0) * invArea;
-          const float l1 = static_cast<float>(e1 - b1) * invArea;
-          const float l2 = 1.0f - l0 - l1;
-          const float z = l0 * Z[0] + l1 * Z[1] + l2 * Z[2];
-          const std::size_t i = row + x;
-          if (z < 0.0f || z > 1.0f || (options.DepthTest && z > tb.Depth[i]))
-          {
-            continue; // beyond the far plane, or hidden (LEQUAL passes ties)
-          }
-          tb.Depth[i] = z;
-          tb.Triangle[i] = ref;
-          tb.L0[i] = l0;
-          tb.L1[i] = l1;
-          visible = true;
-          ++count;
         }
       }
       if (visible)
