@@ -80,21 +80,11 @@ struct ActorLighting
   }
 
   /// VTK's one-headlight shortcut applies (its "light complexity 1", VTK's default scene): the
-  /// per-pixel loop then calls phong::shadeVTKHeadlight() directly, inlined.
+  /// per-pixel loop then uses phong::VTKHeadlight directly, inlined.
   bool HeadlightOnly() const
   {
     return this->Lighting && this->VTKCompatible && !this->ScalarColors && this->Scene->VTKHeadlightOnly &&
       this->Scene->NumberOfLights == 1;
-  }
-
-  /// Shade() when HeadlightOnly().
-  Vec3 Headlight(Vec3 n, bool front) const
-  {
-    if (!front && this->TwoSided)
-    {
-      n = -n; // gl_FrontFacing == false
-    }
-    return phong::shadeVTKHeadlight(front ? this->Front : this->Back, *this->Scene, n);
   }
 
   /// Colour of a surface point; `color` (scalar colour) replaces Ca and Cd when ScalarColors.
@@ -185,6 +175,9 @@ struct PassShader
       }
       return;
     }
+    const phong::VTKHeadlight<float> front(this->Lighting->Front, *this->Lighting->Scene),
+      back(this->Lighting->Back, *this->Lighting->Scene);
+    const bool flip = this->Lighting->TwoSided; // gl_FrontFacing == false: the flipped normal
     Vec3 normals[Rasterizer::ShadeBatch];
     for (int j = 0; j < count; ++j)
     {
@@ -192,7 +185,7 @@ struct PassShader
     }
     for (int j = 0; j < count; ++j)
     {
-      colors[j] = this->Lighting->Headlight(normals[j], f[j].Front);
+      colors[j] = f[j].Front ? front(normals[j]) : back(flip ? -normals[j] : normals[j]);
     }
   }
 

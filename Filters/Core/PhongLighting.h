@@ -105,16 +105,27 @@ inline Vec3<T> reflectAbout(const Vec3<T>& l, const Vec3<T>& n, T NoL)
   return T(2) * NoL * n - l;
 }
 
-/// x^n for x >= 0: whole exponents up to 1024 (the usual shininess) by repeated squaring,
-/// a handful of multiplications instead of a pow() call, within a few ulp of std::pow; others
-/// through std::pow. 0^0 = 1, as std::pow defines it.
+/// x ↦ x^n for x >= 0, with n fixed: whole exponents up to 1024 (the usual shininess) by
+/// repeated squaring, a handful of multiplications instead of a pow() call, within a few ulp
+/// of std::pow; others through std::pow. 0^0 = 1, as std::pow defines it. Deciding which once
+/// lets a caller raise many values to one shininess without re-checking it.
 template <typename T>
-inline T powNonNegative(T x, T n)
+struct Power
 {
-  if (n >= T(0) && n <= T(1024) && n == static_cast<T>(static_cast<int>(n)))
+  explicit Power(T n)
+    : N(n)
+    , Whole(n >= T(0) && n <= T(1024) && n == static_cast<T>(static_cast<int>(n)))
+    , E(this->Whole ? static_cast<int>(n) : 0)
   {
+  }
+  T operator()(T x) const
+  {
+    if (!this->Whole)
+    {
+      return std::pow(x, this->N);
+    }
     T result(1), base = x;
-    for (int e = static_cast<int>(n); e > 0; e >>= 1)
+    for (int e = this->E; e > 0; e >>= 1)
     {
       if (e & 1)
       {
@@ -124,7 +135,16 @@ inline T powNonNegative(T x, T n)
     }
     return result;
   }
-  return std::pow(x, n);
+  T N;
+  bool Whole;
+  int E;
+};
+
+/// x^n for x >= 0 (see Power).
+template <typename T>
+inline T powNonNegative(T x, T n)
+{
+  return Power<T>(n)(x);
 }
 
 /// max(c, 0)^n; shininess is never negative here.
@@ -234,18 +254,37 @@ inline Vec3<T> shade(const Material<T>& m, const Scene<T>& s, const Vec3<T>& p, 
   return ambient + sum;
 }
 
-/// shadeVTK()'s headlight-only shortcut: diffuse max(1e-6, N·z), specular diffuse^n. Small, so
-/// that per-pixel callers inline it.
+/// shadeVTK()'s headlight-only shortcut: diffuse max(1e-6, N·z), specular diffuse^n. What does
+/// not depend on the point is computed once, so one object can shade many points.
+template <typename T>
+struct VTKHeadlight
+{
+  VTKHeadlight(const Material<T>& m, const Scene<T>& s)
+    : Ambient(m.Ambient * m.AmbientColor)
+    , KdCd(m.Diffuse * m.DiffuseColor)
+    , KsCs(m.Specular * m.SpecularColor)
+    , LightColor(s.Lights[0].Color)
+    , Axis(s.Eye.Direction)
+    , Specular(m.Specular != T(0))
+    , Shininess(m.SpecularPower)
+  {
+  }
+  Vec3<T> operator()(const Vec3<T>& n) const
+  {
+    const T NoZ = glm::dot(n, this->Axis);
+    const T df = NoZ > T(1e-6) ? NoZ : T(1e-6);
+    const T sf = this->Specular ? this->Shininess(df) : T(0); // none when ks = 0
+    return this->Ambient + this->LightColor * (df * this->KdCd + sf * this->KsCs);
+  }
+  Vec3<T> Ambient, KdCd, KsCs, LightColor, Axis;
+  bool Specular;
+  Power<T> Shininess;
+};
+
 template <typename T>
 inline Vec3<T> shadeVTKHeadlight(const Material<T>& m, const Scene<T>& s, const Vec3<T>& n)
 {
-  const Vec3<T> ambient = m.Ambient * m.AmbientColor;
-  const Vec3<T> kdCd = m.Diffuse * m.DiffuseColor;
-  const Vec3<T> ksCs = m.Specular * m.SpecularColor;
-  const T NoZ = glm::dot(n, s.Eye.Direction);
-  const T df = NoZ > T(1e-6) ? NoZ : T(1e-6);
-  const T sf = m.Specular != T(0) ? powNonNegative(df, m.SpecularPower) : T(0); // none when ks = 0
-  return ambient + s.Lights[0].Color * (df * kdCd + sf * ksCs);
+  return VTKHeadlight<T>(m, s)(n);
 }
 
 /// shadeVTK() with its lights: sign(df)-gated diffuse, Phong specular with VTK's 1e-5 floor.
