@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace phong
 {
@@ -51,28 +52,37 @@ void Framebuffer::clear(const glm::vec3& background)
   {
     return;
   }
+  std::uint32_t bgBytes; // the four bytes as one word, so a row fills with word stores
+  std::memcpy(&bgBytes, bg, sizeof(bgBytes));
   tbb::parallel_for(tbb::blocked_range<int>(y0, y1 + 1, 16), [&](const tbb::blocked_range<int>& rows) {
+    const std::size_t n = static_cast<std::size_t>(x1 - x0 + 1);
     for (int y = rows.begin(); y != rows.end(); ++y)
     {
-      const std::size_t b = static_cast<std::size_t>(y) * this->Width;
-      for (std::size_t i = b + x0; i <= b + x1; ++i)
+      // Plane by plane, a run per row: loops the compiler turns into wide stores.
+      const std::size_t b = static_cast<std::size_t>(y) * this->Width + x0;
+      float* color = &this->Color[3 * b];
+      for (std::size_t i = 0; i < n; ++i)
       {
-        this->Color[3 * i] = background.x;
-        this->Color[3 * i + 1] = background.y;
-        this->Color[3 * i + 2] = background.z;
-        this->Depth[i] = 1.0f;
-        if (faces)
+        color[3 * i] = background.x;
+        color[3 * i + 1] = background.y;
+        color[3 * i + 2] = background.z;
+      }
+      std::fill_n(&this->Depth[b], n, 1.0f);
+      if (faces)
+      {
+        std::fill_n(&this->Face[b], n, -1);
+      }
+      if (bytes)
+      {
+        std::uint8_t* out = &this->Bytes[4 * b];
+        for (std::size_t i = 0; i < n; ++i)
         {
-          this->Face[i] = -1;
+          std::memcpy(out + 4 * i, &bgBytes, sizeof(bgBytes));
         }
-        if (bytes)
-        {
-          std::copy(bg, bg + 4, &this->Bytes[4 * i]);
-        }
-        if (hits)
-        {
-          this->Hits[i] = 0;
-        }
+      }
+      if (hits)
+      {
+        std::fill_n(&this->Hits[b], n, std::uint16_t(0));
       }
     }
   });

@@ -72,7 +72,7 @@ Timing Measure(vtkPolyDataMapper* mapper, int width, int height, int msaa, vtkSo
 int main(int argc, char* argv[])
 {
   const bool quick = argc > 1 && !std::strcmp(argv[1], "--quick");
-  const int width = quick ? 640 : 1920, height = quick ? 360 : 1080, frames = quick ? 1 : 7;
+  const int width = quick ? 640 : 1920, height = quick ? 360 : 1080, frames = quick ? 1 : 11;
   const std::vector<int> thetas = quick ? std::vector<int>{ 100 } : std::vector<int>{ 100, 300, 708 };
   std::printf("Render benchmark, %dx%d, median of %d frames (ms); VTK on Mesa llvmpipe\n\n", width,
     height, frames);
