@@ -117,7 +117,7 @@ struct ActorLighting
 /// The vertex stage's outputs, one entry per vertex, each filled only when the mode reads it.
 struct VertexOutputs
 {
-  std::vector<glm::vec4> Clip;
+  std::vector<glm::vec4> Clip; ///< one vertex per corner only (shared: the rasteriser transforms the points)
   /// Phong with one vertex per corner: object-space positions and normals (with shared
   /// vertices the shader reads the mesh's own).
   std::vector<Vec3> CornerPoints, CornerNormals;
@@ -148,20 +148,6 @@ struct PassShader
   Vec3 WorldNormal(const Fragment& f) const
   {
     return phong::safeNormalize(this->NormalMatrix * interpolate(this->Normals, f));
-  }
-
-  /// Asks for what operator() will read of three vertices (the rasteriser calls this first).
-  void prefetch(const std::uint32_t* index) const
-  {
-    const Vec3* data = this->Mode == vtkPhongSoftwareRenderer::PHONG ? this->Normals
-      : this->Mode == vtkPhongSoftwareRenderer::GOURAUD             ? this->Out->FrontColors.data()
-                                                                    : nullptr;
-    for (int k = 0; data && k < 3; ++k)
-    {
-#if defined(__GNUC__) || defined(__clang__)
-      __builtin_prefetch(data + index[k]);
-#endif
-    }
   }
 
   /// A batch: the mode's branch once, the normals of all fragments, then their lighting.
@@ -395,7 +381,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   // shared vertices, colours for Gouraud and for Phong's scalar colours.
   const bool perPixel = mode == PHONG, perVertexColor = mode == GOURAUD || (perPixel && lighting.ScalarColors);
   VertexOutputs& out = this->Out;
-  out.Clip.resize(nVertices);
+  out.Clip.resize(shared ? 0 : nVertices); // shared vertices: the rasteriser transforms the points
   out.CornerPoints.resize(perPixel && !shared ? nVertices : 0);
   out.CornerNormals.resize(perPixel && !shared ? nVertices : 0);
   out.FrontColors.resize(perVertexColor ? nVertices : 0);
@@ -408,7 +394,10 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   // Vertex i of the draw at input point `point`, with object-space normal `n` and colour.
   auto makeVertex = [&](std::size_t i, std::size_t point, const Vec3& n, const Vec3& color) {
     const glm::vec4 p(P[point], 1.f);
-    out.Clip[i] = mvpF * p;
+    if (!shared)
+    {
+      out.Clip[i] = mvpF * p;
+    }
     if (perVertexColor && mode != GOURAUD)
     {
       out.FrontColors[i] = color; // the scalar colour, lit per pixel
@@ -421,13 +410,13 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
     out.FrontColors[i] = lighting.Shade(world, normal, true, color);
     out.BackColors[i] = backFaces ? lighting.Shade(world, normal, false, color) : Vec3(0.f);
   };
-  if (shared) // the hot path: one pass over the points, raw float arrays, float matrices
+  if (shared && perVertexColor) // colours per point (lit for Gouraud); nothing else per vertex
   {
     ParallelFor(nVertices, [&](std::size_t i) {
       makeVertex(i, i, mode == GOURAUD ? N[i] : Vec3(0.f), colorOf(static_cast<vtkIdType>(i)));
     });
   }
-  else ParallelFor(nTriangles, [&](std::size_t t) {
+  else if (!shared) ParallelFor(nTriangles, [&](std::size_t t) {
     const std::int32_t face = mesh.FaceOf[t];
     Triangle& tri = this->Triangles[t];
     tri.Face = face;
@@ -479,8 +468,8 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
     shader.Points = lighting.ReadsPosition() ? (shared ? P : out.CornerPoints.data()) : nullptr;
     shader.Normals = shared ? N : out.CornerNormals.data();
   }
-  const Statistics stats =
-    this->Raster.draw(this->FB, out.Clip, shared ? mesh.Shared : this->Triangles, shader, options);
+  const Vertices vertices = shared ? Vertices::FromPoints(P, nVertices, mvpF) : Vertices::FromClip(out.Clip);
+  const Statistics stats = this->Raster.draw(this->FB, vertices, shared ? mesh.Shared : this->Triangles, shader, options);
   report.SetupMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
   report.RasterMs += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
   report.Triangles += stats.TrianglesIn;

@@ -145,7 +145,7 @@ void clipPolygon(std::vector<Rasterizer::ClippedVertex>& poly, std::vector<Raste
 }
 } // namespace
 
-void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip,
+void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
   const std::vector<Triangle>& triangles, const Options& options)
 {
   this->TilesX = (fb.Width + TileSize - 1) / TileSize;
@@ -155,7 +155,7 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip
   // The chunking depends on the triangle count only, never on the number of threads.
   const std::size_t nChunks = std::min<std::size_t>(64, n / 8192 + 1);
   this->Chunks.resize(nChunks);
-  const std::uint32_t nVertices = static_cast<std::uint32_t>(clip.size());
+  const std::uint32_t nVertices = static_cast<std::uint32_t>(vertices.Count);
   const float W = static_cast<float>(fb.Width), H = static_cast<float>(fb.Height);
   const float gx = 1.0f + 2.0f * GuardBandPixels / W, gy = 1.0f + 2.0f * GuardBandPixels / H;
   const std::int64_t step = std::int64_t(1) << SubPixelBits, half = step / 2;
@@ -181,14 +181,15 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip
     v.Z = c.z * v.InvW * 0.5f + 0.5f;
     return v;
   };
-  this->Projected.resize(clip.size());
-  this->Flags.resize(clip.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, clip.size(), 8192),
+  this->Projected.resize(vertices.Count);
+  this->Flags.resize(vertices.Count);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.Count, 8192),
     [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i)
       {
-        this->Projected[i] = project(clip[i]);
-        this->Flags[i] = flags(clip[i]);
+        const glm::vec4 c = vertices[i];
+        this->Projected[i] = project(c);
+        this->Flags[i] = flags(c);
       }
     });
 
@@ -262,8 +263,8 @@ void Rasterizer::setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip
         // where positions and vertex weights are linear, then fan-triangulate.
         ++chunk.ClippedSources;
         const std::uint32_t source = static_cast<std::uint32_t>(t);
-        poly.assign({ { clip[tri.Index[0]], { 1, 0, 0 }, source }, { clip[tri.Index[1]], { 0, 1, 0 }, source },
-          { clip[tri.Index[2]], { 0, 0, 1 }, source } });
+        poly.assign({ { vertices[tri.Index[0]], { 1, 0, 0 }, source },
+          { vertices[tri.Index[1]], { 0, 1, 0 }, source }, { vertices[tri.Index[2]], { 0, 0, 1 }, source } });
         clipPolygon(poly, scratch, [](const glm::vec4& p) { return p.z + p.w; });
         clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gx * p.w - p.x; });
         clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gx * p.w + p.x; });

@@ -21,6 +21,7 @@
 
 #include <glm/vec3.hpp>
 #include <tbb/enumerable_thread_specific.h>
+#include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
 #include <cstdint>
@@ -36,6 +37,37 @@ struct Triangle
 {
   std::uint32_t Index[3];
   std::int32_t Face;
+};
+
+/// The draw's vertices as the rasteriser reads them: clip-space positions, or points with the
+/// matrix that takes them to clip space (applied on the fly, so a caller whose vertices need
+/// only that transform copies nothing per frame). OpenGL convention: −w ≤ z ≤ w is visible.
+struct Vertices
+{
+  const glm::vec4* Clip = nullptr;
+  const glm::vec3* Points = nullptr;
+  glm::mat4 ToClip{ 1.f };
+  std::size_t Count = 0;
+
+  glm::vec4 operator[](std::size_t i) const
+  {
+    return this->Clip ? this->Clip[i] : this->ToClip * glm::vec4(this->Points[i], 1.f);
+  }
+  static Vertices FromClip(const std::vector<glm::vec4>& clip)
+  {
+    Vertices v;
+    v.Clip = clip.data();
+    v.Count = clip.size();
+    return v;
+  }
+  static Vertices FromPoints(const glm::vec3* points, std::size_t count, const glm::mat4& toClip)
+  {
+    Vertices v;
+    v.Points = points;
+    v.ToClip = toClip;
+    v.Count = count;
+    return v;
+  }
 };
 
 /// A visible pixel, as the shader sees it: the draw's vertices it lies between, with their
@@ -105,21 +137,25 @@ struct Statistics
 /// The per-fragment shader, called once per pixel with the fragment left visible by the draw
 /// (tinyrenderer's IShader::fragment, as a template parameter so the loop inlines it):
 ///   glm::vec3 operator()(const Fragment& f) const;
-/// and optionally
-///   void shade(const Fragment* f, int count, glm::vec3* colors) const; // ≤ ShadeBatch at once
-///   void prefetch(const std::uint32_t* index) const; // hint: fetch what shading reads of them
-/// (prefetch is called for every visible fragment of a tile before the tile is shaded).
+/// and optionally, to shade a batch at once (≤ ShadeBatch fragments):
+///   void shade(const Fragment* f, int count, glm::vec3* colors) const;
 
 /// Triangle set-up and binning for one draw; rasterize() then shades every tile.
 class Rasterizer
 {
 public:
   /// Draws the triangles into fb with `shader`; may be called several times per frame (one
-  /// call per actor); depth testing spans calls. `clip` holds the vertices' clip-space
-  /// positions (OpenGL convention: −w ≤ z ≤ w is visible).
+  /// call per actor); depth testing spans calls.
   template <typename Shader>
-  Statistics draw(Framebuffer& fb, const std::vector<glm::vec4>& clip,
-    const std::vector<Triangle>& triangles, const Shader& shader, const Options& options);
+  Statistics draw(Framebuffer& fb, const Vertices& vertices, const std::vector<Triangle>& triangles,
+    const Shader& shader, const Options& options);
+  /// The same with clip-space positions.
+  template <typename Shader>
+  Statistics draw(Framebuffer& fb, const std::vector<glm::vec4>& clip, const std::vector<Triangle>& triangles,
+    const Shader& shader, const Options& options)
+  {
+    return this->draw(fb, Vertices::FromClip(clip), triangles, shader, options);
+  }
 
   static constexpr int TileShift = 6, TileSize = 1 << TileShift;
   static constexpr int ShadeBatch = 64; ///< fragments per shade() call
@@ -187,7 +223,7 @@ public:
   };
 
 private:
-  void setup(const Framebuffer& fb, const std::vector<glm::vec4>& clip,
+  void setup(const Framebuffer& fb, const Vertices& vertices,
     const std::vector<Triangle>& triangles, const Options& options);
   /// The triangle `ref` names, counter-clockwise.
   Resolved resolve(Ref ref, const std::vector<Triangle>& triangles) const;

@@ -27,18 +27,6 @@ struct DenormalsAreZero
 #endif
 };
 
-/// shader.prefetch(index) when the shader has it (a hint to fetch the three vertices' data).
-template <typename Shader>
-inline auto prefetchVertices(const Shader& shader, const std::uint32_t* index, int)
-  -> decltype(shader.prefetch(index), void())
-{
-  shader.prefetch(index);
-}
-template <typename Shader>
-inline void prefetchVertices(const Shader&, const std::uint32_t*, long)
-{
-}
-
 /// shader.shade(fragments, count, colors) when the shader shades batches, else operator() on
 /// each: a batch lets a shader decide its branches once and keep independent pixels in flight.
 template <typename Shader>
@@ -73,10 +61,10 @@ inline std::int64_t fillBias(std::int64_t ax, std::int64_t ay, std::int64_t bx, 
 } // namespace detail
 
 template <typename Shader>
-Statistics Rasterizer::draw(Framebuffer& fb, const std::vector<glm::vec4>& clip,
-  const std::vector<Triangle>& triangles, const Shader& shader, const Options& options)
+Statistics Rasterizer::draw(Framebuffer& fb, const Vertices& vertices, const std::vector<Triangle>& triangles,
+  const Shader& shader, const Options& options)
 {
-  this->setup(fb, clip, triangles, options);
+  this->setup(fb, vertices, triangles, options);
   Statistics stats;
   stats.TrianglesIn = triangles.size();
   bool empty = fb.MinX > fb.MaxX;
@@ -136,19 +124,6 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
   const Shader& shader) const
 {
   const bool bytes = !fb.Bytes.empty(), faces = !fb.Face.empty();
-  // First ask for the vertex data of every visible fragment, then shade: the requests overlap
-  // instead of each pixel waiting for its scattered vertices in turn.
-  for (int y = tb.MinY; y <= tb.MaxY; ++y)
-  {
-    for (int x = tb.MinX; x <= tb.MaxX; ++x)
-    {
-      const Ref ref = tb.Triangle[(y - tb.Y0) * TileSize + (x - tb.X0)];
-      if (!(ref & ClippedBit)) // also skips None
-      {
-        detail::prefetchVertices(shader, triangles[ref & IndexMask].Index, 0);
-      }
-    }
-  }
   // Visible fragments in batches: shade a batch, then write it.
   Fragment f[ShadeBatch];
   glm::vec3 colors[ShadeBatch];
