@@ -4,6 +4,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cmath>
@@ -183,15 +184,21 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
   };
   this->Projected.resize(vertices.Count);
   this->Flags.resize(vertices.Count);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.Count, 8192),
-    [&](const tbb::blocked_range<std::size_t>& r) {
+  // The union of all flags too: when no vertex is outside the frustum (a mesh wholly in view,
+  // the usual case) the triangle loop needs no per-vertex flags at all.
+  const std::uint8_t anyFlag = tbb::parallel_reduce(
+    tbb::blocked_range<std::size_t>(0, vertices.Count, 8192), std::uint8_t(0),
+    [&](const tbb::blocked_range<std::size_t>& r, std::uint8_t any) {
       for (std::size_t i = r.begin(); i != r.end(); ++i)
       {
         const glm::vec4 c = vertices[i];
         this->Projected[i] = project(c);
         this->Flags[i] = flags(c);
+        any |= this->Flags[i];
       }
-    });
+      return any;
+    },
+    [](std::uint8_t a, std::uint8_t b) { return static_cast<std::uint8_t>(a | b); });
 
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nChunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
     std::vector<ClippedVertex> poly, scratch;
@@ -247,6 +254,12 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
       for (std::size_t t = begin; t < end; ++t)
       {
         const Triangle& tri = triangles[t];
+        if (!anyFlag)
+        {
+          bin(static_cast<Ref>(t), this->Projected[tri.Index[0]], this->Projected[tri.Index[1]],
+            this->Projected[tri.Index[2]]);
+          continue;
+        }
         const std::uint8_t fa = this->Flags[tri.Index[0]], fb_ = this->Flags[tri.Index[1]],
                            fd = this->Flags[tri.Index[2]];
         if (fa & fb_ & fd & ~NeedsClip)
