@@ -25,6 +25,7 @@ namespace
 struct Timing
 {
   double Render = 0, CPU = 0, Upload = 0;
+  double CPUMin = 0; ///< the least-disturbed frame: this machine is shared
 };
 
 /// Median whole-Render() time (and the pass's own times) over `frames` after 2 warm-up frames.
@@ -65,7 +66,7 @@ Timing Measure(vtkPolyDataMapper* mapper, int width, int height, int msaa, vtkSo
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
-  return { median(render), median(cpu), median(upload) };
+  return { median(render), median(cpu), median(upload), *std::min_element(cpu.begin(), cpu.end()) };
 }
 }
 
@@ -76,8 +77,8 @@ int main(int argc, char* argv[])
   const std::vector<int> thetas = quick ? std::vector<int>{ 100 } : std::vector<int>{ 100, 300, 708 };
   std::printf("Render benchmark, %dx%d, median of %d frames (ms); VTK on Mesa llvmpipe\n\n", width,
     height, frames);
-  std::printf("%10s | %10s %10s | %10s %10s | %9s %9s | %9s %9s\n", "triangles", "VTK MSAA0",
-    "VTK MSAA8", "pass 2T", "pass 1T", "CPU 2T", "upload", "VTK0/pass", "VTK8/pass");
+  std::printf("%10s | %10s %10s | %10s %10s | %9s %9s %9s | %9s %9s\n", "triangles", "VTK MSAA0",
+    "VTK MSAA8", "pass 2T", "pass 1T", "CPU 2T", "(min)", "upload", "VTK0/pass", "VTK8/pass");
   for (int theta : thetas)
   {
     vtkNew<vtkSphereSource> sphere;
@@ -96,11 +97,12 @@ int main(int argc, char* argv[])
       vtkNew<vtkSoftwarePhongPass> p;
       pass[threads - 1] = Measure(mapper, width, height, 0, p, frames);
     }
-    std::printf("%10lld | %10.1f %10.1f | %10.1f %10.1f | %9.1f %9.1f | %9.2f %9.2f\n", triangles,
-      vtk0.Render, vtk8.Render, pass[1].Render, pass[0].Render, pass[1].CPU, pass[1].Upload,
+    std::printf("%10lld | %10.1f %10.1f | %10.1f %10.1f | %9.1f %9.1f %9.1f | %9.2f %9.2f\n", triangles,
+      vtk0.Render, vtk8.Render, pass[1].Render, pass[0].Render, pass[1].CPU, pass[1].CPUMin, pass[1].Upload,
       vtk0.Render / pass[1].Render, vtk8.Render / pass[1].Render);
   }
   std::printf("\npass = whole Render() with vtkSoftwarePhongPass (per-pixel Phong, VTK-compatible);\n"
-              "CPU = its vertex stage + rasterise + shade; upload = bytes + textures + quad.\n");
+              "CPU = its vertex stage + rasterise + shade (median, and the fastest frame);\n"
+              "upload = bytes + textures + quad.\n");
   return 0;
 }
