@@ -1,5 +1,6 @@
 #include "vtkPhongSoftwareRenderer.h"
 
+#include "BackFaceCones.h"
 #include "MeshNormals.h"
 #include "PhongLighting.h"
 #include "vtkPhongFaceSet.h"
@@ -201,6 +202,7 @@ struct MeshCache
   phong::FaceGeometry Faces;          ///< object-space face normals and centroids
   std::vector<Vec3> Points, Normals;  ///< object space, as floats (normals: if the data has them)
   std::vector<Triangle> Shared;       ///< the triangles over shared point ids
+  std::vector<phong::raster::NormalCone> Cones; ///< of Shared's blocks, when ClosedOutward
   bool ClosedOutward = false;         ///< closed, consistently outward (see isClosedAndOutward)
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
   std::string Error;
@@ -226,6 +228,14 @@ bool BackFacesHidden(const MeshCache& mesh, const glm::dmat4& model, const glm::
   }
   return true;
 }
+
+/// The camera as back-face culling needs it, in world coordinates.
+struct View
+{
+  bool Parallel = false;
+  glm::dvec3 Position{ 0.0 };  ///< the eye
+  glm::dvec3 Direction{ 0.0 }; ///< of projection: from the eye into the scene
+};
 
 template <typename F>
 void ParallelFor(std::size_t n, F&& f)
@@ -301,11 +311,16 @@ struct vtkPhongSoftwareRenderer::Internals
         c.Normals[i] = Vec3(float(t[0]), float(t[1]), float(t[2]));
       }
     }
+    if (c.ClosedOutward)
+    {
+      c.Cones = phong::raster::buildNormalCones(c.Points.data(), c.Shared);
+    }
     return c;
   }
 
-  void DrawActor(vtkActor* actor, vtkPolyData* pd, const glm::dmat4& viewProjection,
+  void DrawActor(vtkActor* actor, vtkPolyData* pd, const glm::dmat4& viewProjection, const View& view,
     const phong::Scene<float>& scene, bool twoSided, const Settings& settings, Report& report);
+  std::vector<std::uint8_t> SkipBlocks;
 };
 
 vtkPhongSoftwareRenderer::vtkPhongSoftwareRenderer()
@@ -322,7 +337,7 @@ const phong::raster::Framebuffer& vtkPhongSoftwareRenderer::GetFramebuffer() con
 
 //------------------------------------------------------------------------------
 void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData* pd,
-  const glm::dmat4& viewProjection, const phong::Scene<float>& scene, bool twoSided,
+  const glm::dmat4& viewProjection, const View& view, const phong::Scene<float>& scene, bool twoSided,
   const Settings& settings, Report& report)
 {
   const auto t0 = Clock::now();
@@ -374,8 +389,18 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   const std::size_t nTriangles = mesh.FaceOf.size();
   const std::size_t nVertices = shared ? static_cast<std::size_t>(pd->GetNumberOfPoints()) : 3 * nTriangles;
   Options options;
-  options.CullBackFaces = settings.CullBackFaces ||
-    (settings.SkipHiddenBackFaces && BackFacesHidden(mesh, model, mvp));
+  const bool hidden = settings.SkipHiddenBackFaces && BackFacesHidden(mesh, model, mvp);
+  options.CullBackFaces = settings.CullBackFaces || hidden;
+  if (hidden && !mesh.Cones.empty()) // (per-corner triangles keep Shared's order)
+  {
+    // Whole blocks facing away are not even read (their faces are hidden: exactness at the
+    // silhouette does not matter). In object space, where the cones are.
+    const glm::dmat4 toObject = glm::inverse(model);
+    const glm::dvec3 eye = view.Parallel ? glm::normalize(glm::dmat3(toObject) * view.Direction)
+                                         : glm::dvec3(toObject * glm::dvec4(view.Position, 1.0));
+    phong::raster::markBackFacingBlocks(mesh.Cones, view.Parallel, eye, this->SkipBlocks);
+    options.SkipBlocks = this->SkipBlocks.data();
+  }
   const bool backFaces = !options.CullBackFaces; // else no back-side lighting is needed
   // Only what the mode reads: object-space points and normals per corner for Phong without
   // shared vertices, colours for Gouraud and for Phong's scalar colours.
@@ -490,6 +515,11 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   vtkCamera* camera = renderer->GetActiveCamera();
   const double aspect = height > 0 ? double(width) / double(height) : 1.0;
   const glm::dmat4 viewProjection = ToGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
+  View view;
+  view.Parallel = camera->GetParallelProjection() != 0;
+  view.Position = glm::dvec3(camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
+  const double* dop = camera->GetDirectionOfProjection();
+  view.Direction = glm::dvec3(dop[0], dop[1], dop[2]);
 
   // Lights once per frame, in world coordinates, as vtkRenderer places them.
   std::vector<vtkLight*> on;
@@ -563,7 +593,7 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
       }
       continue;
     }
-    in.DrawActor(actor, pd, viewProjection, scene, renderer->GetTwoSidedLighting() != 0, settings, report);
+    in.DrawActor(actor, pd, viewProjection, view, scene, renderer->GetTwoSidedLighting() != 0, settings, report);
   }
   return report;
 }

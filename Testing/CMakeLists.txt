@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Core tests link no VTK (TTK's examples/c++ spirit): the equation and the kernels alone.
-add_executable(TestCore Cxx/TestPhongLighting.cxx Cxx/TestMeshNormals.cxx Cxx/TestRasterizer.cxx)
+add_executable(TestCore Cxx/TestPhongLighting.cxx Cxx/TestMeshNormals.cxx Cxx/TestRasterizer.cxx
+  Cxx/TestBackFaceCones.cxx)
 target_link_libraries(TestCore PRIVATE PhongShading::Core PhongShading::Raster OpenMeshCore TBB::tbb GTest::gtest_main)
 gtest_discover_tests(TestCore TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 

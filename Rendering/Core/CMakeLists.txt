@@ -1,5 +1,5 @@
 # The VTK-free rasteriser: triangle set-up, clipping, binning and the templated tile loop.
-add_library(PhongShadingRaster STATIC Rasterizer.cxx)
+add_library(PhongShadingRaster STATIC Rasterizer.cxx BackFaceCones.cxx)
 add_library(PhongShading::Raster ALIAS PhongShadingRaster)
 set_target_properties(PhongShadingRaster PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(PhongShadingRaster PUBLIC
@@ -7,5 +7,5 @@ target_include_directories(PhongShadingRaster PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/PhongShading>)
 target_compile_features(PhongShadingRaster PUBLIC cxx_std_17)
 target_link_libraries(PhongShadingRaster PUBLIC PhongShading::Core glm::glm TBB::tbb)
-install(FILES Rasterizer.h RasterizerTile.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/PhongShading)
+install(FILES Rasterizer.h RasterizerTile.h BackFaceCones.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/PhongShading)
 install(TARGETS PhongShadingRaster EXPORT PhongShading ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

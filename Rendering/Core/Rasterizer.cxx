@@ -253,6 +253,11 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
       const std::size_t begin = last * c / nChunks, end = last * (c + 1) / nChunks;
       for (std::size_t t = begin; t < end; ++t)
       {
+        if (options.SkipBlocks && options.SkipBlocks[t >> Options::BlockShift])
+        {
+          t = std::min(end, ((t >> Options::BlockShift) + 1) << Options::BlockShift) - 1;
+          continue; // the caller's: a block that draws nothing
+        }
         const Triangle& tri = triangles[t];
         if (!anyFlag)
         {

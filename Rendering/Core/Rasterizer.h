@@ -126,6 +126,11 @@ struct Options
   bool CullBackFaces = false;
   bool CountHits = false; ///< also count every covered sample (watertightness tests)
   bool DepthTest = true;
+  /// Blocks of 2^BlockShift consecutive triangles the caller knows draw nothing (say, a normal
+  /// cone facing away from the eye): SkipBlocks[b] != 0 skips triangles
+  /// [b·2^BlockShift, (b+1)·2^BlockShift) without reading them. Optional.
+  const std::uint8_t* SkipBlocks = nullptr;
+  static constexpr int BlockShift = 6;
 };
 
 /// Counters of the last draw, for tests and benchmarks.
