@@ -19,10 +19,10 @@
 
 #include "PhongLighting.h" // for phong::toByte
 
-#include <glm/vec3.hpp>
-#include <tbb/enumerable_thread_specific.h>
 #include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <tbb/enumerable_thread_specific.h>
 
 #include <cstdint>
 #include <vector>
@@ -145,7 +145,8 @@ struct Statistics
 /// and optionally, to shade a batch at once (≤ ShadeBatch fragments):
 ///   void shade(const Fragment* f, int count, glm::vec3* colors) const;
 
-/// Triangle set-up and binning for one draw; rasterize() then shades every tile.
+/// One draw: set-up and binning in chunks, then per tile the visibility buffer and its shading.
+/// Keeps its buffers between draws; one draw at a time.
 class Rasterizer
 {
 public:
