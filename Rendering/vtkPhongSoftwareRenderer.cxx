@@ -84,8 +84,7 @@ struct ActorLighting
   /// per-pixel loop then uses phong::VTKHeadlight directly, inlined.
   bool HeadlightOnly() const
   {
-    return this->Lighting && this->VTKCompatible && !this->ScalarColors && this->Scene->VTKHeadlightOnly &&
-      this->Scene->NumberOfLights == 1;
+    return this->Lighting && this->VTKCompatible && !this->ScalarColors && phong::usesVTKHeadlight(*this->Scene);
   }
 
   /// Colour of a surface point; `color` (scalar colour) replaces Ca and Cd when ScalarColors.

@@ -319,6 +319,13 @@ inline Vec3<T> shadeVTKLights(const Material<T>& m, const Scene<T>& s, const Vec
   return ambient + diffuse * kdCd + specular * ksCs;
 }
 
+/// Whether shadeVTK() takes VTK's one-headlight shortcut (VTKHeadlight) for this scene.
+template <typename T>
+inline bool usesVTKHeadlight(const Scene<T>& s)
+{
+  return s.VTKHeadlightOnly && s.NumberOfLights == 1;
+}
+
 /// What VTK 9.2's OpenGL2 shader computes (vtkOpenGLPolyDataMapper::ReplaceShaderLight), for
 /// image comparison. Differences from shade(): no Ia; the headlight-only shortcut (diffuse
 /// max(1e-6, N·z), specular diffuse^n against the view axis z); otherwise sign(df)-gated Phong
@@ -328,7 +335,7 @@ inline Vec3<T> shadeVTKLights(const Material<T>& m, const Scene<T>& s, const Vec
 template <typename T>
 inline Vec3<T> shadeVTK(const Material<T>& m, const Scene<T>& s, const Vec3<T>& p, const Vec3<T>& n)
 {
-  if (s.VTKHeadlightOnly && s.NumberOfLights == 1)
+  if (usesVTKHeadlight(s))
   {
     return shadeVTKHeadlight(m, s, n);
   }
@@ -340,7 +347,7 @@ inline Vec3<T> shadeVTK(const Material<T>& m, const Scene<T>& s, const Vec3<T>& 
 template <typename T>
 inline bool readsPosition(bool vtkCompatible, const Scene<T>& s)
 {
-  return !(vtkCompatible && s.VTKHeadlightOnly && s.NumberOfLights == 1);
+  return !(vtkCompatible && usesVTKHeadlight(s));
 }
 
 /// Either equation, picked at run time (filters and the render pass call this one).

@@ -248,37 +248,9 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
         }
       };
 
-      // Triangles past 2^30 are not drawn: their index would read as a flag.
-      const std::size_t last = std::min<std::size_t>(n, BackBit);
-      const std::size_t begin = last * c / nChunks, end = last * (c + 1) / nChunks;
-      for (std::size_t t = begin; t < end; ++t)
-      {
-        if (options.SkipBlocks && options.SkipBlocks[t >> Options::BlockShift])
-        {
-          t = std::min(end, ((t >> Options::BlockShift) + 1) << Options::BlockShift) - 1;
-          continue; // the caller's: a block that draws nothing
-        }
-        const Triangle& tri = triangles[t];
-        if (!anyFlag)
-        {
-          bin(static_cast<Ref>(t), this->Projected[tri.Index[0]], this->Projected[tri.Index[1]],
-            this->Projected[tri.Index[2]]);
-          continue;
-        }
-        const std::uint8_t fa = this->Flags[tri.Index[0]], fb_ = this->Flags[tri.Index[1]],
-                           fd = this->Flags[tri.Index[2]];
-        if (fa & fb_ & fd & ~NeedsClip)
-        {
-          continue; // entirely outside one frustum plane
-        }
-        if (!((fa | fb_ | fd) & NeedsClip))
-        {
-          bin(static_cast<Ref>(t), this->Projected[tri.Index[0]], this->Projected[tri.Index[1]],
-            this->Projected[tri.Index[2]]);
-          continue;
-        }
-        // Crosses the near plane (or leaves the guard band): clip in homogeneous space,
-        // where positions and vertex weights are linear, then fan-triangulate.
+      // A triangle crossing the near plane (or leaving the guard band): clipped in homogeneous
+      // space, where positions and vertex weights are linear, then fan-triangulated and binned.
+      auto clipAndBin = [&](std::size_t t, const Triangle& tri) {
         ++chunk.ClippedSources;
         const std::uint32_t source = static_cast<std::uint32_t>(t);
         poly.assign({ { vertices[tri.Index[0]], { 1, 0, 0 }, source },
@@ -290,7 +262,7 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
         clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gy * p.w + p.y; });
         if (poly.size() < 3 || chunk.Clipped.size() + poly.size() >= ClippedIndexMask)
         {
-          continue; // nothing left (or beyond 2^24 clipped triangles in one chunk: not drawn)
+          return; // nothing left (or beyond 2^24 clipped triangles in one chunk: not drawn)
         }
         const std::uint32_t first = static_cast<std::uint32_t>(chunk.Extra.size());
         for (const ClippedVertex& v : poly)
@@ -304,6 +276,35 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
           chunk.Clipped.push_back({ { first, first + k, first + k + 1 }, tri.Face });
           bin(ref, chunk.ExtraScreen[first], chunk.ExtraScreen[first + k], chunk.ExtraScreen[first + k + 1]);
         }
+      };
+
+      // Triangles past 2^30 are not drawn: their index would read as a flag.
+      const std::size_t last = std::min<std::size_t>(n, BackBit);
+      const std::size_t begin = last * c / nChunks, end = last * (c + 1) / nChunks;
+      for (std::size_t t = begin; t < end; ++t)
+      {
+        if (options.SkipBlocks && options.SkipBlocks[t >> Options::BlockShift])
+        {
+          t = std::min(end, ((t >> Options::BlockShift) + 1) << Options::BlockShift) - 1;
+          continue; // the caller's: a block that draws nothing
+        }
+        const Triangle& tri = triangles[t];
+        if (anyFlag) // else every vertex is inside the frustum
+        {
+          const std::uint8_t fa = this->Flags[tri.Index[0]], fb_ = this->Flags[tri.Index[1]],
+                             fd = this->Flags[tri.Index[2]];
+          if (fa & fb_ & fd & ~NeedsClip)
+          {
+            continue; // entirely outside one frustum plane
+          }
+          if ((fa | fb_ | fd) & NeedsClip)
+          {
+            clipAndBin(t, tri);
+            continue;
+          }
+        }
+        bin(static_cast<Ref>(t), this->Projected[tri.Index[0]], this->Projected[tri.Index[1]],
+          this->Projected[tri.Index[2]]);
       }
       chunk.Binned = binned;
       chunk.MinX = minX;
