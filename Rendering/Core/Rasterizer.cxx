@@ -1,6 +1,7 @@
 #include "Rasterizer.h"
 
 #include "PhongLighting.h" // for phong::toByte
+#include "Projection.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -91,13 +92,6 @@ void Framebuffer::clear(const glm::vec3& background)
 
 namespace
 {
-/// Outcode against the view frustum (OpenGL clip space): a bit per plane the vertex is outside.
-int outcode(const glm::vec4& c)
-{
-  return (c.x < -c.w) | (c.x > c.w) << 1 | (c.y < -c.w) << 2 | (c.y > c.w) << 3 | (c.z < -c.w) << 4 |
-    (c.z > c.w) << 5;
-}
-
 /// The pixels whose centre a triangle's box can contain, clamped to the width × height screen,
 /// as {x0, y0, x1, y1}: ceil(min − ½) … floor(max − ½) in pixels. False when there are none.
 inline bool pixelBox(const Rasterizer::Screen& a, const Rasterizer::Screen& b, const Rasterizer::Screen& d, int width,
@@ -156,32 +150,8 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
   // The chunking depends on the triangle count only, never on the number of threads.
   const std::size_t nChunks = std::min<std::size_t>(64, n / 8192 + 1);
   this->Chunks.resize(nChunks);
-  const std::uint32_t nVertices = static_cast<std::uint32_t>(vertices.Count);
-  const float W = static_cast<float>(fb.Width), H = static_cast<float>(fb.Height);
-  const float gx = 1.0f + 2.0f * GuardBandPixels / W, gy = 1.0f + 2.0f * GuardBandPixels / H;
-  const std::int64_t step = std::int64_t(1) << SubPixelBits, half = step / 2;
-
-  // Window coordinates of a clip-space vertex: NDC, viewport, snap to 8 sub-pixel bits.
-  auto flags = [&](const glm::vec4& c) {
-    const bool clip = !(c.z >= -c.w && std::fabs(c.x) <= gx * c.w && std::fabs(c.y) <= gy * c.w);
-    return static_cast<std::uint8_t>(outcode(c) | (clip ? NeedsClip : 0));
-  };
-  auto project = [&](const glm::vec4& c) {
-    Screen v;
-    if (!(c.w > 0.0f))
-    {
-      v.X = v.Y = 0;
-      v.Z = v.InvW = 0.0f;
-      return v; // behind the eye: only the clipper's new vertices are drawn
-    }
-    v.InvW = 1.0f / c.w;
-    // Round half away from zero (std::lround's rule) without a branch or a library call.
-    auto snap = [](float f) { return static_cast<std::int32_t>(f + std::copysign(0.5f, f)); };
-    v.X = snap((c.x * v.InvW * 0.5f + 0.5f) * W * step);
-    v.Y = snap((c.y * v.InvW * 0.5f + 0.5f) * H * step);
-    v.Z = c.z * v.InvW * 0.5f + 0.5f;
-    return v;
-  };
+  const detail::Viewport vp(fb.Width, fb.Height);
+  const float gx = vp.GX, gy = vp.GY;
   this->Projected.resize(vertices.Count);
   this->Flags.resize(vertices.Count);
   // The union of all flags too: when no vertex is outside the frustum (a mesh wholly in view,
@@ -189,14 +159,8 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
   const std::uint8_t anyFlag = tbb::parallel_reduce(
     tbb::blocked_range<std::size_t>(0, vertices.Count, 8192), std::uint8_t(0),
     [&](const tbb::blocked_range<std::size_t>& r, std::uint8_t any) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i)
-      {
-        const glm::vec4 c = vertices[i];
-        this->Projected[i] = project(c);
-        this->Flags[i] = flags(c);
-        any |= this->Flags[i];
-      }
-      return any;
+      return static_cast<std::uint8_t>(any |
+        detail::projectRange(vertices, r.begin(), r.end(), vp, this->Projected.data(), this->Flags.data()));
     },
     [](std::uint8_t a, std::uint8_t b) { return static_cast<std::uint8_t>(a | b); });
 
@@ -268,7 +232,7 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
         for (const ClippedVertex& v : poly)
         {
           chunk.Extra.push_back(v);
-          chunk.ExtraScreen.push_back(project(v.Clip)); // inside the clip planes now
+          chunk.ExtraScreen.push_back(detail::projectVertex(v.Clip, vp)); // inside the clip planes now
         }
         for (std::uint32_t k = 1; k + 1 < poly.size(); ++k)
         {
