@@ -1,6 +1,7 @@
 #include "Rasterizer.h"
 
 #include "PhongLighting.h" // for phong::toByte
+#include "Coverage.h"
 #include "Projection.h"
 
 #include <tbb/blocked_range.h>
@@ -305,98 +306,112 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
     std::copy_n(&fb.Depth[static_cast<std::size_t>(y) * fb.Width + tx0], tx1 - tx0 + 1, &tb.Depth[row]);
     std::fill_n(&tb.Triangle[row], tx1 - tx0 + 1, None);
   }
-  const std::int64_t step = std::int64_t(1) << SubPixelBits, half = step / 2;
+  constexpr std::int32_t half = 1 << (SubPixelBits - 1), one = 1 << SubPixelBits;
   std::size_t count = 0;
   int minX = tb.MinX, minY = tb.MinY, maxX = tb.MaxX, maxY = tb.MaxY; // locals: no aliasing
   float *depth = tb.Depth.data(), *lambda0 = tb.L0.data(), *lambda1 = tb.L1.data();
   Ref* visibleRef = tb.Triangle.data();
   std::uint16_t* hits = fb.Hits.data();
+  // The depth test of a covered sample and, when it passes, the visibility buffer.
+  auto store = [&](Ref ref, int x, int y, float l0, float l1, float z) {
+    if (options.CountHits)
+    {
+      ++hits[static_cast<std::size_t>(y) * fb.Width + x];
+    }
+    const std::size_t i = static_cast<std::size_t>(y - ty0) * TileSize + (x - tx0);
+    if (z < 0.0f || z > 1.0f || (options.DepthTest && z > depth[i]))
+    {
+      return false; // beyond the far plane, or hidden (LEQUAL passes ties)
+    }
+    depth[i] = z;
+    visibleRef[i] = ref;
+    lambda0[i] = l0;
+    lambda1[i] = l1;
+    ++count;
+    return true;
+  };
+  // The box shadeTile() scans: grown by the box of each triangle with a visible sample.
+  auto grow = [&](int x0, int y0, int x1, int y1) {
+    minX = std::min(minX, x0);
+    minY = std::min(minY, y0);
+    maxX = std::max(maxX, x1);
+    maxY = std::max(maxY, y1);
+  };
+#ifdef PHONG_RASTER_SSE2_COVERAGE
+  // Tiny triangles wait in a batch of four and go through coverQuads() together; any other
+  // triangle first flushes the batch, so samples still reach store() in submission order.
+  detail::QuadBatch quads;
+  auto flushQuads = [&]() {
+    unsigned visible = 0;
+    detail::coverQuads(quads, [&](int lane, int x, int y, float l0, float l1, float z) {
+      visible |= store(quads.Ref[lane], x, y, l0, l1, z) ? 1u << lane : 0u;
+    });
+    for (; visible; visible &= visible - 1)
+    {
+      const int lane = __builtin_ctz(visible);
+      grow(quads.X0[lane], quads.Y0[lane], quads.X0[lane] + quads.W[lane] - 1, quads.Y0[lane] + quads.H[lane] - 1);
+    }
+  };
+#endif
   for (const Chunk& chunk : this->Chunks) // submission order: deterministic depth ties
   {
     for (const Ref ref : chunk.Bins[static_cast<std::size_t>(tile)])
     {
       const Resolved r = this->resolve(ref, triangles);
-      int box[4];
-      pixelBox(*r.Q[0], *r.Q[1], *r.Q[2], fb.Width, fb.Height, box);
-      const int x0 = std::max(box[0], tx0), x1 = std::min(box[2], tx1);
-      const int y0 = std::max(box[1], ty0), y1 = std::min(box[3], ty1);
+      // The pixel centres of the triangle's box within this tile (pixelBox(), clamped here).
+      const Screen &q0 = *r.Q[0], &q1 = *r.Q[1], &q2 = *r.Q[2];
+      const std::int32_t minXs = std::min(std::min(q0.X, q1.X), q2.X), maxXs = std::max(std::max(q0.X, q1.X), q2.X);
+      const std::int32_t minYs = std::min(std::min(q0.Y, q1.Y), q2.Y), maxYs = std::max(std::max(q0.Y, q1.Y), q2.Y);
+      const int x0 = std::max(tx0, (minXs - half + one - 1) >> SubPixelBits);
+      const int y0 = std::max(ty0, (minYs - half + one - 1) >> SubPixelBits);
+      const int x1 = std::min(tx1, (maxXs - half) >> SubPixelBits);
+      const int y1 = std::min(ty1, (maxYs - half) >> SubPixelBits);
       if (x0 > x1 || y0 > y1)
       {
         continue;
       }
-      const float Z[3] = { r.Q[0]->Z, r.Q[1]->Z, r.Q[2]->Z };
-      const std::int64_t X0 = r.Q[0]->X, Y0 = r.Q[0]->Y, X1 = r.Q[1]->X, Y1 = r.Q[1]->Y, X2 = r.Q[2]->X,
-                         Y2 = r.Q[2]->Y;
-      const std::int64_t b0 = detail::fillBias(X1, Y1, X2, Y2);
-      const std::int64_t b1 = detail::fillBias(X2, Y2, X0, Y0);
-      const std::int64_t b2 = detail::fillBias(X0, Y0, X1, Y1);
+#ifdef PHONG_RASTER_SSE2_COVERAGE
+      if (x1 - x0 < 2 && y1 - y0 < 2 && maxXs - minXs < detail::QuadExtent && maxYs - minYs < detail::QuadExtent)
+      {
+        quads.add(ref, r.Q, x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+        if (quads.Count == detail::QuadBatch::Lanes)
+        {
+          flushQuads();
+        }
+        continue;
+      }
+      if (quads.Count > 0)
+      {
+        flushQuads();
+      }
+#endif
+      const float Z[3] = { q0.Z, q1.Z, q2.Z };
+      const detail::EdgeSetup edges(r.Q);
       float invArea = 0.0f; // only once a sample is covered: many small triangles cover none
       bool visible = false;
-      // A covered sample at (x, y), its edge functions e0, e1 without the bias: depth test,
-      // then the visibility buffer.
-      auto sample = [&](int x, int y, std::int64_t e0, std::int64_t e1) {
-        if (options.CountHits)
-        {
-          ++hits[static_cast<std::size_t>(y) * fb.Width + x];
-        }
+      detail::coverBox(edges, x0, y0, x1, y1, [&](int x, int y, std::int64_t e0, std::int64_t e1) {
         if (invArea == 0.0f)
         {
-          invArea = 1.0f / static_cast<float>(detail::edge(X0, Y0, X1, Y1, X2, Y2)); // > 0
+          invArea = 1.0f / static_cast<float>(edges.at(2, edges.X[2], edges.Y[2])); // twice the area, > 0
         }
         // Screen-space barycentrics, then depth, affine in screen space.
         const float l0 = static_cast<float>(e0) * invArea;
         const float l1 = static_cast<float>(e1) * invArea;
         const float l2 = 1.0f - l0 - l1;
-        const float z = l0 * Z[0] + l1 * Z[1] + l2 * Z[2];
-        const std::size_t i = static_cast<std::size_t>(y - ty0) * TileSize + (x - tx0);
-        if (z < 0.0f || z > 1.0f || (options.DepthTest && z > depth[i]))
-        {
-          return; // beyond the far plane, or hidden (LEQUAL passes ties)
-        }
-        depth[i] = z;
-        visibleRef[i] = ref;
-        lambda0[i] = l0;
-        lambda1[i] = l1;
-        visible = true;
-        ++count;
-      };
-      if (x0 == x1 && y0 == y1) // one candidate sample: most triangles of a dense mesh
-      {
-        const std::int64_t px = x0 * step + half, py = y0 * step + half;
-        const std::int64_t e0 = detail::edge(X1, Y1, X2, Y2, px, py), e1 = detail::edge(X2, Y2, X0, Y0, px, py);
-        if (((e0 + b0) | (e1 + b1) | (detail::edge(X0, Y0, X1, Y1, px, py) + b2)) >= 0)
-        {
-          sample(x0, y0, e0, e1);
-        }
-      }
-      else
-      {
-        const std::int64_t d0 = -(Y2 - Y1) * step, d1 = -(Y0 - Y2) * step, d2 = -(Y1 - Y0) * step;
-        for (int y = y0; y <= y1; ++y)
-        {
-          const std::int64_t py = y * step + half, px0 = x0 * step + half; // pixel centres
-          // Edge functions at the row's first sample, then stepped by one pixel.
-          std::int64_t e0 = detail::edge(X1, Y1, X2, Y2, px0, py) + b0;
-          std::int64_t e1 = detail::edge(X2, Y2, X0, Y0, px0, py) + b1;
-          std::int64_t e2 = detail::edge(X0, Y0, X1, Y1, px0, py) + b2;
-          for (int x = x0; x <= x1; ++x, e0 += d0, e1 += d1, e2 += d2)
-          {
-            if ((e0 | e1 | e2) >= 0) // else outside, or on an edge the fill rule gives away
-            {
-              sample(x, y, e0 - b0, e1 - b1);
-            }
-          }
-        }
-      }
+        visible |= store(ref, x, y, l0, l1, l0 * Z[0] + l1 * Z[1] + l2 * Z[2]);
+      });
       if (visible)
       {
-        minX = std::min(minX, x0);
-        minY = std::min(minY, y0);
-        maxX = std::max(maxX, x1);
-        maxY = std::max(maxY, y1);
+        grow(x0, y0, x1, y1);
       }
     }
   }
+#ifdef PHONG_RASTER_SSE2_COVERAGE
+  if (quads.Count > 0)
+  {
+    flushQuads();
+  }
+#endif
   tb.MinX = minX;
   tb.MinY = minY;
   tb.MaxX = maxX;

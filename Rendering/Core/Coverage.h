@@ -1,0 +1,188 @@
+/**
+ * \file Coverage.h
+ * \brief Which pixel centres of a box a triangle covers: edge functions on 8-bit fixed-point
+ *        vertices with the top-left fill rule. Internal to the rasteriser (no VTK).
+ *
+ * coverBox() is exact for any triangle within the guard band (64-bit edge functions) and
+ * calls sample(x, y, e0, e1) for each covered centre, with the edge functions of the edges
+ * opposite vertices 0 and 1 (without the bias: the barycentrics' numerators).
+ * coverQuads() does what coverBox() does for four tiny triangles at once (boxes of at most
+ * 2×2 centres: 85% of the visits of a 1M-triangle sphere at 1080p), one per SSE2 lane, in
+ * float, where their edge functions are exact integers.
+ */
+#pragma once
+
+#include "Rasterizer.h"
+
+#include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#define PHONG_RASTER_SSE2_COVERAGE 1
+#endif
+
+namespace phong
+{
+namespace raster
+{
+namespace detail
+{
+/// A counter-clockwise triangle's vertices in fixed point and the fill-rule bias of each edge
+/// (edge k is the one opposite vertex k).
+struct EdgeSetup
+{
+  std::int64_t X[3], Y[3];
+  std::int64_t Bias[3];
+
+  explicit EdgeSetup(const Rasterizer::Screen* const q[3])
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->X[k] = q[k]->X;
+      this->Y[k] = q[k]->Y;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = (k + 1) % 3, b = (k + 2) % 3;
+      this->Bias[k] = fillBias(this->X[a], this->Y[a], this->X[b], this->Y[b]);
+    }
+  }
+  /// Edge function k (opposite vertex k) at fixed-point (px, py), without the bias.
+  std::int64_t at(int k, std::int64_t px, std::int64_t py) const
+  {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    return edge(this->X[a], this->Y[a], this->X[b], this->Y[b], px, py);
+  }
+};
+
+constexpr std::int64_t Step = std::int64_t(1) << Rasterizer::SubPixelBits, Half = Step / 2;
+
+/// Covered pixel centres of [x0, x1] × [y0, y1], 64-bit edge functions stepped per pixel.
+template <typename Sample>
+inline void coverBox(const EdgeSetup& s, int x0, int y0, int x1, int y1, Sample&& sample)
+{
+  std::int64_t dx[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    dx[k] = -(s.Y[(k + 2) % 3] - s.Y[(k + 1) % 3]) * Step;
+  }
+  for (int y = y0; y <= y1; ++y)
+  {
+    const std::int64_t py = y * Step + Half, px0 = x0 * Step + Half; // pixel centres
+    std::int64_t e0 = s.at(0, px0, py) + s.Bias[0], e1 = s.at(1, px0, py) + s.Bias[1],
+                 e2 = s.at(2, px0, py) + s.Bias[2];
+    for (int x = x0; x <= x1; ++x, e0 += dx[0], e1 += dx[1], e2 += dx[2])
+    {
+      if ((e0 | e1 | e2) >= 0) // else outside, or on an edge the fill rule gives away
+      {
+        sample(x, y, e0 - s.Bias[0], e1 - s.Bias[1]);
+      }
+    }
+  }
+}
+
+/// Triangles narrower and lower than this (sub-pixel units, i.e. 8 pixels) whose box holds at
+/// most 2×2 pixel centres may go through coverQuads(). Relative to their box's first centre
+/// every coordinate is below 2^11, so each product is below 2^22 and each edge function below
+/// 2^24: exact integers in float.
+constexpr std::int32_t QuadExtent = 1 << 11;
+
+#ifdef PHONG_RASTER_SSE2_COVERAGE
+/// Up to four such triangles set up side by side, one per SSE lane, in submission order.
+struct QuadBatch
+{
+  static constexpr int Lanes = 4;
+  /// Vertices relative to the lane's first centre (integers below 2^11), window depths, and
+  /// box size in pixels (1 or 2; 0 for an empty lane). Stale lanes keep old, finite values.
+  alignas(16) std::int32_t X[3][Lanes] = {}, Y[3][Lanes] = {};
+  alignas(16) float Z[3][Lanes] = {};
+  alignas(16) std::int32_t W[Lanes] = {}, H[Lanes] = {};
+  int X0[Lanes] = {}, Y0[Lanes] = {}; ///< the box's first pixel
+  Rasterizer::Ref Ref[Lanes] = {};
+  int Count = 0;
+
+  /// Adds a triangle (counter-clockwise) whose box [x0, x0 + w) × [y0, y0 + h) has w, h ≤ 2.
+  void add(Rasterizer::Ref ref, const Rasterizer::Screen* const q[3], int x0, int y0, int w, int h)
+  {
+    const int lane = this->Count++;
+    const std::int32_t px = x0 * static_cast<std::int32_t>(Step) + static_cast<std::int32_t>(Half);
+    const std::int32_t py = y0 * static_cast<std::int32_t>(Step) + static_cast<std::int32_t>(Half);
+    for (int k = 0; k < 3; ++k)
+    {
+      this->X[k][lane] = q[k]->X - px;
+      this->Y[k][lane] = q[k]->Y - py;
+      this->Z[k][lane] = q[k]->Z;
+    }
+    this->W[lane] = w;
+    this->H[lane] = h;
+    this->X0[lane] = x0;
+    this->Y0[lane] = y0;
+    this->Ref[lane] = ref;
+  }
+};
+
+/// The covered samples of a batch: for each lane in order, each covered centre of its box,
+/// emit(lane, x, y, l0, l1, z) with the screen-space barycentrics and depth sample() of
+/// coverBox() would compute (same operations on the same exact values). Empties the batch.
+template <typename Emit>
+inline void coverQuads(QuadBatch& q, Emit&& emit)
+{
+  for (int lane = q.Count; lane < QuadBatch::Lanes; ++lane)
+  {
+    q.W[lane] = 0; // covers nothing
+  }
+  auto load = [](const std::int32_t* v) { return _mm_load_si128(reinterpret_cast<const __m128i*>(v)); };
+  auto loadFloat = [&](const std::int32_t* v) { return _mm_cvtepi32_ps(load(v)); }; // exact: < 2^24
+  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), minusOne = _mm_set1_ps(-1.0f);
+  const __m128 step = _mm_set1_ps(static_cast<float>(Step));
+  __m128 e[3], bias[3], across[3], up[3];
+  for (int k = 0; k < 3; ++k) // edge k runs from vertex a to vertex b, opposite vertex k
+  {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    const __m128 xa = loadFloat(q.X[a]), ya = loadFloat(q.Y[a]);
+    const __m128 dx = _mm_sub_ps(loadFloat(q.X[b]), xa), dy = _mm_sub_ps(loadFloat(q.Y[b]), ya);
+    e[k] = _mm_sub_ps(_mm_mul_ps(dy, xa), _mm_mul_ps(dx, ya)); // edge() at the first centre
+    // fillBias(): 0 for a left or top edge (going down, or horizontal going left), else −1.
+    const __m128 owns = _mm_or_ps(_mm_cmplt_ps(dy, zero), _mm_and_ps(_mm_cmpeq_ps(dy, zero), _mm_cmplt_ps(dx, zero)));
+    bias[k] = _mm_andnot_ps(owns, minusOne);
+    across[k] = _mm_mul_ps(_mm_sub_ps(zero, dy), step);
+    up[k] = _mm_mul_ps(dx, step);
+  }
+  // Twice the area: the three edge functions sum to it anywhere. 1 / area as sample() has it.
+  const __m128 invArea = _mm_div_ps(one, _mm_add_ps(_mm_add_ps(e[0], e[1]), e[2]));
+  const __m128 z0 = _mm_load_ps(q.Z[0]), z1 = _mm_load_ps(q.Z[1]), z2 = _mm_load_ps(q.Z[2]);
+  const __m128i w = load(q.W), h = load(q.H);
+  // Bit 4·lane + s of `covered`: the lane covers centre s of its box, (s & 1, s >> 1).
+  static constexpr std::uint16_t Spread[16] = { 0x0000, 0x0001, 0x0010, 0x0011, 0x0100, 0x0101,
+    0x0110, 0x0111, 0x1000, 0x1001, 0x1010, 0x1011, 0x1100, 0x1101, 0x1110, 0x1111 };
+  unsigned covered = 0;
+  alignas(16) float l0[4][4], l1[4][4], depth[4][4];
+  for (int s = 0; s < 4; ++s)
+  {
+    const int ox = s & 1, oy = s >> 1;
+    __m128 in = _mm_castsi128_ps(_mm_and_si128(_mm_cmplt_epi32(_mm_set1_epi32(ox), w),
+      _mm_cmplt_epi32(_mm_set1_epi32(oy), h)));
+    __m128 f[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      f[k] = ox ? _mm_add_ps(e[k], across[k]) : e[k];
+      f[k] = oy ? _mm_add_ps(f[k], up[k]) : f[k];
+      in = _mm_and_ps(in, _mm_cmpge_ps(_mm_add_ps(f[k], bias[k]), zero));
+    }
+    covered |= static_cast<unsigned>(Spread[_mm_movemask_ps(in)]) << s;
+    const __m128 b0 = _mm_mul_ps(f[0], invArea), b1 = _mm_mul_ps(f[1], invArea);
+    const __m128 b2 = _mm_sub_ps(_mm_sub_ps(one, b0), b1);
+    _mm_store_ps(l0[s], b0);
+    _mm_store_ps(l1[s], b1);
+    _mm_store_ps(depth[s], _mm_add_ps(_mm_add_ps(_mm_mul_ps(b0, z0), _mm_mul_ps(b1, z1)), _mm_mul_ps(b2, z2)));
+  }
+  for (; covered; covered &= covered - 1) // lanes in order, each lane's centres in order
+  {
+    const int bit = __builtin_ctz(covered), lane = bit >> 2, s = bit & 3;
+    emit(lane, q.X0[lane] + (s & 1), q.Y0[lane] + (s >> 1), l0[s][lane], l1[s][lane], depth[s][lane]);
+  }
+  q.Count = 0;
+}
+#endif
+} // namespace detail
+} // namespace raster
+} // namespace phong
