@@ -150,7 +150,7 @@ struct PassShader
     return phong::safeNormalize(this->NormalMatrix * interpolate(this->Normals, f));
   }
 
-  /// A batch: the mode's branch once, the normals of all fragments, then their lighting.
+  /// A batch: the mode's branch once; VTK's headlight then four fragments at a time.
   void shade(const Fragment* f, int count, Vec3* colors) const
   {
     if (this->Mode != vtkPhongSoftwareRenderer::PHONG || !this->Lighting->HeadlightOnly())
@@ -163,15 +163,70 @@ struct PassShader
     }
     const phong::VTKHeadlight<float> front(this->Lighting->Front, *this->Lighting->Scene),
       back(this->Lighting->Back, *this->Lighting->Scene);
-    const bool flip = this->Lighting->TwoSided; // gl_FrontFacing == false: the flipped normal
-    Vec3 normals[Rasterizer::ShadeBatch];
-    for (int j = 0; j < count; ++j)
+    for (int j = 0; j < count; j += 4)
     {
-      normals[j] = this->WorldNormal(f[j]);
+      this->ShadeHeadlight4(f + j, std::min(4, count - j), front, back, colors + j);
     }
-    for (int j = 0; j < count; ++j)
+  }
+
+  /// operator() for up to four fragments of VTK's headlight scene, one per Float4 lane: the
+  /// same interpolation, normal matrix, normalisation and phong::VTKHeadlight, lane by lane
+  /// the operations (so the bits) of the scalar path.
+  void ShadeHeadlight4(const Fragment* f, int lanes, const phong::VTKHeadlight<float>& front,
+    const phong::VTKHeadlight<float>& back, Vec3* colors) const
+  {
+    using phong::Float4;
+    using Vec3x4 = phong::Vec3<Float4>;
+    alignas(16) float weight[3][4], normal[3][3][4]; // [vertex][lane], [vertex][axis][lane]
+    bool isFront[4];
+    for (int k = 0; k < 4; ++k)
     {
-      colors[j] = f[j].Front ? front(normals[j]) : back(flip ? -normals[j] : normals[j]);
+      const Fragment& g = f[std::min(k, lanes - 1)]; // empty lanes repeat the last fragment
+      isFront[k] = g.Front;
+      for (int v = 0; v < 3; ++v)
+      {
+        weight[v][k] = g.Weight[v];
+        const Vec3& n = this->Normals[g.Index[v]];
+        normal[v][0][k] = n.x;
+        normal[v][1][k] = n.y;
+        normal[v][2][k] = n.z;
+      }
+    }
+    auto vertexNormal = [&](int v) {
+      return Vec3x4(Float4::load(normal[v][0]), Float4::load(normal[v][1]), Float4::load(normal[v][2]));
+    };
+    // interpolate(), then glm's mat3 · vec3, term by term.
+    const Vec3x4 o = Float4::load(weight[0]) * vertexNormal(0) + Float4::load(weight[1]) * vertexNormal(1) +
+      Float4::load(weight[2]) * vertexNormal(2);
+    const glm::mat3& m = this->NormalMatrix;
+    const Vec3x4 n = phong::safeNormalize(Vec3x4(Float4(m[0][0]) * o.x + Float4(m[1][0]) * o.y + Float4(m[2][0]) * o.z,
+      Float4(m[0][1]) * o.x + Float4(m[1][1]) * o.y + Float4(m[2][1]) * o.z,
+      Float4(m[0][2]) * o.x + Float4(m[1][2]) * o.y + Float4(m[2][2]) * o.z));
+    const int fronts = (isFront[0] | isFront[1] << 1 | isFront[2] << 2 | isFront[3] << 3) & ((1 << lanes) - 1);
+    const int all = (1 << lanes) - 1;
+    // gl_FrontFacing == false: the flipped normal, the back material.
+    auto backColor = [&]() { return phong::VTKHeadlight<Float4>(back)(this->Lighting->TwoSided ? -n : n); };
+    Vec3x4 c;
+    if (fronts == all)
+    {
+      c = phong::VTKHeadlight<Float4>(front)(n);
+    }
+    else if (fronts == 0)
+    {
+      c = backColor();
+    }
+    else
+    {
+      c = phong::select(phong::maskOf(isFront[0], isFront[1], isFront[2], isFront[3]),
+        phong::VTKHeadlight<Float4>(front)(n), backColor());
+    }
+    alignas(16) float rgb[3][4];
+    c.x.store(rgb[0]);
+    c.y.store(rgb[1]);
+    c.z.store(rgb[2]);
+    for (int k = 0; k < lanes; ++k)
+    {
+      colors[k] = Vec3(rgb[0][k], rgb[1][k], rgb[2][k]);
     }
   }
 

@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # Core tests link no VTK (TTK's examples/c++ spirit): the equation and the kernels alone.
 add_executable(TestCore Cxx/TestPhongLighting.cxx Cxx/TestMeshNormals.cxx Cxx/TestRasterizer.cxx
-  Cxx/TestBackFaceCones.cxx Cxx/TestProjection.cxx Cxx/TestTinyTriangles.cxx)
+  Cxx/TestBackFaceCones.cxx Cxx/TestProjection.cxx Cxx/TestTinyTriangles.cxx
+  Cxx/TestLanes.cxx)
 target_link_libraries(TestCore PRIVATE PhongShading::Core PhongShading::Raster OpenMeshCore TBB::tbb GTest::gtest_main)
 gtest_discover_tests(TestCore TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 

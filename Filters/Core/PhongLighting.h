@@ -18,6 +18,8 @@
  */
 #pragma once
 
+#include "Lanes.h" // select(), and the four-lane type the templates also accept
+
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
@@ -88,7 +90,7 @@ template <typename T>
 inline Vec3<T> safeNormalize(const Vec3<T>& v)
 {
   const T len = glm::length(v);
-  return len > T(0) ? v * (T(1) / len) : Vec3<T>(0);
+  return select(len > T(0), v * (T(1) / len), Vec3<T>(0));
 }
 
 /// Lambert's cosine law: max(N·L, 0).
@@ -118,11 +120,20 @@ struct Power
     , E(this->Whole ? static_cast<int>(n) : 0)
   {
   }
+  /// The same exponent for another scalar type (say, broadcast to Float4 lanes).
+  template <typename S>
+  explicit Power(const Power<S>& p)
+    : N(p.N)
+    , Whole(p.Whole)
+    , E(p.E)
+  {
+  }
   T operator()(T x) const
   {
     if (!this->Whole)
     {
-      return std::pow(x, this->N);
+      using std::pow;
+      return pow(x, this->N);
     }
     T result(1), base = x;
     for (int e = this->E; e > 0; e >>= 1)
@@ -269,10 +280,22 @@ struct VTKHeadlight
     , Shininess(m.SpecularPower)
   {
   }
+  /// The same light and material for another scalar type (say, broadcast to Float4 lanes).
+  template <typename S>
+  explicit VTKHeadlight(const VTKHeadlight<S>& h)
+    : Ambient(h.Ambient)
+    , KdCd(h.KdCd)
+    , KsCs(h.KsCs)
+    , LightColor(h.LightColor)
+    , Axis(h.Axis)
+    , Specular(h.Specular)
+    , Shininess(h.Shininess)
+  {
+  }
   Vec3<T> operator()(const Vec3<T>& n) const
   {
     const T NoZ = glm::dot(n, this->Axis);
-    const T df = NoZ > T(1e-6) ? NoZ : T(1e-6);
+    const T df = select(NoZ > T(1e-6), NoZ, T(1e-6));
     const T sf = this->Specular ? this->Shininess(df) : T(0); // none when ks = 0
     return this->Ambient + this->LightColor * (df * this->KdCd + sf * this->KsCs);
   }
