@@ -81,66 +81,92 @@ inline void coverBox(const EdgeSetup& s, int x0, int y0, int x1, int y1, Sample&
 }
 
 /// Triangles narrower and lower than this (sub-pixel units, i.e. 8 pixels) whose box holds at
-/// most 2×2 pixel centres may go through coverQuads(). Relative to their box's first centre
-/// every coordinate is below 2^11, so each product is below 2^22 and each edge function below
-/// 2^24: exact integers in float.
+/// most 2×2 pixel centres may go through coverQuads() (Rasterizer::QuadBit). Relative to their
+/// box's first centre every coordinate is below 2^11, so each product is below 2^22 and each
+/// edge function below 2^24: exact integers in float.
 constexpr std::int32_t QuadExtent = 1 << 11;
 
 #ifdef PHONG_RASTER_SSE2_COVERAGE
-/// Up to four such triangles set up side by side, one per SSE lane, in submission order.
+/// Up to four such triangles side by side, one per SSE lane, in submission order.
 struct QuadBatch
 {
   static constexpr int Lanes = 4;
-  /// Vertices relative to the lane's first centre (integers below 2^11), window depths, and
-  /// box size in pixels (1 or 2; 0 for an empty lane). Stale lanes keep old, finite values.
+  /// Window coordinates of the (counter-clockwise) vertices. Stale lanes keep old values.
   alignas(16) std::int32_t X[3][Lanes] = {}, Y[3][Lanes] = {};
   alignas(16) float Z[3][Lanes] = {};
-  alignas(16) std::int32_t W[Lanes] = {}, H[Lanes] = {};
-  int X0[Lanes] = {}, Y0[Lanes] = {}; ///< the box's first pixel
   Rasterizer::Ref Ref[Lanes] = {};
   int Count = 0;
+  /// Set by coverQuads(): each lane's box, [X0, X0 + W) × [Y0, Y0 + H).
+  alignas(16) std::int32_t X0[Lanes], Y0[Lanes], W[Lanes], H[Lanes];
 
-  /// Adds a triangle (counter-clockwise) whose box [x0, x0 + w) × [y0, y0 + h) has w, h ≤ 2.
-  void add(Rasterizer::Ref ref, const Rasterizer::Screen* const q[3], int x0, int y0, int w, int h)
+  void add(Rasterizer::Ref ref, const Rasterizer::Screen& a, const Rasterizer::Screen& b, const Rasterizer::Screen& c)
   {
     const int lane = this->Count++;
-    const std::int32_t px = x0 * static_cast<std::int32_t>(Step) + static_cast<std::int32_t>(Half);
-    const std::int32_t py = y0 * static_cast<std::int32_t>(Step) + static_cast<std::int32_t>(Half);
+    const Rasterizer::Screen* q[3] = { &a, &b, &c };
     for (int k = 0; k < 3; ++k)
     {
-      this->X[k][lane] = q[k]->X - px;
-      this->Y[k][lane] = q[k]->Y - py;
+      this->X[k][lane] = q[k]->X;
+      this->Y[k][lane] = q[k]->Y;
       this->Z[k][lane] = q[k]->Z;
     }
-    this->W[lane] = w;
-    this->H[lane] = h;
-    this->X0[lane] = x0;
-    this->Y0[lane] = y0;
     this->Ref[lane] = ref;
   }
 };
 
-/// The covered samples of a batch: for each lane in order, each covered centre of its box,
-/// emit(lane, x, y, l0, l1, z) with the screen-space barycentrics and depth sample() of
-/// coverBox() would compute (same operations on the same exact values). Empties the batch.
+/// The covered samples of a batch: for each lane in order, each covered centre of its box
+/// (clamped to the tile [tx0, tx1] × [ty0, ty1]), emit(lane, x, y, l0, l1, z) with the
+/// screen-space barycentrics and depth coverBox()'s caller computes from the same exact
+/// values by the same operations. Empties the batch.
 template <typename Emit>
-inline void coverQuads(QuadBatch& q, Emit&& emit)
+inline void coverQuads(QuadBatch& q, int tx0, int ty0, int tx1, int ty1, Emit&& emit)
 {
-  for (int lane = q.Count; lane < QuadBatch::Lanes; ++lane)
-  {
-    q.W[lane] = 0; // covers nothing
-  }
   auto load = [](const std::int32_t* v) { return _mm_load_si128(reinterpret_cast<const __m128i*>(v)); };
-  auto loadFloat = [&](const std::int32_t* v) { return _mm_cvtepi32_ps(load(v)); }; // exact: < 2^24
-  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), minusOne = _mm_set1_ps(-1.0f);
+  auto min = [](__m128i a, __m128i b) {
+    const __m128i gt = _mm_cmpgt_epi32(a, b);
+    return _mm_or_si128(_mm_and_si128(gt, b), _mm_andnot_si128(gt, a));
+  };
+  auto max = [](__m128i a, __m128i b) {
+    const __m128i gt = _mm_cmpgt_epi32(a, b);
+    return _mm_or_si128(_mm_and_si128(gt, a), _mm_andnot_si128(gt, b));
+  };
+  // pixelBox() per lane, clamped to the tile: ceil(min − ½) … floor(max − ½).
+  const __m128i half = _mm_set1_epi32(static_cast<int>(Half)), one = _mm_set1_epi32(static_cast<int>(Step));
+  __m128i vx[3], vy[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    vx[k] = load(q.X[k]);
+    vy[k] = load(q.Y[k]);
+  }
+  const int shift = Rasterizer::SubPixelBits;
+  const __m128i roundUp = _mm_sub_epi32(one, _mm_add_epi32(half, _mm_set1_epi32(1))); // one − half − 1
+  const __m128i x0 = max(_mm_set1_epi32(tx0), _mm_srai_epi32(_mm_add_epi32(min(min(vx[0], vx[1]), vx[2]), roundUp), shift));
+  const __m128i y0 = max(_mm_set1_epi32(ty0), _mm_srai_epi32(_mm_add_epi32(min(min(vy[0], vy[1]), vy[2]), roundUp), shift));
+  const __m128i x1 = min(_mm_set1_epi32(tx1), _mm_srai_epi32(_mm_sub_epi32(max(max(vx[0], vx[1]), vx[2]), half), shift));
+  const __m128i y1 = min(_mm_set1_epi32(ty1), _mm_srai_epi32(_mm_sub_epi32(max(max(vy[0], vy[1]), vy[2]), half), shift));
+  const __m128i lanes = _mm_cmplt_epi32(_mm_setr_epi32(0, 1, 2, 3), _mm_set1_epi32(q.Count));
+  const __m128i w = _mm_and_si128(lanes, _mm_sub_epi32(_mm_add_epi32(x1, _mm_set1_epi32(1)), x0)); // 0: empty lane
+  const __m128i h = _mm_sub_epi32(_mm_add_epi32(y1, _mm_set1_epi32(1)), y0);
+  _mm_store_si128(reinterpret_cast<__m128i*>(q.X0), x0);
+  _mm_store_si128(reinterpret_cast<__m128i*>(q.Y0), y0);
+  _mm_store_si128(reinterpret_cast<__m128i*>(q.W), w);
+  _mm_store_si128(reinterpret_cast<__m128i*>(q.H), h);
+  // Vertices relative to the box's first centre (exact in float, below 2^11).
+  const __m128i px = _mm_add_epi32(_mm_slli_epi32(x0, shift), half), py = _mm_add_epi32(_mm_slli_epi32(y0, shift), half);
+  __m128 rx[3], ry[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    rx[k] = _mm_cvtepi32_ps(_mm_sub_epi32(vx[k], px));
+    ry[k] = _mm_cvtepi32_ps(_mm_sub_epi32(vy[k], py));
+  }
+
+  const __m128 zero = _mm_setzero_ps(), fone = _mm_set1_ps(1.0f), minusOne = _mm_set1_ps(-1.0f);
   const __m128 step = _mm_set1_ps(static_cast<float>(Step));
   __m128 e[3], bias[3], across[3], up[3];
   for (int k = 0; k < 3; ++k) // edge k runs from vertex a to vertex b, opposite vertex k
   {
     const int a = (k + 1) % 3, b = (k + 2) % 3;
-    const __m128 xa = loadFloat(q.X[a]), ya = loadFloat(q.Y[a]);
-    const __m128 dx = _mm_sub_ps(loadFloat(q.X[b]), xa), dy = _mm_sub_ps(loadFloat(q.Y[b]), ya);
-    e[k] = _mm_sub_ps(_mm_mul_ps(dy, xa), _mm_mul_ps(dx, ya)); // edge() at the first centre
+    const __m128 dx = _mm_sub_ps(rx[b], rx[a]), dy = _mm_sub_ps(ry[b], ry[a]);
+    e[k] = _mm_sub_ps(_mm_mul_ps(dy, rx[a]), _mm_mul_ps(dx, ry[a])); // edge() at the first centre
     // fillBias(): 0 for a left or top edge (going down, or horizontal going left), else −1.
     const __m128 owns = _mm_or_ps(_mm_cmplt_ps(dy, zero), _mm_and_ps(_mm_cmpeq_ps(dy, zero), _mm_cmplt_ps(dx, zero)));
     bias[k] = _mm_andnot_ps(owns, minusOne);
@@ -148,9 +174,8 @@ inline void coverQuads(QuadBatch& q, Emit&& emit)
     up[k] = _mm_mul_ps(dx, step);
   }
   // Twice the area: the three edge functions sum to it anywhere. 1 / area as sample() has it.
-  const __m128 invArea = _mm_div_ps(one, _mm_add_ps(_mm_add_ps(e[0], e[1]), e[2]));
+  const __m128 invArea = _mm_div_ps(fone, _mm_add_ps(_mm_add_ps(e[0], e[1]), e[2]));
   const __m128 z0 = _mm_load_ps(q.Z[0]), z1 = _mm_load_ps(q.Z[1]), z2 = _mm_load_ps(q.Z[2]);
-  const __m128i w = load(q.W), h = load(q.H);
   // Bit 4·lane + s of `covered`: the lane covers centre s of its box, (s & 1, s >> 1).
   static constexpr std::uint16_t Spread[16] = { 0x0000, 0x0001, 0x0010, 0x0011, 0x0100, 0x0101,
     0x0110, 0x0111, 0x1000, 0x1001, 0x1010, 0x1011, 0x1100, 0x1101, 0x1110, 0x1111 };
@@ -170,7 +195,7 @@ inline void coverQuads(QuadBatch& q, Emit&& emit)
     }
     covered |= static_cast<unsigned>(Spread[_mm_movemask_ps(in)]) << s;
     const __m128 b0 = _mm_mul_ps(f[0], invArea), b1 = _mm_mul_ps(f[1], invArea);
-    const __m128 b2 = _mm_sub_ps(_mm_sub_ps(one, b0), b1);
+    const __m128 b2 = _mm_sub_ps(_mm_sub_ps(fone, b0), b1);
     _mm_store_ps(l0[s], b0);
     _mm_store_ps(l1[s], b1);
     _mm_store_ps(depth[s], _mm_add_ps(_mm_add_ps(_mm_mul_ps(b0, z0), _mm_mul_ps(b1, z1)), _mm_mul_ps(b2, z2)));

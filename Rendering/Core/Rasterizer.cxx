@@ -12,6 +12,14 @@
 #include <cmath>
 #include <cstring>
 
+// The per-triangle lambdas of the hot loops are called from two places each; GCC stops
+// inlining them once they grow, at a cost of a call and spills per triangle.
+#if defined(__GNUC__)
+#define PHONG_RASTER_INLINE __attribute__((always_inline))
+#else
+#define PHONG_RASTER_INLINE
+#endif
+
 namespace phong
 {
 namespace raster
@@ -94,9 +102,10 @@ void Framebuffer::clear(const glm::vec3& background)
 namespace
 {
 /// The pixels whose centre a triangle's box can contain, clamped to the width × height screen,
-/// as {x0, y0, x1, y1}: ceil(min − ½) … floor(max − ½) in pixels. False when there are none.
+/// as {x0, y0, x1, y1}: ceil(min − ½) … floor(max − ½) in pixels, and the box's extent in
+/// sub-pixel units. False when there are none.
 inline bool pixelBox(const Rasterizer::Screen& a, const Rasterizer::Screen& b, const Rasterizer::Screen& d, int width,
-  int height, int box[4])
+  int height, int box[4], std::int32_t extent[2])
 {
   constexpr std::int32_t half = 1 << (Rasterizer::SubPixelBits - 1), one = 1 << Rasterizer::SubPixelBits;
   // Floor and ceiling of v / 2^SubPixelBits: arithmetic shifts round towards −∞. Snapped
@@ -107,6 +116,8 @@ inline bool pixelBox(const Rasterizer::Screen& a, const Rasterizer::Screen& b, c
   box[1] = std::max(0, (minY - half + one - 1) >> Rasterizer::SubPixelBits);
   box[2] = std::min(width - 1, (maxX - half) >> Rasterizer::SubPixelBits);
   box[3] = std::min(height - 1, (maxY - half) >> Rasterizer::SubPixelBits);
+  extent[0] = maxX - minX;
+  extent[1] = maxY - minY;
   return box[0] <= box[2] && box[1] <= box[3];
 }
 
@@ -183,10 +194,12 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
       std::size_t binned = 0;
       int minX = fb.Width, minY = fb.Height, maxX = -1, maxY = -1;
       // Culling and binning of one triangle of window-space vertices a, b, d.
-      auto bin = [&](Ref ref, const Screen& a, const Screen& b, const Screen& d) {
+      auto bin = [&](Ref ref, const Screen& a, const Screen& b, const Screen& d) PHONG_RASTER_INLINE {
         const std::int64_t area = detail::edge(a.X, a.Y, b.X, b.Y, d.X, d.Y);
         int box[4];
-        if (area == 0 || (area < 0 && options.CullBackFaces) || !pixelBox(a, b, d, fb.Width, fb.Height, box))
+        std::int32_t extent[2];
+        if (area == 0 || (area < 0 && options.CullBackFaces) ||
+          !pixelBox(a, b, d, fb.Width, fb.Height, box, extent))
         {
           return; // covers no sample, or culled
         }
@@ -201,7 +214,9 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
         std::vector<Ref>* row = &chunk.Bins[static_cast<std::size_t>(ty0) * this->TilesX];
         if (tx0 == tx1 && ty0 == ty1) // most triangles of a dense mesh
         {
-          row[tx0].push_back(ref);
+          const bool quad = !(ref & ClippedBit) && box[2] - box[0] < 2 && box[3] - box[1] < 2 &&
+            extent[0] < detail::QuadExtent && extent[1] < detail::QuadExtent;
+          row[tx0].push_back(ref | (quad ? QuadBit : 0));
           return;
         }
         for (int ty = ty0; ty <= ty1; ++ty, row += this->TilesX)
@@ -243,8 +258,8 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
         }
       };
 
-      // Triangles past 2^30 are not drawn: their index would read as a flag.
-      const std::size_t last = std::min<std::size_t>(n, BackBit);
+      // Triangles past 2^29 are not drawn: their index would read as a flag.
+      const std::size_t last = std::min<std::size_t>(n, QuadBit);
       const std::size_t begin = last * c / nChunks, end = last * (c + 1) / nChunks;
       for (std::size_t t = begin; t < end; ++t)
       {
@@ -338,12 +353,12 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
     maxY = std::max(maxY, y1);
   };
 #ifdef PHONG_RASTER_SSE2_COVERAGE
-  // Tiny triangles wait in a batch of four and go through coverQuads() together; any other
-  // triangle first flushes the batch, so samples still reach store() in submission order.
+  // Tiny triangles (QuadBit) wait in a batch of four and go through coverQuads() together; any
+  // other triangle first flushes the batch, so samples still reach store() in submission order.
   detail::QuadBatch quads;
   auto flushQuads = [&]() {
     unsigned visible = 0;
-    detail::coverQuads(quads, [&](int lane, int x, int y, float l0, float l1, float z) {
+    detail::coverQuads(quads, tx0, ty0, tx1, ty1, [&](int lane, int x, int y, float l0, float l1, float z) {
       visible |= store(quads.Ref[lane], x, y, l0, l1, z) ? 1u << lane : 0u;
     });
     for (; visible; visible &= visible - 1)
@@ -353,10 +368,31 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
     }
   };
 #endif
+  const Screen* projected = this->Projected.data();
   for (const Chunk& chunk : this->Chunks) // submission order: deterministic depth ties
   {
-    for (const Ref ref : chunk.Bins[static_cast<std::size_t>(tile)])
+    for (Ref ref : chunk.Bins[static_cast<std::size_t>(tile)])
     {
+      if (ref & QuadBit) // a draw triangle: no clipping, no box to compute here
+      {
+        ref &= ~QuadBit;
+#ifdef PHONG_RASTER_SSE2_COVERAGE
+        const std::uint32_t* v = triangles[ref & TriangleMask].Index;
+        const bool back = (ref & BackBit) != 0; // counter-clockwise for the edge functions
+        quads.add(ref, projected[v[0]], projected[back ? v[2] : v[1]], projected[back ? v[1] : v[2]]);
+        if (quads.Count == detail::QuadBatch::Lanes)
+        {
+          flushQuads();
+        }
+        continue;
+#endif
+      }
+#ifdef PHONG_RASTER_SSE2_COVERAGE
+      if (quads.Count > 0)
+      {
+        flushQuads();
+      }
+#endif
       const Resolved r = this->resolve(ref, triangles);
       // The pixel centres of the triangle's box within this tile (pixelBox(), clamped here).
       const Screen &q0 = *r.Q[0], &q1 = *r.Q[1], &q2 = *r.Q[2];
@@ -370,21 +406,6 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
       {
         continue;
       }
-#ifdef PHONG_RASTER_SSE2_COVERAGE
-      if (x1 - x0 < 2 && y1 - y0 < 2 && maxXs - minXs < detail::QuadExtent && maxYs - minYs < detail::QuadExtent)
-      {
-        quads.add(ref, r.Q, x0, y0, x1 - x0 + 1, y1 - y0 + 1);
-        if (quads.Count == detail::QuadBatch::Lanes)
-        {
-          flushQuads();
-        }
-        continue;
-      }
-      if (quads.Count > 0)
-      {
-        flushQuads();
-      }
-#endif
       const float Z[3] = { q0.Z, q1.Z, q2.Z };
       const detail::EdgeSetup edges(r.Q);
       float invArea = 0.0f; // only once a sample is covered: many small triangles cover none

@@ -186,12 +186,17 @@ public:
     float Weight[3];
     std::uint32_t Source; ///< index of the clipped triangle in the draw's triangles
   };
-  /// A binned triangle, and a visible pixel's triangle: a triangle of the draw (its index), or
-  /// ClippedBit | chunk << ChunkShift | index of a triangle made by clipping in that chunk;
-  /// with BackBit when it is clockwise on screen (so facing is decided once, at set-up).
+  /// A binned triangle, and a visible pixel's triangle: a triangle of the draw (its index, with
+  /// QuadBit when set-up found it tiny), or ClippedBit | chunk << ChunkShift | index of a
+  /// triangle made by clipping in that chunk; with BackBit when it is clockwise on screen (so
+  /// facing is decided once, at set-up).
   using Ref = std::uint32_t;
   static constexpr Ref ClippedBit = 0x80000000u, BackBit = 0x40000000u;
-  static constexpr Ref IndexMask = BackBit - 1;               ///< draw triangles: < 2^30
+  static constexpr Ref IndexMask = BackBit - 1;               ///< chunk and index of a clipped one
+  /// A draw triangle whose pixel box (at most 2×2 centres) lies in one tile and whose extent
+  /// is below detail::QuadExtent: the tile loop batches it without recomputing its box.
+  static constexpr Ref QuadBit = 0x20000000u;
+  static constexpr Ref TriangleMask = QuadBit - 1;            ///< draw triangles: < 2^29
   static constexpr int ChunkShift = 24;                       ///< ≤ 64 chunks
   static constexpr Ref ClippedIndexMask = (1u << ChunkShift) - 1;
   static constexpr Ref None = 0xFFFFFFFFu;                    ///< no triangle (no such chunk)

@@ -105,7 +105,7 @@ inline Rasterizer::Resolved Rasterizer::resolve(Ref ref, const std::vector<Trian
   Resolved r;
   const bool clipped = (ref & ClippedBit) != 0;
   r.ClippedIn = clipped ? &this->Chunks[(ref & IndexMask) >> ChunkShift] : nullptr;
-  const Triangle& t = clipped ? r.ClippedIn->Clipped[ref & ClippedIndexMask] : triangles[ref & IndexMask];
+  const Triangle& t = clipped ? r.ClippedIn->Clipped[ref & ClippedIndexMask] : triangles[ref & TriangleMask];
   const Screen* screen = clipped ? r.ClippedIn->ExtraScreen.data() : this->Projected.data();
   r.Front = !(ref & BackBit);
   r.Index[0] = t.Index[0];
