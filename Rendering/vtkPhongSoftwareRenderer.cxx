@@ -177,27 +177,20 @@ struct PassShader
   {
     using phong::Float4;
     using Vec3x4 = phong::Vec3<Float4>;
-    alignas(16) float weight[3][4], normal[3][3][4]; // [vertex][lane], [vertex][axis][lane]
-    bool isFront[4];
-    for (int k = 0; k < 4; ++k)
-    {
-      const Fragment& g = f[std::min(k, lanes - 1)]; // empty lanes repeat the last fragment
-      isFront[k] = g.Front;
-      for (int v = 0; v < 3; ++v)
-      {
-        weight[v][k] = g.Weight[v];
-        const Vec3& n = this->Normals[g.Index[v]];
-        normal[v][0][k] = n.x;
-        normal[v][1][k] = n.y;
-        normal[v][2][k] = n.z;
-      }
-    }
-    auto vertexNormal = [&](int v) {
-      return Vec3x4(Float4::load(normal[v][0]), Float4::load(normal[v][1]), Float4::load(normal[v][2]));
+    // Lanes built in registers from the four fragments; empty lanes repeat the last one.
+    const Fragment& f0 = f[0];
+    const Fragment& f1 = f[std::min(1, lanes - 1)];
+    const Fragment& f2 = f[std::min(2, lanes - 1)];
+    const Fragment& f3 = f[std::min(3, lanes - 1)];
+    const bool isFront[4] = { f0.Front, f1.Front, f2.Front, f3.Front };
+    auto term = [&](int v) { // weight · object-space normal of each fragment's vertex v
+      const Vec3 &a = this->Normals[f0.Index[v]], &b = this->Normals[f1.Index[v]],
+                 &c = this->Normals[f2.Index[v]], &d = this->Normals[f3.Index[v]];
+      return Float4(f0.Weight[v], f1.Weight[v], f2.Weight[v], f3.Weight[v]) *
+        Vec3x4(Float4(a.x, b.x, c.x, d.x), Float4(a.y, b.y, c.y, d.y), Float4(a.z, b.z, c.z, d.z));
     };
     // interpolate(), then glm's mat3 · vec3, term by term.
-    const Vec3x4 o = Float4::load(weight[0]) * vertexNormal(0) + Float4::load(weight[1]) * vertexNormal(1) +
-      Float4::load(weight[2]) * vertexNormal(2);
+    const Vec3x4 o = term(0) + term(1) + term(2);
     const glm::mat3& m = this->NormalMatrix;
     const Vec3x4 n = phong::safeNormalize(Vec3x4(Float4(m[0][0]) * o.x + Float4(m[1][0]) * o.y + Float4(m[2][0]) * o.z,
       Float4(m[0][1]) * o.x + Float4(m[1][1]) * o.y + Float4(m[2][1]) * o.z,

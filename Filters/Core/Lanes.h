@@ -48,9 +48,18 @@ struct Float4
     : V(_mm_set1_ps(f))
   {
   }
+  /// Lanes 0…3 from four scalars, in registers (no round trip through memory).
+  Float4(float a, float b, float c, float d)
+    : V(_mm_setr_ps(a, b, c, d))
+  {
+  }
   static Float4 load(const float* p) { return Float4(_mm_loadu_ps(p)); }
   void store(float* p) const { _mm_storeu_ps(p, this->V); }
 #else
+  Float4(float a, float b, float c, float d)
+    : V{ a, b, c, d }
+  {
+  }
   float V[4];
   Float4() = default;
   Float4(float f) // NOLINT
