@@ -3,6 +3,7 @@
 #include "PhongLighting.h" // for phong::toByte
 #include "Coverage.h"
 #include "Projection.h"
+#include "SetupLanes.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -193,17 +194,8 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
       // The chunk's counters in locals: the bins' stores cannot alias them.
       std::size_t binned = 0;
       int minX = fb.Width, minY = fb.Height, maxX = -1, maxY = -1;
-      // Culling and binning of one triangle of window-space vertices a, b, d.
-      auto bin = [&](Ref ref, const Screen& a, const Screen& b, const Screen& d) PHONG_RASTER_INLINE {
-        const std::int64_t area = detail::edge(a.X, a.Y, b.X, b.Y, d.X, d.Y);
-        int box[4];
-        std::int32_t extent[2];
-        if (area == 0 || (area < 0 && options.CullBackFaces) ||
-          !pixelBox(a, b, d, fb.Width, fb.Height, box, extent))
-        {
-          return; // covers no sample, or culled
-        }
-        ref |= area < 0 ? BackBit : 0;
+      // Binning of a triangle set up with this pixel box (QuadBit only for a one-tile box).
+      auto binBox = [&](Ref ref, const int box[4]) PHONG_RASTER_INLINE {
         ++binned;
         minX = std::min(minX, box[0]);
         minY = std::min(minY, box[1]);
@@ -214,11 +206,10 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
         std::vector<Ref>* row = &chunk.Bins[static_cast<std::size_t>(ty0) * this->TilesX];
         if (tx0 == tx1 && ty0 == ty1) // most triangles of a dense mesh
         {
-          const bool quad = !(ref & ClippedBit) && box[2] - box[0] < 2 && box[3] - box[1] < 2 &&
-            extent[0] < detail::QuadExtent && extent[1] < detail::QuadExtent;
-          row[tx0].push_back(ref | (quad ? QuadBit : 0));
+          row[tx0].push_back(ref);
           return;
         }
+        ref &= ~QuadBit;
         for (int ty = ty0; ty <= ty1; ++ty, row += this->TilesX)
         {
           for (int tx = tx0; tx <= tx1; ++tx)
@@ -227,6 +218,51 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
           }
         }
       };
+      // Culling, set-up and binning of one triangle of window-space vertices a, b, d.
+      auto bin = [&](Ref ref, const Screen& a, const Screen& b, const Screen& d) PHONG_RASTER_INLINE {
+        const std::int64_t area = detail::edge(a.X, a.Y, b.X, b.Y, d.X, d.Y);
+        int box[4];
+        std::int32_t extent[2];
+        if (area == 0 || (area < 0 && options.CullBackFaces) ||
+          !pixelBox(a, b, d, fb.Width, fb.Height, box, extent))
+        {
+          return; // covers no sample, or culled
+        }
+        ref |= area < 0 ? BackBit : 0;
+        const bool quad = !(ref & ClippedBit) && box[2] - box[0] < 2 && box[3] - box[1] < 2 &&
+          extent[0] < detail::QuadExtent && extent[1] < detail::QuadExtent;
+        binBox(ref | (quad ? QuadBit : 0), box);
+      };
+#ifdef PHONG_RASTER_SSE2_COVERAGE
+      // Four consecutive draw triangles whose vertices are all inside the frustum: set up in
+      // SSE2 lanes (SetupLanes.h) when small, by bin() otherwise. Same bins, same order.
+      auto binFour = [&](std::size_t t) {
+        const Screen* v[4][3];
+        for (int k = 0; k < 4; ++k)
+        {
+          const Triangle& tri = triangles[t + k];
+          for (int j = 0; j < 3; ++j)
+          {
+            v[k][j] = &this->Projected[tri.Index[j]];
+          }
+        }
+        detail::TriangleLanes lanes;
+        detail::setupLanes(v, fb.Width, fb.Height, options.CullBackFaces, lanes);
+        for (int k = 0; k < 4; ++k)
+        {
+          const Ref ref = static_cast<Ref>(t + k);
+          if (!(lanes.Small >> k & 1))
+          {
+            bin(ref, *v[k][0], *v[k][1], *v[k][2]);
+          }
+          else if (lanes.Drawn >> k & 1)
+          {
+            const int box[4] = { lanes.X0[k], lanes.Y0[k], lanes.X1[k], lanes.Y1[k] };
+            binBox(ref | (lanes.Back >> k & 1 ? BackBit : 0) | (lanes.Quad >> k & 1 ? QuadBit : 0), box);
+          }
+        }
+      };
+#endif
 
       // A triangle crossing the near plane (or leaving the guard band): clipped in homogeneous
       // space, where positions and vertex weights are linear, then fan-triangulated and binned.
@@ -261,30 +297,56 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
       // Triangles past 2^29 are not drawn: their index would read as a flag.
       const std::size_t last = std::min<std::size_t>(n, QuadBit);
       const std::size_t begin = last * c / nChunks, end = last * (c + 1) / nChunks;
-      for (std::size_t t = begin; t < end; ++t)
+      // Whether the vertices of triangles [t, t + 4) are all inside the frustum.
+      auto inView = [&](std::size_t t) {
+        if (!anyFlag)
+        {
+          return true;
+        }
+        std::uint8_t any = 0;
+        for (std::size_t k = t; k < t + 4; ++k)
+        {
+          any |= this->Flags[triangles[k].Index[0]] | this->Flags[triangles[k].Index[1]] |
+            this->Flags[triangles[k].Index[2]];
+        }
+        return any == 0;
+      };
+      for (std::size_t t = begin; t < end;)
       {
+        const std::size_t blockEnd = std::min(end, ((t >> Options::BlockShift) + 1) << Options::BlockShift);
         if (options.SkipBlocks && options.SkipBlocks[t >> Options::BlockShift])
         {
-          t = std::min(end, ((t >> Options::BlockShift) + 1) << Options::BlockShift) - 1;
+          t = blockEnd;
           continue; // the caller's: a block that draws nothing
         }
-        const Triangle& tri = triangles[t];
-        if (anyFlag) // else every vertex is inside the frustum
+        for (; t < blockEnd; ++t)
         {
-          const std::uint8_t fa = this->Flags[tri.Index[0]], fb_ = this->Flags[tri.Index[1]],
-                             fd = this->Flags[tri.Index[2]];
-          if (fa & fb_ & fd & ~NeedsClip)
+#ifdef PHONG_RASTER_SSE2_COVERAGE
+          if (t + 4 <= blockEnd && inView(t))
           {
-            continue; // entirely outside one frustum plane
-          }
-          if ((fa | fb_ | fd) & NeedsClip)
-          {
-            clipAndBin(t, tri);
+            binFour(t);
+            t += 3;
             continue;
           }
+#endif
+          const Triangle& tri = triangles[t];
+          if (anyFlag) // else every vertex is inside the frustum
+          {
+            const std::uint8_t fa = this->Flags[tri.Index[0]], fb_ = this->Flags[tri.Index[1]],
+                               fd = this->Flags[tri.Index[2]];
+            if (fa & fb_ & fd & ~NeedsClip)
+            {
+              continue; // entirely outside one frustum plane
+            }
+            if ((fa | fb_ | fd) & NeedsClip)
+            {
+              clipAndBin(t, tri);
+              continue;
+            }
+          }
+          bin(static_cast<Ref>(t), this->Projected[tri.Index[0]], this->Projected[tri.Index[1]],
+            this->Projected[tri.Index[2]]);
         }
-        bin(static_cast<Ref>(t), this->Projected[tri.Index[0]], this->Projected[tri.Index[1]],
-          this->Projected[tri.Index[2]]);
       }
       chunk.Binned = binned;
       chunk.MinX = minX;

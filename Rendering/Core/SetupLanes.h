@@ -1,0 +1,97 @@
+/**
+ * \file SetupLanes.h
+ * \brief Triangle set-up four at a time (SSE2), for triangles smaller than QuadExtent: facing,
+ *        screen pixel box, one-tile and QuadBit — the values the scalar set-up computes.
+ *        Internal to the rasteriser (no VTK).
+ *
+ * Below QuadExtent every vertex difference is below 2^11, so twice the area is an integer
+ * below 2^23 and exact in float; its sign (the facing) is then the 64-bit edge function's.
+ * Lanes of larger triangles are reported as not Small and left to the scalar set-up.
+ */
+#pragma once
+
+#include "Coverage.h"
+
+#ifdef PHONG_RASTER_SSE2_COVERAGE
+namespace phong
+{
+namespace raster
+{
+namespace detail
+{
+struct TriangleLanes
+{
+  alignas(16) std::int32_t X0[4], Y0[4], X1[4], Y1[4]; ///< pixel boxes, clamped to the screen
+  int Small = 0;   ///< bit k: lane k was set up here (else the scalar set-up must do it)
+  int Drawn = 0;   ///< bit k: non-zero area, not culled, a pixel centre in its box
+  int Back = 0;    ///< bit k: clockwise on screen
+  int OneTile = 0; ///< bit k: its box lies in one tile
+  int Quad = 0;    ///< bit k: Rasterizer::QuadBit
+};
+
+/// Sets up the triangles v[k][0..2], k < 4, on a width × height screen.
+inline void setupLanes(const Rasterizer::Screen* const v[4][3], int width, int height, bool cullBackFaces,
+  TriangleLanes& out)
+{
+  auto min = [](__m128i a, __m128i b) {
+    const __m128i gt = _mm_cmpgt_epi32(a, b);
+    return _mm_or_si128(_mm_and_si128(gt, b), _mm_andnot_si128(gt, a));
+  };
+  auto max = [](__m128i a, __m128i b) {
+    const __m128i gt = _mm_cmpgt_epi32(a, b);
+    return _mm_or_si128(_mm_and_si128(gt, a), _mm_andnot_si128(gt, b));
+  };
+  auto bits = [](__m128i mask) { return _mm_movemask_ps(_mm_castsi128_ps(mask)); };
+  __m128i x[3], y[3];
+  for (int j = 0; j < 3; ++j)
+  {
+    x[j] = _mm_setr_epi32(v[0][j]->X, v[1][j]->X, v[2][j]->X, v[3][j]->X);
+    y[j] = _mm_setr_epi32(v[0][j]->Y, v[1][j]->Y, v[2][j]->Y, v[3][j]->Y);
+  }
+  const __m128i minX = min(min(x[0], x[1]), x[2]), maxX = max(max(x[0], x[1]), x[2]);
+  const __m128i minY = min(min(y[0], y[1]), y[2]), maxY = max(max(y[0], y[1]), y[2]);
+  const __m128i extent = _mm_set1_epi32(QuadExtent);
+  const __m128i small = _mm_and_si128(_mm_cmplt_epi32(_mm_sub_epi32(maxX, minX), extent),
+    _mm_cmplt_epi32(_mm_sub_epi32(maxY, minY), extent));
+
+  // edge(a, b, d): (bx − ax)(dy − ay) − (by − ay)(dx − ax), exact in float for small lanes.
+  auto diff = [](__m128i p, __m128i q) { return _mm_cvtepi32_ps(_mm_sub_epi32(p, q)); };
+  const __m128 area = _mm_sub_ps(_mm_mul_ps(diff(x[1], x[0]), diff(y[2], y[0])),
+    _mm_mul_ps(diff(y[1], y[0]), diff(x[2], x[0])));
+  const __m128i zeroArea = _mm_castps_si128(_mm_cmpeq_ps(area, _mm_setzero_ps()));
+  const __m128i back = _mm_castps_si128(_mm_cmplt_ps(area, _mm_setzero_ps()));
+
+  // pixelBox(): ceil(min − ½) … floor(max − ½), clamped to the screen.
+  const int shift = Rasterizer::SubPixelBits;
+  const __m128i roundUp = _mm_set1_epi32(static_cast<int>(Step - Half - 1)), half = _mm_set1_epi32(static_cast<int>(Half));
+  const __m128i x0 = max(_mm_setzero_si128(), _mm_srai_epi32(_mm_add_epi32(minX, roundUp), shift));
+  const __m128i y0 = max(_mm_setzero_si128(), _mm_srai_epi32(_mm_add_epi32(minY, roundUp), shift));
+  const __m128i x1 = min(_mm_set1_epi32(width - 1), _mm_srai_epi32(_mm_sub_epi32(maxX, half), shift));
+  const __m128i y1 = min(_mm_set1_epi32(height - 1), _mm_srai_epi32(_mm_sub_epi32(maxY, half), shift));
+  const __m128i empty = _mm_or_si128(_mm_cmpgt_epi32(x0, x1), _mm_cmpgt_epi32(y0, y1));
+  __m128i rejected = _mm_or_si128(empty, zeroArea);
+  if (cullBackFaces)
+  {
+    rejected = _mm_or_si128(rejected, back);
+  }
+  const int ts = Rasterizer::TileShift;
+  const __m128i oneTile = _mm_and_si128(_mm_cmpeq_epi32(_mm_srai_epi32(x0, ts), _mm_srai_epi32(x1, ts)),
+    _mm_cmpeq_epi32(_mm_srai_epi32(y0, ts), _mm_srai_epi32(y1, ts)));
+  const __m128i two = _mm_set1_epi32(2);
+  const __m128i quad = _mm_and_si128(_mm_and_si128(small, oneTile),
+    _mm_and_si128(_mm_cmplt_epi32(_mm_sub_epi32(x1, x0), two), _mm_cmplt_epi32(_mm_sub_epi32(y1, y0), two)));
+
+  _mm_store_si128(reinterpret_cast<__m128i*>(out.X0), x0);
+  _mm_store_si128(reinterpret_cast<__m128i*>(out.Y0), y0);
+  _mm_store_si128(reinterpret_cast<__m128i*>(out.X1), x1);
+  _mm_store_si128(reinterpret_cast<__m128i*>(out.Y1), y1);
+  out.Small = bits(small);
+  out.Drawn = ~bits(rejected) & 0xF;
+  out.Back = bits(back);
+  out.OneTile = bits(oneTile);
+  out.Quad = bits(quad);
+}
+} // namespace detail
+} // namespace raster
+} // namespace phong
+#endif
