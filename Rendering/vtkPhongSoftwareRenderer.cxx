@@ -642,5 +642,6 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
     }
     in.DrawActor(actor, pd, viewProjection, view, scene, renderer->GetTwoSidedLighting() != 0, settings, report);
   }
+  in.FB.finishClear(); // when nothing was drawn, the first draw having done it otherwise
   return report;
 }

@@ -114,11 +114,24 @@ struct Framebuffer
   };
   void resize(int width, int height, const Planes& planes);
   void resize(int width, int height) { this->resize(width, height, Planes{}); }
+  /// Resets every pixel to `background`, depth 1, face −1. Lazily: the next draw clears each
+  /// tile just before it renders it, while the tile is in cache (one pass over memory instead
+  /// of two); finishClear() does the rest. Only what the last frame touched is rewritten.
   void clear(const glm::vec3& background);
+  /// Completes a clear() no draw has carried out (a frame that draws nothing). Call before
+  /// reading the buffers; a no-op when nothing is pending.
+  void finishClear();
+  /// The pending clear within [x0, x1] × [y0, y1] (the draw's tiles call this), and the
+  /// bookkeeping once clearPart() has covered every pixel.
+  void clearPart(int x0, int y0, int x1, int y1);
+  void clearCompleted() { this->PendingX0 = this->PendingY0 = 0, this->PendingX1 = this->PendingY1 = -1; }
+  bool clearIsPending() const { return this->PendingX0 <= this->PendingX1; }
 
 private:
   glm::vec3 Background{ 0.f };
-  bool Cleared = false; ///< the buffers hold Background outside [MinX, MaxX] × [MinY, MaxY]
+  /// The buffers hold Background outside [MinX, MaxX] × [MinY, MaxY] and the pending rectangle.
+  bool Cleared = false;
+  int PendingX0 = 0, PendingY0 = 0, PendingX1 = -1, PendingY1 = -1; ///< still to be cleared
 };
 
 struct Options

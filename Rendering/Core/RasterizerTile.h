@@ -84,15 +84,25 @@ Statistics Rasterizer::draw(Framebuffer& fb, const Vertices& vertices, const std
   const int nTiles = this->TilesX * this->TilesY;
   std::vector<std::size_t> fragments(static_cast<std::size_t>(nTiles), 0);
 
+  const bool clear = fb.clearIsPending();
   tbb::parallel_for(tbb::blocked_range<int>(0, nTiles, 1), [&](const tbb::blocked_range<int>& r) {
     detail::DenormalsAreZero ftz;
     TileBuffers& tb = this->Scratch.local();
     for (int tile = r.begin(); tile != r.end(); ++tile)
     {
+      if (clear) // the frame's clear, while this tile is about to be in cache anyway
+      {
+        const int x0 = (tile % this->TilesX) * TileSize, y0 = (tile / this->TilesX) * TileSize;
+        fb.clearPart(x0, y0, x0 + TileSize - 1, y0 + TileSize - 1);
+      }
       fragments[static_cast<std::size_t>(tile)] = this->rasterizeTile(fb, triangles, tile, tb, options);
       this->shadeTile(fb, triangles, tb, shader);
     }
   });
+  if (clear)
+  {
+    fb.clearCompleted(); // every tile has done its part
+  }
   for (std::size_t f : fragments)
   {
     stats.Fragments += f;

@@ -381,3 +381,61 @@ TEST(Rasterizer, BackFacesAreFlaggedOrCulled)
     EXPECT_EQ(st.Fragments > 0, !cull);
   }
 }
+
+TEST(Rasterizer, ClearResetsWhatEarlierFramesDrew)
+{
+  // clear() is carried out by the next draw tile by tile, or by finishClear(): every frame
+  // must equal the same draw into a fresh framebuffer, whatever earlier frames left behind.
+  const int W = 200, H = 150;
+  Mesh v;
+  v.Ortho(-0.9f, -0.9f, 0.2f);
+  v.Ortho(0.9f, -0.8f, 0.2f);
+  v.Ortho(0.1f, 0.95f, 0.2f); // a big triangle
+  v.Ortho(0.5f, 0.5f, -0.3f);
+  v.Ortho(0.7f, 0.55f, -0.3f);
+  v.Ortho(0.6f, 0.8f, -0.3f); // a small one, elsewhere in part
+  const std::vector<Triangle> big{ { { 0, 1, 2 }, 0 } }, small{ { { 3, 4, 5 }, 1 } }, none;
+  auto expectSame = [&](const Framebuffer& a, const Framebuffer& b, const char* what) {
+    ASSERT_EQ(a.Color, b.Color) << what;
+    ASSERT_EQ(a.Depth, b.Depth) << what;
+    ASSERT_EQ(a.Face, b.Face) << what;
+    ASSERT_EQ(a.Bytes, b.Bytes) << what;
+  };
+  Framebuffer::Planes planes;
+  planes.Faces = planes.Bytes = true;
+  Rasterizer r;
+  Framebuffer reused;
+  reused.resize(W, H, planes);
+  auto frame = [&](Framebuffer& fb, const glm::vec3& background, const std::vector<Triangle>& t) {
+    fb.clear(background);
+    if (!t.empty())
+    {
+      r.draw(fb, v.Clip, t, PositionShader{ v }, Options{});
+    }
+    fb.finishClear();
+  };
+  auto fresh = [&](const glm::vec3& background, const std::vector<Triangle>& t) {
+    Framebuffer fb;
+    fb.resize(W, H, planes);
+    frame(fb, background, t);
+    return fb;
+  };
+  const glm::vec3 grey(0.25f), blue(0.1f, 0.2f, 0.9f);
+  frame(reused, grey, big);
+  expectSame(reused, fresh(grey, big), "first frame");
+  frame(reused, grey, small); // the big triangle's pixels must be background again
+  expectSame(reused, fresh(grey, small), "smaller frame");
+  frame(reused, grey, none); // nothing drawn: finishClear() alone
+  expectSame(reused, fresh(grey, none), "empty frame");
+  reused.clear(grey); // two clears in a row, then a new background
+  frame(reused, blue, big);
+  expectSame(reused, fresh(blue, big), "new background");
+  for (std::size_t p = 0; p < reused.Depth.size(); ++p)
+  {
+    if (reused.Face[p] < 0)
+    {
+      ASSERT_EQ(reused.Depth[p], 1.0f);
+      ASSERT_EQ(reused.Color[3 * p + 2], 0.9f);
+    }
+  }
+}
