@@ -368,6 +368,7 @@ struct vtkPhongSoftwareRenderer::Internals
   void DrawActor(vtkActor* actor, vtkPolyData* pd, const glm::dmat4& viewProjection, const View& view,
     const phong::Scene<float>& scene, bool twoSided, const Settings& settings, Report& report);
   std::vector<std::uint8_t> SkipBlocks;
+  std::vector<std::uint8_t> Needed; ///< faces (flat) or points (Gouraud) a drawn triangle uses
 };
 
 vtkPhongSoftwareRenderer::vtkPhongSoftwareRenderer()
@@ -449,6 +450,32 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
     options.SkipBlocks = this->SkipBlocks.data();
   }
   const bool backFaces = !options.CullBackFaces; // else no back-side lighting is needed
+  // Flat and Gouraud light faces or points before the draw: with blocks skipped, only those a
+  // triangle outside the skipped blocks uses (a hidden face's colour is never read).
+  std::vector<std::uint8_t>& needed = this->Needed;
+  needed.clear();
+  if (options.SkipBlocks && shared && (mode == FLAT || mode == GOURAUD))
+  {
+    needed.assign(mode == FLAT ? mesh.CellOf.size() : nVertices, 0);
+    for (std::size_t t = 0; t < nTriangles; ++t)
+    {
+      if (options.SkipBlocks[t >> Options::BlockShift])
+      {
+        t |= (std::size_t(1) << Options::BlockShift) - 1; // to the block's last triangle
+        continue;
+      }
+      const Triangle& tri = mesh.Shared[t];
+      if (mode == FLAT)
+      {
+        needed[static_cast<std::size_t>(tri.Face)] = 1;
+      }
+      else
+      {
+        needed[tri.Index[0]] = needed[tri.Index[1]] = needed[tri.Index[2]] = 1;
+      }
+    }
+  }
+  auto isNeeded = [&](std::size_t i) { return needed.empty() || needed[i]; };
   // Only what the mode reads: object-space points and normals per corner for Phong without
   // shared vertices, colours for Gouraud and for Phong's scalar colours.
   const bool perPixel = mode == PHONG, perVertexColor = mode == GOURAUD || (perPixel && lighting.ScalarColors);
@@ -485,7 +512,10 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   if (shared && perVertexColor) // colours per point (lit for Gouraud); nothing else per vertex
   {
     ParallelFor(nVertices, [&](std::size_t i) {
-      makeVertex(i, i, mode == GOURAUD ? N[i] : Vec3(0.f), colorOf(static_cast<vtkIdType>(i)));
+      if (isNeeded(i))
+      {
+        makeVertex(i, i, mode == GOURAUD ? N[i] : Vec3(0.f), colorOf(static_cast<vtkIdType>(i)));
+      }
     });
   }
   else if (!shared) ParallelFor(nTriangles, [&](std::size_t t) {
@@ -515,6 +545,10 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
     this->FaceColors.resize(2 * nFaces);
     const bool position = lighting.ReadsPosition();
     ParallelFor(nFaces, [&](std::size_t f) {
+      if (!isNeeded(f))
+      {
+        return;
+      }
       const double* c = &mesh.Faces.Centroids[3 * f];
       const double* n = &mesh.Faces.Normals[3 * f];
       const Vec3 p = position ? Vec3(modelF * glm::vec4(float(c[0]), float(c[1]), float(c[2]), 1.f)) : Vec3(0.f);
