@@ -29,6 +29,7 @@
 
 #include <chrono>
 #include <map>
+#include <optional>
 
 namespace
 {
@@ -87,9 +88,26 @@ struct ActorLighting
     return this->Lighting && this->VTKCompatible && !this->ScalarColors && phong::usesVTKHeadlight(*this->Scene);
   }
 
+  /// VTK's headlight for each side, set up once per draw by Prepare() when HeadlightOnly().
+  std::optional<phong::VTKHeadlight<float>> FrontHeadlight, BackHeadlight;
+  void Prepare()
+  {
+    this->FrontHeadlight.reset();
+    this->BackHeadlight.reset();
+    if (this->HeadlightOnly())
+    {
+      this->FrontHeadlight.emplace(this->Front, *this->Scene);
+      this->BackHeadlight.emplace(this->Back, *this->Scene);
+    }
+  }
+
   /// Colour of a surface point; `color` (scalar colour) replaces Ca and Cd when ScalarColors.
   Vec3 Shade(const Vec3& p, Vec3 n, bool front, const Vec3& color) const
   {
+    if (this->FrontHeadlight) // what Evaluate() computes then, without rebuilding the light
+    {
+      return front ? (*this->FrontHeadlight)(n) : (*this->BackHeadlight)(this->TwoSided ? -n : n);
+    }
     const phong::Material<float>& side = front ? this->Front : this->Back;
     if (!this->ScalarColors)
     {
@@ -153,7 +171,7 @@ struct PassShader
   /// A batch: the mode's branch once; VTK's headlight then four fragments at a time.
   void shade(const Fragment* f, int count, Vec3* colors) const
   {
-    if (this->Mode != vtkPhongSoftwareRenderer::PHONG || !this->Lighting->HeadlightOnly())
+    if (this->Mode != vtkPhongSoftwareRenderer::PHONG || !this->Lighting->FrontHeadlight)
     {
       for (int j = 0; j < count; ++j)
       {
@@ -161,11 +179,10 @@ struct PassShader
       }
       return;
     }
-    const phong::VTKHeadlight<float> front(this->Lighting->Front, *this->Lighting->Scene),
-      back(this->Lighting->Back, *this->Lighting->Scene);
     for (int j = 0; j < count; j += 4)
     {
-      this->ShadeHeadlight4(f + j, std::min(4, count - j), front, back, colors + j);
+      this->ShadeHeadlight4(f + j, std::min(4, count - j), *this->Lighting->FrontHeadlight,
+        *this->Lighting->BackHeadlight, colors + j);
     }
   }
 
@@ -420,6 +437,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
     colors = nullptr; // field-data colouring: not supported, property colours instead
   }
   lighting.ScalarColors = colors != nullptr;
+  lighting.Prepare();
   const unsigned char* rgba = colors ? colors->GetPointer(0) : nullptr;
   const int rgbaStride = colors ? colors->GetNumberOfComponents() : 0;
   auto colorOf = [&](vtkIdType i) {
@@ -490,6 +508,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   const glm::mat3 normalF(normalMatrix);
   const Vec3* P = mesh.Points.data();
   const Vec3* N = mesh.Normals.data();
+  const bool position = lighting.ReadsPosition();
   // Vertex i of the draw at input point `point`, with object-space normal `n` and colour.
   auto makeVertex = [&](std::size_t i, std::size_t point, const Vec3& n, const Vec3& color) {
     const glm::vec4 p(P[point], 1.f);
@@ -505,7 +524,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
     {
       return; // flat and Phong light per face or per pixel
     }
-    const Vec3 world(modelF * p), normal = phong::safeNormalize(normalF * n);
+    const Vec3 world = position ? Vec3(modelF * p) : Vec3(0.f), normal = phong::safeNormalize(normalF * n);
     out.FrontColors[i] = lighting.Shade(world, normal, true, color);
     out.BackColors[i] = backFaces ? lighting.Shade(world, normal, false, color) : Vec3(0.f);
   };
@@ -543,7 +562,6 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
     // when back faces can be seen.
     const std::size_t nFaces = mesh.CellOf.size();
     this->FaceColors.resize(2 * nFaces);
-    const bool position = lighting.ReadsPosition();
     ParallelFor(nFaces, [&](std::size_t f) {
       if (!isNeeded(f))
       {
