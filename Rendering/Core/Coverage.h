@@ -87,6 +87,40 @@ inline void coverBox(const EdgeSetup& s, int x0, int y0, int x1, int y1, Sample&
 constexpr std::int32_t QuadExtent = 1 << 11;
 
 #ifdef PHONG_RASTER_SSE2_COVERAGE
+/// Lane-wise min and max of 32-bit integers (SSE2 has no pminsd / pmaxsd).
+inline __m128i min32(__m128i a, __m128i b)
+{
+  const __m128i gt = _mm_cmpgt_epi32(a, b);
+  return _mm_or_si128(_mm_and_si128(gt, b), _mm_andnot_si128(gt, a));
+}
+inline __m128i max32(__m128i a, __m128i b)
+{
+  const __m128i gt = _mm_cmpgt_epi32(a, b);
+  return _mm_or_si128(_mm_and_si128(gt, a), _mm_andnot_si128(gt, b));
+}
+
+/// The pixelBox() of four triangles, vertices x[k], y[k] in lanes: the pixel centres
+/// ceil(min − ½) … floor(max − ½), clamped to [loX, hiX] × [loY, hiY], and the extents.
+struct BoxLanes
+{
+  __m128i X0, Y0, X1, Y1, ExtentX, ExtentY;
+};
+inline BoxLanes pixelBoxLanes(const __m128i x[3], const __m128i y[3], int loX, int loY, int hiX, int hiY)
+{
+  const int shift = Rasterizer::SubPixelBits;
+  const __m128i roundUp = _mm_set1_epi32(static_cast<int>(Step - Half - 1)), half = _mm_set1_epi32(static_cast<int>(Half));
+  const __m128i minX = min32(min32(x[0], x[1]), x[2]), maxX = max32(max32(x[0], x[1]), x[2]);
+  const __m128i minY = min32(min32(y[0], y[1]), y[2]), maxY = max32(max32(y[0], y[1]), y[2]);
+  BoxLanes b;
+  b.X0 = max32(_mm_set1_epi32(loX), _mm_srai_epi32(_mm_add_epi32(minX, roundUp), shift));
+  b.Y0 = max32(_mm_set1_epi32(loY), _mm_srai_epi32(_mm_add_epi32(minY, roundUp), shift));
+  b.X1 = min32(_mm_set1_epi32(hiX), _mm_srai_epi32(_mm_sub_epi32(maxX, half), shift));
+  b.Y1 = min32(_mm_set1_epi32(hiY), _mm_srai_epi32(_mm_sub_epi32(maxY, half), shift));
+  b.ExtentX = _mm_sub_epi32(maxX, minX);
+  b.ExtentY = _mm_sub_epi32(maxY, minY);
+  return b;
+}
+
 /// Up to four such triangles side by side, one per SSE lane, in submission order.
 struct QuadBatch
 {
@@ -121,28 +155,16 @@ template <typename Emit>
 inline void coverQuads(QuadBatch& q, int tx0, int ty0, int tx1, int ty1, Emit&& emit)
 {
   auto load = [](const std::int32_t* v) { return _mm_load_si128(reinterpret_cast<const __m128i*>(v)); };
-  auto min = [](__m128i a, __m128i b) {
-    const __m128i gt = _mm_cmpgt_epi32(a, b);
-    return _mm_or_si128(_mm_and_si128(gt, b), _mm_andnot_si128(gt, a));
-  };
-  auto max = [](__m128i a, __m128i b) {
-    const __m128i gt = _mm_cmpgt_epi32(a, b);
-    return _mm_or_si128(_mm_and_si128(gt, a), _mm_andnot_si128(gt, b));
-  };
-  // pixelBox() per lane, clamped to the tile: ceil(min − ½) … floor(max − ½).
-  const __m128i half = _mm_set1_epi32(static_cast<int>(Half)), one = _mm_set1_epi32(static_cast<int>(Step));
   __m128i vx[3], vy[3];
   for (int k = 0; k < 3; ++k)
   {
     vx[k] = load(q.X[k]);
     vy[k] = load(q.Y[k]);
   }
+  const BoxLanes box = pixelBoxLanes(vx, vy, tx0, ty0, tx1, ty1); // clamped to the tile
+  const __m128i x0 = box.X0, y0 = box.Y0, x1 = box.X1, y1 = box.Y1;
+  const __m128i half = _mm_set1_epi32(static_cast<int>(Half));
   const int shift = Rasterizer::SubPixelBits;
-  const __m128i roundUp = _mm_sub_epi32(one, _mm_add_epi32(half, _mm_set1_epi32(1))); // one − half − 1
-  const __m128i x0 = max(_mm_set1_epi32(tx0), _mm_srai_epi32(_mm_add_epi32(min(min(vx[0], vx[1]), vx[2]), roundUp), shift));
-  const __m128i y0 = max(_mm_set1_epi32(ty0), _mm_srai_epi32(_mm_add_epi32(min(min(vy[0], vy[1]), vy[2]), roundUp), shift));
-  const __m128i x1 = min(_mm_set1_epi32(tx1), _mm_srai_epi32(_mm_sub_epi32(max(max(vx[0], vx[1]), vx[2]), half), shift));
-  const __m128i y1 = min(_mm_set1_epi32(ty1), _mm_srai_epi32(_mm_sub_epi32(max(max(vy[0], vy[1]), vy[2]), half), shift));
   const __m128i lanes = _mm_cmplt_epi32(_mm_setr_epi32(0, 1, 2, 3), _mm_set1_epi32(q.Count));
   const __m128i w = _mm_and_si128(lanes, _mm_sub_epi32(_mm_add_epi32(x1, _mm_set1_epi32(1)), x0)); // 0: empty lane
   const __m128i h = _mm_sub_epi32(_mm_add_epi32(y1, _mm_set1_epi32(1)), y0);

@@ -33,14 +33,6 @@ struct TriangleLanes
 inline void setupLanes(const Rasterizer::Screen* const v[4][3], int width, int height, bool cullBackFaces,
   TriangleLanes& out)
 {
-  auto min = [](__m128i a, __m128i b) {
-    const __m128i gt = _mm_cmpgt_epi32(a, b);
-    return _mm_or_si128(_mm_and_si128(gt, b), _mm_andnot_si128(gt, a));
-  };
-  auto max = [](__m128i a, __m128i b) {
-    const __m128i gt = _mm_cmpgt_epi32(a, b);
-    return _mm_or_si128(_mm_and_si128(gt, a), _mm_andnot_si128(gt, b));
-  };
   auto bits = [](__m128i mask) { return _mm_movemask_ps(_mm_castsi128_ps(mask)); };
   __m128i x[3], y[3];
   for (int j = 0; j < 3; ++j)
@@ -48,11 +40,10 @@ inline void setupLanes(const Rasterizer::Screen* const v[4][3], int width, int h
     x[j] = _mm_setr_epi32(v[0][j]->X, v[1][j]->X, v[2][j]->X, v[3][j]->X);
     y[j] = _mm_setr_epi32(v[0][j]->Y, v[1][j]->Y, v[2][j]->Y, v[3][j]->Y);
   }
-  const __m128i minX = min(min(x[0], x[1]), x[2]), maxX = max(max(x[0], x[1]), x[2]);
-  const __m128i minY = min(min(y[0], y[1]), y[2]), maxY = max(max(y[0], y[1]), y[2]);
+  const BoxLanes box = pixelBoxLanes(x, y, 0, 0, width - 1, height - 1); // clamped to the screen
+  const __m128i x0 = box.X0, y0 = box.Y0, x1 = box.X1, y1 = box.Y1;
   const __m128i extent = _mm_set1_epi32(QuadExtent);
-  const __m128i small = _mm_and_si128(_mm_cmplt_epi32(_mm_sub_epi32(maxX, minX), extent),
-    _mm_cmplt_epi32(_mm_sub_epi32(maxY, minY), extent));
+  const __m128i small = _mm_and_si128(_mm_cmplt_epi32(box.ExtentX, extent), _mm_cmplt_epi32(box.ExtentY, extent));
 
   // edge(a, b, d): (bx − ax)(dy − ay) − (by − ay)(dx − ax), exact in float for small lanes.
   auto diff = [](__m128i p, __m128i q) { return _mm_cvtepi32_ps(_mm_sub_epi32(p, q)); };
@@ -61,13 +52,6 @@ inline void setupLanes(const Rasterizer::Screen* const v[4][3], int width, int h
   const __m128i zeroArea = _mm_castps_si128(_mm_cmpeq_ps(area, _mm_setzero_ps()));
   const __m128i back = _mm_castps_si128(_mm_cmplt_ps(area, _mm_setzero_ps()));
 
-  // pixelBox(): ceil(min − ½) … floor(max − ½), clamped to the screen.
-  const int shift = Rasterizer::SubPixelBits;
-  const __m128i roundUp = _mm_set1_epi32(static_cast<int>(Step - Half - 1)), half = _mm_set1_epi32(static_cast<int>(Half));
-  const __m128i x0 = max(_mm_setzero_si128(), _mm_srai_epi32(_mm_add_epi32(minX, roundUp), shift));
-  const __m128i y0 = max(_mm_setzero_si128(), _mm_srai_epi32(_mm_add_epi32(minY, roundUp), shift));
-  const __m128i x1 = min(_mm_set1_epi32(width - 1), _mm_srai_epi32(_mm_sub_epi32(maxX, half), shift));
-  const __m128i y1 = min(_mm_set1_epi32(height - 1), _mm_srai_epi32(_mm_sub_epi32(maxY, half), shift));
   const __m128i empty = _mm_or_si128(_mm_cmpgt_epi32(x0, x1), _mm_cmpgt_epi32(y0, y1));
   __m128i rejected = _mm_or_si128(empty, zeroArea);
   if (cullBackFaces)
