@@ -1,5 +1,5 @@
 # The VTK-free rasteriser: triangle set-up, clipping, binning and the templated tile loop.
-add_library(PhongShadingRaster STATIC Rasterizer.cxx Projection.cxx BackFaceCones.cxx)
+add_library(PhongShadingRaster STATIC Framebuffer.cxx Rasterizer.cxx Projection.cxx BackFaceCones.cxx)
 add_library(PhongShading::Raster ALIAS PhongShadingRaster)
 set_target_properties(PhongShadingRaster PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(PhongShadingRaster PUBLIC
