@@ -173,19 +173,29 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
           }
         }
         detail::TriangleLanes lanes;
-        detail::setupLanes(v, fb.Width, fb.Height, options.CullBackFaces, lanes);
-        for (int k = 0; k < 4; ++k)
+        detail::setupLanes(v, static_cast<std::uint32_t>(t), fb.Width, fb.Height, this->TilesX,
+          options.CullBackFaces, lanes);
+        const int oneTile = lanes.Small & lanes.Drawn & lanes.OneTile; // the usual case
+        for (int todo = (~lanes.Small | lanes.Drawn) & 0xF; todo; todo &= todo - 1) // lanes in order
         {
-          const Ref ref = static_cast<Ref>(t + k);
+          const int k = __builtin_ctz(static_cast<unsigned>(todo));
           if (!(lanes.Small >> k & 1))
           {
-            bin(ref, *v[k][0], *v[k][1], *v[k][2]);
+            bin(static_cast<Ref>(t + k), *v[k][0], *v[k][1], *v[k][2]);
+            continue;
           }
-          else if (lanes.Drawn >> k & 1)
+          const int box[4] = { lanes.X0[k], lanes.Y0[k], lanes.X1[k], lanes.Y1[k] };
+          if (oneTile >> k & 1)
           {
-            const int box[4] = { lanes.X0[k], lanes.Y0[k], lanes.X1[k], lanes.Y1[k] };
-            binBox(ref | (lanes.Back >> k & 1 ? BackBit : 0) | (lanes.Quad >> k & 1 ? QuadBit : 0), box);
+            ++binned;
+            minX = std::min(minX, box[0]);
+            minY = std::min(minY, box[1]);
+            maxX = std::max(maxX, box[2]);
+            maxY = std::max(maxY, box[3]);
+            chunk.Bins[static_cast<std::size_t>(lanes.Tile[k])].push_back(lanes.Ref[k]);
+            continue;
           }
+          binBox(lanes.Ref[k], box);
         }
       };
 #endif

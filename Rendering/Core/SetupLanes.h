@@ -27,11 +27,14 @@ struct TriangleLanes
   int Back = 0;    ///< bit k: clockwise on screen
   int OneTile = 0; ///< bit k: its box lies in one tile
   int Quad = 0;    ///< bit k: Rasterizer::QuadBit
+  alignas(16) std::uint32_t Ref[4];   ///< first + k with BackBit and QuadBit as set up
+  alignas(16) std::int32_t Tile[4];   ///< index of the tile of a OneTile lane
 };
 
-/// Sets up the triangles v[k][0..2], k < 4, on a width × height screen.
-inline void setupLanes(const Rasterizer::Screen* const v[4][3], int width, int height, bool cullBackFaces,
-  TriangleLanes& out)
+/// Sets up the draw triangles first … first + 3, vertices v[k][0..2], on a width × height
+/// screen of tilesX tiles a row.
+inline void setupLanes(const Rasterizer::Screen* const v[4][3], std::uint32_t first, int width, int height,
+  int tilesX, bool cullBackFaces, TriangleLanes& out)
 {
   auto bits = [](__m128i mask) { return _mm_movemask_ps(_mm_castsi128_ps(mask)); };
   __m128i x[3], y[3];
@@ -65,6 +68,14 @@ inline void setupLanes(const Rasterizer::Screen* const v[4][3], int width, int h
   const __m128i quad = _mm_and_si128(_mm_and_si128(small, oneTile),
     _mm_and_si128(_mm_cmplt_epi32(_mm_sub_epi32(x1, x0), two), _mm_cmplt_epi32(_mm_sub_epi32(y1, y0), two)));
 
+  // The refs as binned, and the tile of one-tile lanes: ty·tilesX + tx, exact in float.
+  const __m128i refs = _mm_or_si128(_mm_add_epi32(_mm_set1_epi32(static_cast<int>(first)), _mm_setr_epi32(0, 1, 2, 3)),
+    _mm_or_si128(_mm_and_si128(back, _mm_set1_epi32(static_cast<int>(Rasterizer::BackBit))),
+      _mm_and_si128(quad, _mm_set1_epi32(static_cast<int>(Rasterizer::QuadBit)))));
+  const __m128 tile = _mm_add_ps(_mm_mul_ps(_mm_cvtepi32_ps(_mm_srai_epi32(y0, ts)), _mm_set1_ps(static_cast<float>(tilesX))),
+    _mm_cvtepi32_ps(_mm_srai_epi32(x0, ts)));
+  _mm_store_si128(reinterpret_cast<__m128i*>(out.Ref), refs);
+  _mm_store_si128(reinterpret_cast<__m128i*>(out.Tile), _mm_cvttps_epi32(tile));
   _mm_store_si128(reinterpret_cast<__m128i*>(out.X0), x0);
   _mm_store_si128(reinterpret_cast<__m128i*>(out.Y0), y0);
   _mm_store_si128(reinterpret_cast<__m128i*>(out.X1), x1);
