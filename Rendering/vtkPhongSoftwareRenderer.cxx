@@ -179,18 +179,33 @@ struct PassShader
       }
       return;
     }
+    // Broadcast once a batch: the normal matrix and both sides' headlights, in lanes.
+    glm::mat<3, 3, phong::Float4> m;
+    for (int col = 0; col < 3; ++col)
+    {
+      for (int row = 0; row < 3; ++row)
+      {
+        m[col][row] = phong::Float4(this->NormalMatrix[col][row]);
+      }
+    }
+    const Headlight4 light{ phong::VTKHeadlight<phong::Float4>(*this->Lighting->FrontHeadlight),
+      phong::VTKHeadlight<phong::Float4>(*this->Lighting->BackHeadlight), m };
     for (int j = 0; j < count; j += 4)
     {
-      this->ShadeHeadlight4(f + j, std::min(4, count - j), *this->Lighting->FrontHeadlight,
-        *this->Lighting->BackHeadlight, colors + j);
+      this->ShadeHeadlight4(f + j, std::min(4, count - j), light, colors + j);
     }
   }
+
+  struct Headlight4
+  {
+    phong::VTKHeadlight<phong::Float4> Front, Back;
+    glm::mat<3, 3, phong::Float4> NormalMatrix;
+  };
 
   /// operator() for up to four fragments of VTK's headlight scene, one per Float4 lane: the
   /// same interpolation, normal matrix, normalisation and phong::VTKHeadlight, lane by lane
   /// the operations (so the bits) of the scalar path.
-  void ShadeHeadlight4(const Fragment* f, int lanes, const phong::VTKHeadlight<float>& front,
-    const phong::VTKHeadlight<float>& back, Vec3* colors) const
+  void ShadeHeadlight4(const Fragment* f, int lanes, const Headlight4& light, Vec3* colors) const
   {
     using phong::Float4;
     using Vec3x4 = phong::Vec3<Float4>;
@@ -208,18 +223,17 @@ struct PassShader
     };
     // interpolate(), then glm's mat3 · vec3, term by term.
     const Vec3x4 o = term(0) + term(1) + term(2);
-    const glm::mat3& m = this->NormalMatrix;
-    const Vec3x4 n = phong::safeNormalize(Vec3x4(Float4(m[0][0]) * o.x + Float4(m[1][0]) * o.y + Float4(m[2][0]) * o.z,
-      Float4(m[0][1]) * o.x + Float4(m[1][1]) * o.y + Float4(m[2][1]) * o.z,
-      Float4(m[0][2]) * o.x + Float4(m[1][2]) * o.y + Float4(m[2][2]) * o.z));
+    const glm::mat<3, 3, Float4>& m = light.NormalMatrix;
+    const Vec3x4 n = phong::safeNormalize(Vec3x4(m[0][0] * o.x + m[1][0] * o.y + m[2][0] * o.z,
+      m[0][1] * o.x + m[1][1] * o.y + m[2][1] * o.z, m[0][2] * o.x + m[1][2] * o.y + m[2][2] * o.z));
     const int fronts = (isFront[0] | isFront[1] << 1 | isFront[2] << 2 | isFront[3] << 3) & ((1 << lanes) - 1);
     const int all = (1 << lanes) - 1;
     // gl_FrontFacing == false: the flipped normal, the back material.
-    auto backColor = [&]() { return phong::VTKHeadlight<Float4>(back)(this->Lighting->TwoSided ? -n : n); };
+    auto backColor = [&]() { return light.Back(this->Lighting->TwoSided ? -n : n); };
     Vec3x4 c;
     if (fronts == all)
     {
-      c = phong::VTKHeadlight<Float4>(front)(n);
+      c = light.Front(n);
     }
     else if (fronts == 0)
     {
@@ -228,7 +242,7 @@ struct PassShader
     else
     {
       c = phong::select(phong::maskOf(isFront[0], isFront[1], isFront[2], isFront[3]),
-        phong::VTKHeadlight<Float4>(front)(n), backColor());
+        light.Front(n), backColor());
     }
     alignas(16) float rgb[3][4];
     c.x.store(rgb[0]);
