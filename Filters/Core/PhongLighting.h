@@ -10,7 +10,8 @@
  *
  * `shade()` evaluates it; `shadeVTK()` evaluates what VTK 9.2's OpenGL2 fragment shader computes
  * (vtkOpenGLPolyDataMapper::ReplaceShaderLight), so that images can be compared with VTK's pixel
- * for pixel. Both are templates on the scalar type so tests can run them in long double.
+ * for pixel. Both are templates on the scalar type so tests can run them in long double; the
+ * headlight shortcut also takes phong::Float4 (Lanes.h), four points per call, same bits.
  *
  * All vectors are in one frame (world coordinates); N, L, V are unit vectors. Every function
  * returns a finite value for finite input: zero vectors (degenerate normals, a point on a light)
