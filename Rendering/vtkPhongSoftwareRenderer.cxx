@@ -180,16 +180,9 @@ struct PassShader
       return;
     }
     // Broadcast once a batch: the normal matrix and both sides' headlights, in lanes.
-    glm::mat<3, 3, phong::Float4> m;
-    for (int col = 0; col < 3; ++col)
-    {
-      for (int row = 0; row < 3; ++row)
-      {
-        m[col][row] = phong::Float4(this->NormalMatrix[col][row]);
-      }
-    }
     const Headlight4 light{ phong::VTKHeadlight<phong::Float4>(*this->Lighting->FrontHeadlight),
-      phong::VTKHeadlight<phong::Float4>(*this->Lighting->BackHeadlight), m };
+      phong::VTKHeadlight<phong::Float4>(*this->Lighting->BackHeadlight),
+      glm::mat<3, 3, phong::Float4>(this->NormalMatrix) };
     for (int j = 0; j < count; j += 4)
     {
       this->ShadeHeadlight4(f + j, std::min(4, count - j), light, colors + j);
@@ -221,11 +214,8 @@ struct PassShader
       return Float4(f0.Weight[v], f1.Weight[v], f2.Weight[v], f3.Weight[v]) *
         Vec3x4(Float4(a.x, b.x, c.x, d.x), Float4(a.y, b.y, c.y, d.y), Float4(a.z, b.z, c.z, d.z));
     };
-    // interpolate(), then glm's mat3 · vec3, term by term.
-    const Vec3x4 o = term(0) + term(1) + term(2);
-    const glm::mat<3, 3, Float4>& m = light.NormalMatrix;
-    const Vec3x4 n = phong::safeNormalize(Vec3x4(m[0][0] * o.x + m[1][0] * o.y + m[2][0] * o.z,
-      m[0][1] * o.x + m[1][1] * o.y + m[2][1] * o.z, m[0][2] * o.x + m[1][2] * o.y + m[2][2] * o.z));
+    // interpolate(), then glm's own mat3 · vec3 (WorldNormal()'s operations, in lanes).
+    const Vec3x4 n = phong::safeNormalize(light.NormalMatrix * (term(0) + term(1) + term(2)));
     const int fronts = (isFront[0] | isFront[1] << 1 | isFront[2] << 2 | isFront[3] << 3) & ((1 << lanes) - 1);
     const int all = (1 << lanes) - 1;
     // gl_FrontFacing == false: the flipped normal, the back material.

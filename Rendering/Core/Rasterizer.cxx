@@ -10,8 +10,6 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
-#include <cmath>
-#include <cstring>
 
 // The per-triangle lambdas of the hot loops are called from two places each; GCC stops
 // inlining them once they grow, at a cost of a call and spills per triangle.
