@@ -327,19 +327,27 @@ struct vtkPhongSoftwareRenderer::Internals
   std::vector<Vec3> FaceColors;
   std::map<vtkPolyData*, MeshCache> Meshes;
 
-  const MeshCache& Mesh(vtkPolyData* pd)
+  const MeshCache& Mesh(vtkPolyData* pd, double& prepareMs)
   {
     MeshCache& c = this->Meshes[pd];
     if (c.MTime == pd->GetMTime() && c.MTime != 0)
     {
       return c;
     }
+    const auto start = Clock::now();
+    this->Rebuild(pd, c);
+    prepareMs += std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    return c;
+  }
+
+  static void Rebuild(vtkPolyData* pd, MeshCache& c)
+  {
     c = MeshCache();
     c.MTime = pd->GetMTime();
     vtkPhongFaceSet faces;
     if (!faces.Extract(pd, c.Error))
     {
-      return c;
+      return;
     }
     const phong::PolygonMeshView& v = faces.View();
     phong::computeFaceGeometry(v, true, c.Faces);
@@ -383,7 +391,6 @@ struct vtkPhongSoftwareRenderer::Internals
     {
       c.Cones = phong::raster::buildNormalCones(c.Points.data(), c.Shared);
     }
-    return c;
   }
 
   void DrawActor(vtkActor* actor, vtkPolyData* pd, const glm::dmat4& viewProjection, const View& view,
@@ -410,7 +417,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   const Settings& settings, Report& report)
 {
   const auto t0 = Clock::now();
-  const MeshCache& mesh = this->Mesh(pd);
+  const MeshCache& mesh = this->Mesh(pd, report.PrepareMs);
   if (!mesh.Error.empty() || mesh.Corners.empty())
   {
     ++report.SkippedProps;

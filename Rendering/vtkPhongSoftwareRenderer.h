@@ -61,6 +61,9 @@ public:
     std::size_t Triangles = 0, Fragments = 0;
     double SetupMs = 0;           ///< vertex stage (transform + per-vertex/face lighting)
     double RasterMs = 0;          ///< set-up, binning, rasterisation and per-pixel shading
+    /// Building the per-mesh caches (triangulation, float points, normal cones); 0 when every
+    /// mesh was unchanged since the last render (the cache is kept while its MTime holds).
+    double PrepareMs = 0;
   };
 
   vtkPhongSoftwareRenderer();

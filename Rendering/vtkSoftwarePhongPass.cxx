@@ -156,6 +156,7 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   // Everything the CPU does for the image (clear, vertex stage, rasterise, shade), not the upload.
   this->LastCPUTime =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  this->LastPreparationTime = report.PrepareMs;
   this->LastNumberOfTriangles = static_cast<vtkIdType>(report.Triangles);
   in.Delegate->SetRenderedProps(report.RenderedActors);
   if (report.SkippedProps && !in.Warned)
@@ -301,5 +302,6 @@ void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShadingOverride: " << modes[this->ShadingOverride + 1] << "\n";
   os << indent << "LastCPUTime: " << this->LastCPUTime << " ms\n";
   os << indent << "LastUploadTime: " << this->LastUploadTime << " ms\n";
+  os << indent << "LastPreparationTime: " << this->LastPreparationTime << " ms\n";
   os << indent << "LastNumberOfTriangles: " << this->LastNumberOfTriangles << "\n";
 }

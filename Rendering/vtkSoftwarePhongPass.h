@@ -87,7 +87,10 @@ public:
   ///@{
   /// Cost of the last render: CPU time (vertex stage + rasterise and shade) and the time to
   /// upload and draw the result, in milliseconds; and how many triangles were drawn.
+  /// LastPreparationTime is the part of LastCPUTime spent building per-mesh caches
+  /// (triangulation, float copies, normal cones): non-zero only on a render after a mesh changed.
   vtkGetMacro(LastCPUTime, double);
+  vtkGetMacro(LastPreparationTime, double);
   vtkGetMacro(LastUploadTime, double);
   vtkGetMacro(LastNumberOfTriangles, vtkIdType);
   ///@}
@@ -108,6 +111,7 @@ protected:
   int ShadingOverride;
   double LastCPUTime = 0.0;
   double LastUploadTime = 0.0;
+  double LastPreparationTime = 0.0;
   vtkIdType LastNumberOfTriangles = 0;
 
 private:
