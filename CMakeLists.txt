@@ -27,7 +27,8 @@ set(phongshading_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   CommonComputationalGeometry FiltersCore FiltersSources FiltersGeneral
   IOXML IOLegacy IOPLY IOGeometry IOImage
-  RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle TestingRendering)
+  RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle TestingRendering
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 RenderingAnnotation)
 if (PHONGSHADING_USE_PARAVIEW)
   # Without components ParaView looks for Qt; RemotingCore is enough for the module API.
   find_package(ParaView REQUIRED COMPONENTS RemotingCore)

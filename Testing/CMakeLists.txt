@@ -37,13 +37,20 @@ endif ()
 
 add_subdirectory(Benchmark)
 
-# The main job end to end (renders: the test command runs ctest under xvfb-run).
-add_test(NAME app.phongshade.default
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:phongshade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/phongshade-default
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/RunPhongshade.cmake)
-add_test(NAME app.phongshade.obj
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:phongshade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/phongshade-obj
-    -DMESH=${PROJECT_SOURCE_DIR}/Data/cube_quads.obj -P ${CMAKE_CURRENT_SOURCE_DIR}/RunPhongshade.cmake)
+# The main job end to end: the report on a tiny sweep, a mesh file, the options and bad input
+# (renders: the test command runs ctest under xvfb-run). Debian's python3 for vtkmodules.
+find_program(PHONGSHADING_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME app.report
+  COMMAND ${PHONGSHADING_SYSTEM_PYTHON3} -m unittest -v test_report
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/Report)
+set_tests_properties(app.report PROPERTIES TIMEOUT 600 ENVIRONMENT
+  "PHONGSHADE=$<TARGET_FILE:phongshade>;REPORT_TMP=${CMAKE_BINARY_DIR}/Testing/Temporary/report")
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/Testing/Temporary/report)
+
+# The report's VTK-free parts: the ray-cast truth and the image metrics.
+add_executable(TestReport Cxx/TestAnalyticTruth.cxx Cxx/TestAnalyticTorus.cxx Cxx/TestImageMetrics.cxx)
+target_link_libraries(TestReport PRIVATE phongshade_truth GTest::gtest_main)
+gtest_discover_tests(TestReport TEST_PREFIX "report." DISCOVERY_TIMEOUT 60)
 
 # ParaView: the plugin from pvpython, pvbatch (render, MPI) and the GUI.
 if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON)

@@ -1,0 +1,51 @@
+// The main job: every method over a sweep of tessellation levels, each image against the
+// analytic ray-cast truth, written as report.md, report.csv, a log-log plot and the images.
+#pragma once
+
+#include "ImageMetrics.h"
+
+#include <string>
+#include <vector>
+
+namespace phong
+{
+namespace report
+{
+
+struct Options
+{
+  std::vector<int> Segments{ 8, 16, 32, 64, 128, 256 };
+  std::vector<std::string> Methods; ///< empty: all (less VTK's rows with Textbook)
+  int Width = 800, Height = 500;
+  bool Textbook = false;            ///< textbook equation instead of VTK's
+  int Repetitions = 5;              ///< timed frames (and preprocess runs) per row, after warm-up
+  std::string Output = "out";
+  std::string Mesh;                 ///< a mesh file: no analytic truth, decimation sweep
+};
+
+/// One CSV row: a method at a level, its cost and its error against the truth.
+struct ReportRow
+{
+  std::string Method;
+  int Segments = 0;
+  long Triangles = 0;
+  int Width = 0, Height = 0;
+  double PreprocessMs = 0, RenderMs = 0, TotalMs = 0;
+  double PreprocessMinMs = 0, PreprocessMaxMs = 0, RenderMinMs = 0, RenderMaxMs = 0;
+  ErrorFigures Error;
+  bool FromHDR = false;
+};
+
+/// The exact CSV header.
+const char* CsvHeader();
+
+/// Parses the command line into `options`; false with a message for anything invalid.
+bool ParseArguments(int argc, char* argv[], Options& options, std::string& error, bool& help);
+std::string Usage();
+
+/// Runs the report; returns 0, or 2 with one clear message on stderr (nothing half-written is
+/// left: the folder's report files appear only when all are written).
+int RunReport(const Options& options);
+
+} // namespace report
+} // namespace phong

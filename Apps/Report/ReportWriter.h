@@ -1,0 +1,41 @@
+// The report's files: report.csv, report.md (with a reading of the measured numbers), and PNGs.
+#pragma once
+
+#include "PhongReport.h"
+
+#include <string>
+#include <vector>
+
+namespace phong
+{
+namespace report
+{
+
+/// What the markdown says about the run besides the rows.
+struct ReportContext
+{
+  std::string Scene;        ///< one paragraph
+  std::string Truth;        ///< what the reference is
+  std::string Machine;      ///< cores, CPU, OpenGL renderer, VTK version
+  std::string Equation;     ///< which equation, and why VTK rows are (not) there
+  std::string LevelsMeaning;///< what `segments` counts
+  int Repetitions = 0;
+  double TruthMs = 0, WallSeconds = 0;
+  std::vector<std::string> Figures; ///< (relative path) images to inline, in order
+  std::vector<std::string> FigureCaptions;
+};
+
+bool WriteCsv(const std::vector<ReportRow>& rows, const std::string& path, std::string& error);
+bool WriteMarkdown(const std::vector<ReportRow>& rows, const ReportContext& context,
+  const std::string& path, std::string& error);
+
+/// The automatic reading of the rows: cheapest method per error target, coarse Phong against
+/// fine Gouraud at equal time, VTK's distance from the truth, Gouraud's lost highlight.
+std::vector<std::string> ReadNumbers(const std::vector<ReportRow>& rows);
+
+/// RGB8 (row 0 at the bottom) to PNG.
+bool WritePng(const std::vector<unsigned char>& rgb, int width, int height, const std::string& path,
+  std::string& error);
+
+} // namespace report
+} // namespace phong
