@@ -35,6 +35,16 @@ if (PHONGSHADING_WRAP_PYTHON)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PHONGSHADING_PYTHON_DIR};PHONGSHADING_DATA=${PROJECT_SOURCE_DIR}/Data")
 endif ()
 
+# Every Python block of the README and docs/ runs as written (pvpython for paraview.simple).
+if (PHONGSHADING_WRAP_PYTHON)
+  find_program(PHONGSHADING_PVPYTHON_README pvpython)
+  add_test(NAME docs.readme
+    COMMAND ${PHONGSHADING_SYSTEM_PYTHON} -m unittest -v test_readme
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/Python)
+  set_tests_properties(docs.readme PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PHONGSHADING_SOURCE=${PROJECT_SOURCE_DIR};PHONGSHADING_BUILD=${CMAKE_BINARY_DIR};PHONGSHADING_PYTHONPATH=${CMAKE_BINARY_DIR}/${PHONGSHADING_PYTHON_DIR};PVPYTHON=$<$<BOOL:${PHONGSHADING_PVPYTHON_README}>:${PHONGSHADING_PVPYTHON_README}>")
+endif ()
+
 add_subdirectory(Benchmark)
 
 # The main job end to end: the report on a tiny sweep, a mesh file, the options and bad input
