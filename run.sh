@@ -56,8 +56,8 @@ case "$cmd" in
       -DPHONGSHADING_USE_PARAVIEW=OFF -DVTK_DIR="$vtk_dir" -DPHONGSHADING_WRAP_PYTHON=OFF \
       -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
       >/dev/null
-    cmake --build "$build-vtk" -j "$jobs" --target TestCore TestFilters TestSoftwarePass >/dev/null
-    for t in TestCore TestFilters TestSoftwarePass; do
+    cmake --build "$build-vtk" -j "$jobs" --target TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases >/dev/null
+    for t in TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases; do
       echo "sanitized standalone-VTK build: $t"
       # (Mesa's GL driver keeps allocations until exit: leaks are not checked.)
       with_x env ASAN_OPTIONS=detect_leaks=0 "$build-vtk/bin/$t" --gtest_brief=1

@@ -7,9 +7,16 @@ set(classes
 set(nowrap_classes
   vtkPhongSoftwareRenderer)
 
+# Internal to the CPU renderer: the per-mesh cache and the shading of a draw (not installed).
+set(private_headers
+  vtkPhongMeshCache.h
+  vtkPhongPassShading.h)
+
 vtk_module_add_module(PhongShading::Rendering
   CLASSES ${classes}
-  NOWRAP_CLASSES ${nowrap_classes})
+  NOWRAP_CLASSES ${nowrap_classes}
+  SOURCES vtkPhongMeshCache.cxx
+  PRIVATE_HEADERS ${private_headers})
 vtk_module_link(PhongShading::Rendering PUBLIC PhongShading::Raster PRIVATE TBB::tbb)
 find_package(X11 QUIET)
 if (X11_FOUND)

@@ -14,7 +14,16 @@
  * - FLAT: one evaluation per face (centroid, face normal);
  * - GOURAUD: true Gouraud, evaluated per vertex, colour interpolated;
  * - PHONG: position and normal interpolated, evaluated per pixel.
- * VTK's OpenGL2 "Gouraud" is per-pixel: compare VTK renders with our PHONG.
+ * VTK's OpenGL2 lights "Gouraud" properties (vtkProperty's default) per fragment, so with
+ * VTKCompatible they are drawn as PHONG, as VTK draws them; true per-vertex Gouraud is the
+ * textbook equation's (VTKCompatible off) or ShadingOverride = GOURAUD's.
+ *
+ * Precision: the model-view-projection is composed in double with each mesh's centre folded
+ * in, and points become floats relative to that centre once per mesh change (VTK's
+ * vtkOpenGLVertexBufferObject shift); lighting runs in float relative to the eye, lights and
+ * points converted from double there. A scene 1e8 from the origin, or scaled by 1e-6…1e6,
+ * draws as it does at the origin. Faces touching a non-finite point are left out
+ * (Report::SkippedFaces), the rest of the actor is drawn.
  * With the renderer's TwoSidedLighting (VTK's default) back faces are lit with the flipped
  * normal. Opacity is ignored (everything is drawn opaque); gradient backgrounds are drawn flat.
  */
@@ -59,6 +68,7 @@ public:
     int SkippedProps = 0;
     std::string SkipReason;       ///< why the first skipped prop was skipped
     std::size_t Triangles = 0, Fragments = 0;
+    std::size_t SkippedFaces = 0; ///< faces touching a non-finite point: left out, the rest drawn
     double SetupMs = 0;           ///< vertex stage (transform + per-vertex/face lighting)
     double RasterMs = 0;          ///< set-up, binning, rasterisation and per-pixel shading
     /// Building the per-mesh caches (triangulation, float points, normal cones); 0 when every

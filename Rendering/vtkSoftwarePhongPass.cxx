@@ -56,6 +56,7 @@ struct vtkSoftwarePhongPass::vtkInternals
   vtkNew<vtkTextureObject> ColorTexture, DepthTexture;
   vtkNew<vtkImageData> HDR, Depth;
   bool Warned = false;
+  std::size_t WarnedSkippedFaces = 0; ///< the count the last warning gave
 
   /// The full-screen quad: colour from one texture, gl_FragDepth from the other.
   void InitQuad(vtkOpenGLRenderWindow* window)
@@ -165,6 +166,12 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
                                << ". (Warned once.)");
     in.Warned = true;
   }
+  if (report.SkippedFaces != in.WarnedSkippedFaces && report.SkippedFaces)
+  {
+    vtkWarningMacro("Skipped " << report.SkippedFaces << " face(s) touching a non-finite (NaN or Inf) "
+                               << "point; the rest is drawn. (Warned again only if the count changes.)");
+  }
+  in.WarnedSkippedFaces = report.SkippedFaces;
 
   // Upload: the colour bytes (rounded as an 8-bit framebuffer stores them, so the window holds
   // exactly our bytes) and the depth as float.

@@ -21,6 +21,9 @@
  * After a render, GetHDRImage() (float RGB, unclamped) and GetDepthImage() (window depth) give
  * the CPU result as vtkImageData.
  *
+ * Faces that touch a non-finite (NaN, Inf) point are skipped and the rest of the actor drawn,
+ * as VTK does; one warning gives the count (again only when the count changes).
+ *
  * @sa vtkPhongSoftwareRenderer vtkOSPRayPass vtkRenderPass
  */
 #ifndef vtkSoftwarePhongPass_h
@@ -50,7 +53,9 @@ public:
 
   ///@{
   /// Evaluate VTK 9.2's OpenGL2 lighting equation (pixel-comparable with VTK) instead of the
-  /// textbook one. The default value is On.
+  /// textbook one, and shade as VTK's OpenGL2 does: properties whose Interpolation is Gouraud
+  /// (vtkProperty's default) are lit per pixel, like Phong. Off, Gouraud properties get true
+  /// per-vertex Gouraud. The default value is On.
   vtkSetMacro(VTKCompatible, vtkTypeBool);
   vtkGetMacro(VTKCompatible, vtkTypeBool);
   vtkBooleanMacro(VTKCompatible, vtkTypeBool);
@@ -73,8 +78,9 @@ public:
   ///@}
 
   ///@{
-  /// Force one shading method for every actor, or FROM_PROPERTY to use each property's
-  /// Interpolation. The default value is FROM_PROPERTY.
+  /// Force one shading method for every actor (GOURAUD: true per-vertex Gouraud, whatever
+  /// VTKCompatible says), or FROM_PROPERTY to use each property's Interpolation (with
+  /// VTKCompatible, Gouraud is per pixel, as in VTK). The default value is FROM_PROPERTY.
   vtkSetClampMacro(ShadingOverride, int, FROM_PROPERTY, PHONG);
   vtkGetMacro(ShadingOverride, int);
   ///@}

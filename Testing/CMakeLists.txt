@@ -26,6 +26,23 @@ vtk_module_autoinit(TARGETS TestSoftwarePass MODULES VTK::RenderingOpenGL2 VTK::
   VTK::InteractionStyle)
 gtest_discover_tests(TestSoftwarePass TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
 
+# The pass far from the origin and at extreme scales, VTK's per-fragment "Gouraud", non-finite
+# points (the renderer on a window-less vtkRenderer; the pass's warning when there is X).
+add_executable(TestPassPrecision Cxx/TestPassPrecision.cxx)
+target_link_libraries(TestPassPrecision PRIVATE PhongShading::Rendering VTK::RenderingOpenGL2
+  VTK::FiltersSources VTK::InteractionStyle TBB::tbb GTest::gtest_main)
+vtk_module_autoinit(TARGETS TestPassPrecision MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+gtest_discover_tests(TestPassPrecision TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
+
+# The extreme-case suite: the core in double against long double, the float pass against the
+# double core, each within its bound from conditioning; writes the table (docs/extreme-cases.md).
+add_executable(TestExtremeCases Cxx/TestExtremeCore.cxx Cxx/TestExtremePass.cxx Cxx/TestExtremeMain.cxx)
+target_link_libraries(TestExtremeCases PRIVATE PhongShading::Rendering PhongShading::Core
+  VTK::RenderingOpenGL2 VTK::InteractionStyle TBB::tbb GTest::gtest)
+vtk_module_autoinit(TARGETS TestExtremeCases MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+gtest_discover_tests(TestExtremeCases TEST_PREFIX "extreme." DISCOVERY_TIMEOUT 60 PROPERTIES
+  ENVIRONMENT "PHONGSHADING_EXTREME_TABLE=${CMAKE_BINARY_DIR}/Testing/Temporary/extreme-cases.md")
+
 if (PHONGSHADING_WRAP_PYTHON)
   find_program(PHONGSHADING_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
   add_test(NAME python.unittest

@@ -148,12 +148,14 @@ Comparison Compare(vtkImageData* ours, vtkImageData* vtk)
     d->GetNumberOfCoverageMismatches(), d->GetNumberOfCoveredPixels() };
 }
 
-/// Our VTK-compatible per-pixel Phong against VTK's OpenGL2 (which lights per fragment).
-void ExpectMatchesVTK(const char* name, const std::function<void(vtkRenderer*)>& scene)
+/// Our VTK-compatible per-pixel Phong against VTK's OpenGL2 (which lights per fragment); with
+/// FROM_PROPERTY, the pass's defaults as they are.
+void ExpectMatchesVTK(const char* name, const std::function<void(vtkRenderer*)>& scene,
+  int shading = vtkSoftwarePhongPass::PHONG)
 {
   vtkSmartPointer<vtkImageData> vtk = Render(scene, nullptr);
   vtkNew<vtkSoftwarePhongPass> pass;
-  pass->SetShadingOverride(vtkSoftwarePhongPass::PHONG);
+  pass->SetShadingOverride(shading);
   vtkSmartPointer<vtkImageData> ours = Render(scene, pass);
   const Comparison c = Compare(ours, vtk);
   std::printf("[%s] covered %lld, within 2/255: %.4f%%, max interior diff %d/255, max diff %d/255, "
@@ -202,6 +204,23 @@ TEST_F(RenderTest, SoftwarePassVsVTK_PositionalAndSpotLights)
     r->AddLight(point);
     r->AddLight(spot);
   });
+}
+
+TEST_F(RenderTest, SoftwarePassVsVTK_DefaultPropertiesAndSpotLight)
+{
+  // Nothing set on the pass or the properties (Interpolation Gouraud): VTK's picture.
+  ExpectMatchesVTK("defaults + spot", [](vtkRenderer* r) {
+    vtkNew<vtkProperty> defaults;
+    AddSphereAndTorus(r, defaults->GetInterpolation());
+    vtkNew<vtkLight> spot;
+    spot->SetLightTypeToSceneLight();
+    spot->PositionalOn();
+    spot->SetConeAngle(25);
+    spot->SetExponent(4);
+    spot->SetPosition(1.5, -0.5, 2);
+    spot->SetFocalPoint(0.6, 0, 0);
+    r->AddLight(spot);
+  }, vtkSoftwarePhongPass::FROM_PROPERTY);
 }
 
 TEST_F(RenderTest, SoftwarePassVsVTK_ScalarColoursAndBackFaces)

@@ -1,0 +1,65 @@
+/**
+ * \file vtkPhongMeshCache.h
+ * \brief The software pass's per-mesh geometry, built once per polydata change.
+ *
+ * Private to PhongShading::Rendering (not installed). Points become floats once, relative to
+ * the mesh's own centre (the middle of its bounds, in double): the shift VTK's
+ * vtkOpenGLVertexBufferObject applies before its points become floats. Each frame folds the
+ * centre into the double model-view-projection, so a mesh far from the origin (UTM metres,
+ * 1e8) keeps float's relative precision and nothing is copied per frame.
+ *
+ * Faces that touch a non-finite point are left out (NumberOfSkippedFaces), the rest is drawn;
+ * vtkPhongFaceSet itself (the filters) still refuses such input.
+ */
+#ifndef vtkPhongMeshCache_h
+#define vtkPhongMeshCache_h
+
+#include "BackFaceCones.h" // for phong::raster::NormalCone
+#include "MeshNormals.h"   // for phong::FaceGeometry
+#include "Rasterizer.h"    // for phong::raster::Triangle
+#include "vtkType.h"       // for vtkIdType, vtkMTimeType
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace phong
+{
+namespace pass
+{
+/// Triangulated geometry of one polydata, kept while its MTime does not change.
+struct MeshCache
+{
+  vtkMTimeType MTime = 0;
+  std::vector<std::uint32_t> Corners; ///< 3 input point ids per triangle
+  std::vector<std::int32_t> FaceOf;   ///< face (vtkPhongFaceSet order) of each triangle
+  std::vector<vtkIdType> CellOf;      ///< input cell id of each face (for cell colours)
+  std::vector<long long> FaceOffsets, FacePoints; ///< the faces' point ids (CSR)
+  phong::FaceGeometry Faces;          ///< object-space face normals and centroids
+  glm::dvec3 Centre{ 0.0 };           ///< middle of the finite points' bounds (object space)
+  std::vector<glm::vec3> Points;      ///< object space minus Centre, as floats
+  std::vector<glm::vec3> Normals;     ///< object space, as floats (if the data has them)
+  std::vector<raster::Triangle> Shared;  ///< the triangles over shared point ids
+  std::vector<raster::NormalCone> Cones; ///< of Shared's blocks (in Points' frame), when ClosedOutward
+  bool ClosedOutward = false;         ///< closed, consistently outward (see isClosedAndOutward)
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< of the finite points, object space
+  std::size_t NumberOfSkippedFaces = 0;    ///< faces touching a non-finite point: not drawn
+  std::string Error;
+
+  /// Rebuilds everything from `pd`.
+  void Build(vtkPolyData* pd);
+};
+
+/// Back faces of a closed, outward surface are hidden when the whole surface lies beyond the
+/// near plane (the eye is outside it and nothing is cut open) and the actor does not mirror it.
+bool BackFacesHidden(const MeshCache& mesh, const glm::dmat4& model, const glm::dmat4& mvp);
+
+} // namespace pass
+} // namespace phong
+
+#endif

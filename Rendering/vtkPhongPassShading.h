@@ -1,0 +1,234 @@
+/**
+ * \file vtkPhongPassShading.h
+ * \brief The software pass's shading of one draw: an actor's lighting (ActorLighting), what
+ *        its vertex stage produced (VertexOutputs) and the fragment shader (PassShader).
+ *
+ * Private to PhongShading::Rendering (not installed). Every position here is in the lighting
+ * frame: world coordinates minus the frame's origin (the eye), in float. The numbers stay as
+ * small as the scene seen from the eye, wherever the scene lies in world space, so positional
+ * lights and the local viewer keep float's relative precision far from the origin.
+ */
+#ifndef vtkPhongPassShading_h
+#define vtkPhongPassShading_h
+
+#include "PhongLighting.h"
+#include "Rasterizer.h"
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+
+#include <algorithm>
+#include <optional>
+#include <vector>
+
+namespace phong
+{
+namespace pass
+{
+using raster::Fragment;
+using raster::interpolate;
+using Vec3 = phong::Vec3<float>;
+
+/// Shading of one actor as its property and the pass's settings ask.
+enum Mode
+{
+  FLAT = 0,
+  GOURAUD = 1,
+  PHONG = 2
+};
+
+/// The lighting of one actor: both sides' materials, the scene, the model switches.
+struct ActorLighting
+{
+  phong::Material<float> Front, Back;
+  const phong::Scene<float>* Scene = nullptr;
+  bool Lighting = true, VTKCompatible = true, TwoSided = true, ScalarColors = false;
+
+  /// Whether Shade() reads its point (else any point will do).
+  bool ReadsPosition() const
+  {
+    return this->Lighting && phong::readsPosition(this->VTKCompatible, *this->Scene);
+  }
+
+  /// VTK's one-headlight shortcut applies (its "light complexity 1", VTK's default scene): the
+  /// per-pixel loop then uses phong::VTKHeadlight directly, inlined.
+  bool HeadlightOnly() const
+  {
+    return this->Lighting && this->VTKCompatible && !this->ScalarColors && phong::usesVTKHeadlight(*this->Scene);
+  }
+
+  /// VTK's headlight for each side, set up once per draw by Prepare() when HeadlightOnly().
+  std::optional<phong::VTKHeadlight<float>> FrontHeadlight, BackHeadlight;
+  void Prepare()
+  {
+    this->FrontHeadlight.reset();
+    this->BackHeadlight.reset();
+    if (this->HeadlightOnly())
+    {
+      this->FrontHeadlight.emplace(this->Front, *this->Scene);
+      this->BackHeadlight.emplace(this->Back, *this->Scene);
+    }
+  }
+
+  /// Colour of a surface point; `color` (scalar colour) replaces Ca and Cd when ScalarColors.
+  Vec3 Shade(const Vec3& p, Vec3 n, bool front, const Vec3& color) const
+  {
+    if (this->FrontHeadlight) // what Evaluate() computes then, without rebuilding the light
+    {
+      return front ? (*this->FrontHeadlight)(n) : (*this->BackHeadlight)(this->TwoSided ? -n : n);
+    }
+    const phong::Material<float>& side = front ? this->Front : this->Back;
+    if (!this->ScalarColors)
+    {
+      return this->Evaluate(side, p, n, front);
+    }
+    phong::Material<float> m = side;
+    m.AmbientColor = m.DiffuseColor = color;
+    return this->Evaluate(m, p, n, front);
+  }
+
+  Vec3 Evaluate(const phong::Material<float>& m, const Vec3& p, Vec3 n, bool front) const
+  {
+    if (!this->Lighting)
+    {
+      return m.Ambient * m.AmbientColor + m.Diffuse * m.DiffuseColor; // VTK's unlit colour
+    }
+    if (!front && this->TwoSided)
+    {
+      n = -n; // gl_FrontFacing == false
+    }
+    return phong::evaluate(this->VTKCompatible, m, *this->Scene, p, n);
+  }
+};
+
+/// The vertex stage's outputs, one entry per vertex, each filled only when the mode reads it.
+struct VertexOutputs
+{
+  std::vector<glm::vec4> Clip; ///< one vertex per corner only (shared: the rasteriser transforms the points)
+  /// Phong with one vertex per corner: object-space positions and normals (with shared
+  /// vertices the shader reads the mesh's own).
+  std::vector<Vec3> CornerPoints, CornerNormals;
+  std::vector<Vec3> FrontColors; ///< Gouraud: lit front colour; Phong: scalar colour
+  std::vector<Vec3> BackColors;  ///< Gouraud: lit back colour
+};
+
+/// Fragment shader of one draw: picks the face colour (flat), interpolates the vertex colour
+/// (Gouraud) or evaluates the equation on the interpolated position and normal (Phong).
+/// Phong interpolates object-space attributes and transforms them per pixel, as VTK's
+/// shaders interpolate the unnormalised normalMatrix·normal: the vertex stage then only
+/// projects, and vertices of hidden faces cost no lighting work.
+struct PassShader
+{
+  int Mode;
+  const ActorLighting* Lighting;
+  const Vec3* FaceColors;  ///< 2 per face: front, back
+  const VertexOutputs* Out;
+  const Vec3* Points;      ///< Phong: positions relative to the mesh centre, null when the lighting reads none
+  const Vec3* Normals;     ///< Phong: object-space normals
+  glm::mat4 Model;         ///< mesh-centred object space → lighting frame (composed in double)
+  glm::mat3 NormalMatrix;  ///< its inverse transpose
+
+  Vec3 WorldPoint(const Fragment& f) const
+  {
+    return this->Points ? Vec3(this->Model * glm::vec4(interpolate(this->Points, f), 1.f)) : Vec3(0.f);
+  }
+  Vec3 WorldNormal(const Fragment& f) const
+  {
+    return phong::safeNormalize(this->NormalMatrix * interpolate(this->Normals, f));
+  }
+
+  /// A batch: the mode's branch once; VTK's headlight then four fragments at a time.
+  void shade(const Fragment* f, int count, Vec3* colors) const
+  {
+    if (this->Mode != PHONG || !this->Lighting->FrontHeadlight)
+    {
+      for (int j = 0; j < count; ++j)
+      {
+        colors[j] = (*this)(f[j]);
+      }
+      return;
+    }
+    // Broadcast once a batch: the normal matrix and both sides' headlights, in lanes.
+    const Headlight4 light{ phong::VTKHeadlight<phong::Float4>(*this->Lighting->FrontHeadlight),
+      phong::VTKHeadlight<phong::Float4>(*this->Lighting->BackHeadlight),
+      glm::mat<3, 3, phong::Float4>(this->NormalMatrix) };
+    for (int j = 0; j < count; j += 4)
+    {
+      this->ShadeHeadlight4(f + j, std::min(4, count - j), light, colors + j);
+    }
+  }
+
+  struct Headlight4
+  {
+    phong::VTKHeadlight<phong::Float4> Front, Back;
+    glm::mat<3, 3, phong::Float4> NormalMatrix;
+  };
+
+  /// operator() for up to four fragments of VTK's headlight scene, one per Float4 lane: the
+  /// same interpolation, normal matrix, normalisation and phong::VTKHeadlight, lane by lane
+  /// the operations (so the bits) of the scalar path.
+  void ShadeHeadlight4(const Fragment* f, int lanes, const Headlight4& light, Vec3* colors) const
+  {
+    using phong::Float4;
+    using Vec3x4 = phong::Vec3<Float4>;
+    // Lanes built in registers from the four fragments; empty lanes repeat the last one.
+    const Fragment& f0 = f[0];
+    const Fragment& f1 = f[std::min(1, lanes - 1)];
+    const Fragment& f2 = f[std::min(2, lanes - 1)];
+    const Fragment& f3 = f[std::min(3, lanes - 1)];
+    const bool isFront[4] = { f0.Front, f1.Front, f2.Front, f3.Front };
+    auto term = [&](int v) { // weight · object-space normal of each fragment's vertex v
+      const Vec3 &a = this->Normals[f0.Index[v]], &b = this->Normals[f1.Index[v]],
+                 &c = this->Normals[f2.Index[v]], &d = this->Normals[f3.Index[v]];
+      return Float4(f0.Weight[v], f1.Weight[v], f2.Weight[v], f3.Weight[v]) *
+        Vec3x4(Float4(a.x, b.x, c.x, d.x), Float4(a.y, b.y, c.y, d.y), Float4(a.z, b.z, c.z, d.z));
+    };
+    // interpolate(), then glm's own mat3 · vec3 (WorldNormal()'s operations, in lanes).
+    const Vec3x4 n = phong::safeNormalize(light.NormalMatrix * (term(0) + term(1) + term(2)));
+    const int fronts = (isFront[0] | isFront[1] << 1 | isFront[2] << 2 | isFront[3] << 3) & ((1 << lanes) - 1);
+    const int all = (1 << lanes) - 1;
+    // gl_FrontFacing == false: the flipped normal, the back material.
+    auto backColor = [&]() { return light.Back(this->Lighting->TwoSided ? -n : n); };
+    Vec3x4 c;
+    if (fronts == all)
+    {
+      c = light.Front(n);
+    }
+    else if (fronts == 0)
+    {
+      c = backColor();
+    }
+    else
+    {
+      c = phong::select(phong::maskOf(isFront[0], isFront[1], isFront[2], isFront[3]),
+        light.Front(n), backColor());
+    }
+    alignas(16) float rgb[3][4];
+    c.x.store(rgb[0]);
+    c.y.store(rgb[1]);
+    c.z.store(rgb[2]);
+    for (int k = 0; k < lanes; ++k)
+    {
+      colors[k] = Vec3(rgb[0][k], rgb[1][k], rgb[2][k]);
+    }
+  }
+
+  Vec3 operator()(const Fragment& f) const
+  {
+    switch (this->Mode)
+    {
+      case FLAT:
+        return this->FaceColors[2 * static_cast<std::size_t>(f.Face) + (f.Front ? 0 : 1)];
+      case GOURAUD:
+        return interpolate(f.Front ? this->Out->FrontColors.data() : this->Out->BackColors.data(), f);
+      default:
+        return this->Lighting->Shade(this->WorldPoint(f), this->WorldNormal(f), f.Front,
+          this->Lighting->ScalarColors ? interpolate(this->Out->FrontColors.data(), f) : Vec3(1.f));
+    }
+  }
+};
+
+} // namespace pass
+} // namespace phong
+
+#endif
