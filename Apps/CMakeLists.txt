@@ -18,4 +18,6 @@ target_link_libraries(phongshade PRIVATE phongshade_truth PhongShading::Filters 
   VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS phongshade MODULES VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2
   VTK::RenderingFreeType VTK::InteractionStyle)
+# Relocatable: the installed phongshade finds the project's libraries from any prefix.
+set_target_properties(phongshade PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS phongshade RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

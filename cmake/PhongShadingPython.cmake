@@ -4,6 +4,9 @@ if (NOT TARGET VTK::WrappingPythonCore)
   message(FATAL_ERROR "PHONGSHADING_WRAP_PYTHON needs a VTK built with Python wrapping.")
 endif ()
 vtk_module_python_default_destination(PHONGSHADING_PYTHON_DIR)
+# The folder follows the VTK found (ParaView's: lib/python3.11/site-packages; Debian's VTK 9.1:
+# lib/python3/dist-packages), so say where it is.
+message(STATUS "PhongShading: Python package in ${CMAKE_BINARY_DIR}/${PHONGSHADING_PYTHON_DIR} (PYTHONPATH)")
 vtk_module_wrap_python(
   MODULES ${phongshading_modules}
   TARGET PhongShading::Python

@@ -1,5 +1,6 @@
 # The scene of docs/paraview-phong-intensity.png: run in the GUI with
 #   PV_PLUGIN_PATH=<build>/lib/paraview-plugins/PhongShading paraview --script=docs/screenshot_scene.py
+# (welcome dialog off: GeneralSettings.ShowWelcomeDialog=0 in ~/.config/ParaView/ParaView5.11.0.ini)
 # under Xvfb, then `xwd -root | convert xwd:- png:-` (x11-apps, imagemagick).
 from paraview.simple import *
 sphere = Sphere(ThetaResolution=48, PhiResolution=24)
@@ -12,11 +13,7 @@ shade.LightPosition = [-2, -3, 4, 3, -2, 1, 0, 0, 1, 0, 0, 1]
 shade.LightColor = [1, 0.92, 0.8, 0.6, 0.7, 1, 1, 1, 1, 1, 1, 1]
 shade.LightIntensity = [0.9, 0.6, 1, 1]
 view = GetActiveViewOrCreate("RenderView")
-d = Show(shade, view)
-ColorBy(d, ("POINTS", "PhongColor"))
-d.MapScalars = 0
-d.Ambient = 1.0
-d.Diffuse = 0.0
+d = Show(shade, view)  # the default display (Phong Colors): what Apply shows
 view.OrientationAxesVisibility = 0
 view.CameraPosition = [0.6, -4, 2]
 view.CameraFocalPoint = [0.6, 0, 0]

@@ -1,7 +1,8 @@
 # The VTK-free rasteriser: triangle set-up, clipping, binning and the templated tile loop.
 add_library(PhongShadingRaster STATIC Framebuffer.cxx Rasterizer.cxx Projection.cxx BackFaceCones.cxx)
 add_library(PhongShading::Raster ALIAS PhongShadingRaster)
-set_target_properties(PhongShadingRaster PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Installed (export set PhongShading) as PhongShading::Raster.
+set_target_properties(PhongShadingRaster PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME Raster)
 target_include_directories(PhongShadingRaster PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/PhongShading>)

@@ -1,5 +1,6 @@
-"""pvbatch: render Phong Intensity coloured by PhongColor (Map Scalars off, unlit) and check the
-image against a baseline, and that every covered pixel shows one of the cells' PhongColor values.
+"""pvbatch: render Phong Intensity with the default display (Show() picks the plugin's "Phong
+Colors" representation: PhongColor unlit, no lookup table) and check the image against a
+baseline, and that every covered pixel shows one of the cells' PhongColor values.
 
 Run: pvbatch render_plugin.py <PhongShading.so> <baseline.png> <output.png>   (needs X)
 """
@@ -13,6 +14,7 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 from phongshading import vtkPhongImageDifference
 
 plugin, baseline, output = sys.argv[1:4]
+failures = []
 LoadPlugin(plugin, ns=globals())
 sphere = Sphere(ThetaResolution=24, PhiResolution=12)
 shade = PhongIntensity(Input=sphere, ShadingMode="Flat", Specular=0.5, SpecularPower=16,
@@ -26,12 +28,11 @@ view.UseFXAA = 0
 view.UseToneMapping = 0
 view.UseColorPaletteForBackground = 0
 view.Background = [0, 0, 0]
-display = Show(shade, view)
-ColorBy(display, ("CELLS", "PhongColor"))
-display.MapScalars = 0
-display.Ambient = 1.0  # unlit: the pixel is the scalar colour itself
-display.Diffuse = 0.0
-display.Specular = 0.0
+display = Show(shade, view)  # the default display: the plugin's "Phong Colors" representation
+representation = display.GetProperty("Representation").GetElement(0)
+print("representation:", representation)
+if representation != "Phong Colors":
+    failures.append("Show() gave the %r representation, not Phong Colors" % representation)
 view.CameraPosition = [0, 0, 3]
 view.CameraFocalPoint = [0, 0, 0]
 view.CameraViewUp = [0, 1, 0]
@@ -39,7 +40,6 @@ view.CameraViewAngle = 30
 Render(view)
 SaveScreenshot(output, view, ImageResolution=[400, 300])
 
-failures = []
 reader = vtkPNGReader()
 reader.SetFileName(output)
 reader.Update()
@@ -78,7 +78,7 @@ if os.path.exists(baseline):
 else:
     failures.append("no baseline at %s (new image: %s)" % (baseline, output))
 print("\n".join("FAIL " + f for f in failures))
-print("%d passed, %d failed" % (2 - len(failures), len(failures)))
+print("%d passed, %d failed" % (3 - len(failures), len(failures)))
 sys.stdout.flush()
 # sys.exit() in pvbatch with a render window open ends in a GLX error at teardown (seen with
 # ParaView 5.11 on Xvfb); leave without the teardown.
