@@ -2,6 +2,7 @@
 
 #include "MeshNormals.h"
 #include "vtkPhongFaceSet.h"
+#include "vtkPhongBoundaryExchange.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -81,6 +82,11 @@ int vtkOpenMeshNormals::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->NumberOfNonManifoldFaces = this->NumberOfDegenerateFaces = this->NumberOfUnusableFaces = 0;
+  this->NumberOfExchangedShares = 0;
+  // Under MPI without ghost cells, boundary normals need the other pieces' faces; created first
+  // so that a rank returning early still takes part (its destructor).
+  vtkPhongBoundaryExchange exchange(
+    outputVector->GetInformationObject(0), this->ComputePointNormals != 0);
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkDebugMacro("Empty input: nothing to compute.");
@@ -101,7 +107,7 @@ int vtkOpenMeshNormals::RequestData(
   this->NumberOfDegenerateFaces = static_cast<vtkIdType>(geometry.NumberOfDegenerateFaces);
   faces.CopyStructureAndData(input, output);
   this->UpdateProgress(0.3);
-  if (this->GetAbortExecute())
+  if (vtkPhongFaceSet::CheckAbort(this))
   {
     return 1;
   }
@@ -115,16 +121,22 @@ int vtkOpenMeshNormals::RequestData(
     this->NumberOfUnusableFaces = static_cast<vtkIdType>(report.UnusableFaces);
     this->UpdateProgress(0.7);
     const auto weighting = static_cast<phong::VertexWeighting>(this->VertexNormalWeighting);
+    std::vector<phong::BoundaryFan> shares;
+    std::vector<phong::BoundaryFan>* boundary = exchange.WantsShares(input) ? &shares : nullptr;
     if (this->Splitting)
     {
       phong::SplitNormals split;
-      mesh.splitVertexNormals(weighting, this->FeatureAngle, geometry, split);
+      mesh.splitVertexNormals(weighting, this->FeatureAngle, geometry, split, boundary);
+      this->NumberOfExchangedShares =
+        exchange.Exchange(input, shares, true, this->FeatureAngle, split.Normals.data());
       ApplySplit(input, faces, split, output);
     }
     else
     {
       vtkSmartPointer<vtkDoubleArray> normals = NewNormals(input->GetNumberOfPoints());
-      mesh.vertexNormals(weighting, geometry, normals->GetPointer(0));
+      mesh.vertexNormals(weighting, geometry, normals->GetPointer(0), boundary);
+      this->NumberOfExchangedShares =
+        exchange.Exchange(input, shares, false, this->FeatureAngle, normals->GetPointer(0));
       output->GetPointData()->SetNormals(normals);
     }
     if (report.NonManifoldFaces)
@@ -181,4 +193,5 @@ void vtkOpenMeshNormals::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfDegenerateFaces: " << this->NumberOfDegenerateFaces << "\n";
   os << indent << "NumberOfUnusableFaces: " << this->NumberOfUnusableFaces << "\n";
   os << indent << "NumberOfMeshBuilds: " << this->NumberOfMeshBuilds << "\n";
+  os << indent << "NumberOfExchangedShares: " << this->NumberOfExchangedShares << "\n";
 }

@@ -24,6 +24,11 @@
  * Point normals need the halfedge mesh; cell normals alone do not build it. The loops run with
  * oneTBB; results do not depend on the number of threads.
  *
+ * In parallel (one piece per MPI rank) point normals at piece boundaries equal the serial ones:
+ * with ghost cells from the level RequestUpdateExtent asks for, without them by exchanging the
+ * boundary points' partial sums with the other ranks (vtkPhongBoundaryExchange); all ranks must
+ * execute the filter together, as ParaView does.
+ *
  * @warning Input with NaN/Inf points, point ids out of range, or no polygons and strips is an
  * error (RequestData returns 0). An empty input (no points) gives an empty output.
  *
@@ -96,6 +101,11 @@ public:
   vtkGetMacro(NumberOfMeshBuilds, vtkIdType);
   ///@}
 
+  /// Under MPI (one piece per process, no ghost cells): the boundary shares all ranks sent in
+  /// the last execution so that boundary normals equal the serial ones (0: no exchange, as in a
+  /// serial run or with ghost cells). See vtkPhongBoundaryExchange.
+  vtkGetMacro(NumberOfExchangedShares, vtkIdType);
+
 protected:
   vtkOpenMeshNormals();
   ~vtkOpenMeshNormals() override;
@@ -114,6 +124,7 @@ protected:
   vtkIdType NumberOfDegenerateFaces = 0;
   vtkIdType NumberOfUnusableFaces = 0;
   vtkIdType NumberOfMeshBuilds = 0;
+  vtkIdType NumberOfExchangedShares = 0;
 
 private:
   vtkOpenMeshNormals(const vtkOpenMeshNormals&) = delete;

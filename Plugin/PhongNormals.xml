@@ -8,8 +8,9 @@
         each point with the chosen weight. With Splitting on, points are duplicated where
         neighbouring faces meet at more than the feature angle. Strips become triangles;
         vertices and lines pass through. Non-manifold faces are kept (with duplicated vertices)
-        and counted in a warning. In parallel, one ghost level is requested so that normals at
-        piece boundaries equal the serial result.
+        and counted in a warning. In parallel, point normals at piece boundaries equal the
+        serial result: from the ghost level requested when it arrives, else by exchanging the
+        boundary points' normal sums between the ranks.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -1,6 +1,7 @@
 #include "vtkPhongSoftwareImageFilter.h"
 
 #include "PhongLighting.h"
+#include "vtkPhongBoundaryExchange.h"
 #include "vtkPhongScene.h"
 #include "vtkPhongSoftwareRenderer.h"
 
@@ -110,6 +111,17 @@ int vtkPhongSoftwareImageFilter::RequestData(
     vtkErrorMacro("Invalid parameters: " << error << ".");
     return 0;
   }
+  // Under MPI (a piece per rank) one image needs every piece: rank 0 draws them all, the other
+  // ranks give an empty image, so the image is the serial one.
+  bool drawing = true;
+  const vtkSmartPointer<vtkPolyData> whole = vtkPhongBoundaryExchange::GatherToFirstRank(
+    input, inputVector[0]->GetInformationObject(0), &drawing);
+  if (!drawing)
+  {
+    output->Initialize();
+    return 1;
+  }
+  input = whole;
 
   // A renderer without a window: the CPU renderer reads its camera, lights and props only.
   vtkNew<vtkRenderer> renderer;

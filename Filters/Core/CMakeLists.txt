@@ -1,7 +1,8 @@
 # The VTK-free core: the Phong equation (header-only, GLM) and the OpenMesh normals kernels.
-add_library(PhongShadingCore STATIC MeshNormals.cxx)
+add_library(PhongShadingCore STATIC MeshNormals.cxx BoundaryFans.cxx)
 add_library(PhongShading::Core ALIAS PhongShadingCore)
-set_target_properties(PhongShadingCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Installed (export set PhongShading) as PhongShading::Core.
+set_target_properties(PhongShadingCore PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME Core)
 target_include_directories(PhongShadingCore PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/PhongShading>)
@@ -9,5 +10,5 @@ target_compile_features(PhongShadingCore PUBLIC cxx_std_17)
 # OpenMesh's headers use M_PI and friends; its CMake package sets no definitions.
 target_compile_definitions(PhongShadingCore PUBLIC _USE_MATH_DEFINES)
 target_link_libraries(PhongShadingCore PUBLIC glm::glm PRIVATE OpenMeshCore TBB::tbb)
-install(FILES PhongLighting.h Lanes.h MeshNormals.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/PhongShading)
+install(FILES PhongLighting.h Lanes.h MeshNormals.h BoundaryFans.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/PhongShading)
 install(TARGETS PhongShadingCore EXPORT PhongShading ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -220,6 +220,76 @@ struct MeshNormals::Internals
     return sum;
   }
 
+  /// Whether v has faces and an edge with only one of them: some of its ring may be elsewhere.
+  bool onBoundary(Mesh::VertexHandle v) const
+  {
+    return M.halfedge_handle(v).is_valid() && M.is_boundary(v);
+  }
+
+  /// Each boundary point's sum (`sums`, copies already folded in) without splitting.
+  void boundarySums(const double* sums, std::vector<BoundaryFan>& out) const
+  {
+    std::vector<char> mark(NumberOfPoints, 0);
+    for (std::size_t v = 0; v < NumberOfPoints; ++v)
+    {
+      mark[v] = onBoundary(Mesh::VertexHandle(static_cast<int>(v)));
+    }
+    for (const long long o : CopyOrigin)
+    {
+      mark[o] = 1; // a non-manifold face's copy: its point may have faces in other pieces
+    }
+    out.clear();
+    for (std::size_t v = 0; v < NumberOfPoints; ++v)
+    {
+      if (mark[v])
+      {
+        BoundaryFan f;
+        f.Point = f.OutputPoint = static_cast<long long>(v);
+        store(f.Sum, 0, load(sums, static_cast<long long>(v)));
+        out.push_back(f);
+      }
+    }
+  }
+
+  /// The fans of boundary vertex v that end at a boundary edge, their output points numbered as
+  /// splitVertexNormals does (v's own id first, then `firstNew` on).
+  void boundaryFans(VertexWeighting w, Mesh::VertexHandle v, double cosFeature,
+    const FaceGeometry& g, long long firstNew, std::vector<Mesh::HalfedgeHandle>& ring,
+    std::vector<BoundaryFan>& out) const
+  {
+    bool reuseInputId = static_cast<std::size_t>(v.idx()) < NumberOfPoints;
+    forEachFan(v, cosFeature, g, ring,
+      [&](const Mesh::HalfedgeHandle* b, const Mesh::HalfedgeHandle* e) {
+        BoundaryFan f;
+        f.Point = origin(v.idx());
+        f.OutputPoint = reuseInputId ? v.idx() : firstNew++;
+        reuseInputId = false;
+        // Faces of ring[i-1] and ring[i] share edge(ring[i]); a missing face makes it open.
+        const std::size_t k = ring.size(), ib = b - ring.data(), ie = (e - ring.data()) % k;
+        if (M.is_boundary(ring[(ib + k - 1) % k]))
+        {
+          f.Neighbour[0] = origin(M.to_vertex_handle(*b).idx());
+        }
+        if (M.is_boundary(ring[ie]))
+        {
+          f.Neighbour[1] = origin(M.to_vertex_handle(ring[ie]).idx());
+        }
+        if (f.Neighbour[0] < 0 && f.Neighbour[1] < 0)
+        {
+          return; // closed by creases on both sides: complete here
+        }
+        Vec3d sum(0, 0, 0);
+        for (const Mesh::HalfedgeHandle* h = b; h != e; ++h)
+        {
+          sum += weight(w, *h, g) * faceNormal(M.face_handle(*h), g);
+        }
+        store(f.Sum, 0, sum);
+        store(f.EndNormal, 0, faceNormal(M.face_handle(*b), g));
+        store(f.EndNormal, 1, faceNormal(M.face_handle(*(e - 1)), g));
+        out.push_back(f);
+      });
+  }
+
   /// The fans around v: calls fan(begin, end) with ranges of outgoing halfedges (ccw order),
   /// each range one smooth group of faces. Returns the number of fans.
   template <typename FanFn>
@@ -377,8 +447,8 @@ BuildReport MeshNormals::build(const PolygonMeshView& m)
   return report;
 }
 
-void MeshNormals::vertexNormals(
-  VertexWeighting weighting, const FaceGeometry& faces, double* out) const
+void MeshNormals::vertexNormals(VertexWeighting weighting, const FaceGeometry& faces, double* out,
+  std::vector<BoundaryFan>* boundary) const
 {
   const Internals& in = *I;
   const std::size_t np = in.NumberOfPoints;
@@ -392,11 +462,15 @@ void MeshNormals::vertexNormals(
     const long long o = in.CopyOrigin[c];
     store(out, o, load(out, o) + s);
   }
+  if (boundary)
+  {
+    in.boundarySums(out, *boundary);
+  }
   parallelFor(np, [&](std::size_t v) { store(out, v, normalizedOrZero(load(out, v))); });
 }
 
 void MeshNormals::splitVertexNormals(VertexWeighting weighting, double featureAngleDegrees,
-  const FaceGeometry& faces, SplitNormals& out) const
+  const FaceGeometry& faces, SplitNormals& out, std::vector<BoundaryFan>* boundary) const
 {
   const Internals& in = *I;
   const std::size_t np = in.NumberOfPoints, nv = in.M.n_vertices();
@@ -451,6 +525,21 @@ void MeshNormals::splitVertexNormals(VertexWeighting weighting, double featureAn
           });
       }
     });
+  if (boundary)
+  {
+    // Boundary vertices only (few): walked again, in order, so the list is deterministic.
+    boundary->clear();
+    std::vector<Mesh::HalfedgeHandle> ring;
+    for (std::size_t v = 0; v < nv; ++v)
+    {
+      const Mesh::VertexHandle vh(static_cast<int>(v));
+      if (in.onBoundary(vh))
+      {
+        in.boundaryFans(weighting, vh, cosFeature, faces,
+          static_cast<long long>(np) + firstNew[v], ring, *boundary);
+      }
+    }
+  }
 }
 
 } // namespace phong

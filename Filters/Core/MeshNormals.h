@@ -22,6 +22,8 @@
  */
 #pragma once
 
+#include "BoundaryFans.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -95,12 +97,17 @@ public:
   BuildReport build(const PolygonMeshView& mesh);
 
   /// One normal per input point (no splitting). `faces` must come from the same mesh.
-  void vertexNormals(VertexWeighting weighting, const FaceGeometry& faces, double* out) const;
+  /// With `boundary`, also each boundary point's unnormalised sum (the mesh as one piece of a
+  /// larger one: see BoundaryFans.h); a boundary point is one on an edge with a single face.
+  void vertexNormals(VertexWeighting weighting, const FaceGeometry& faces, double* out,
+    std::vector<BoundaryFan>* boundary = nullptr) const;
 
   /// Crease-split vertex normals: fans separated where the dihedral angle between neighbouring
-  /// faces exceeds `featureAngleDegrees`, and at boundaries and non-manifold copies.
+  /// faces exceeds `featureAngleDegrees`, and at boundaries and non-manifold copies. With
+  /// `boundary`, also the fans of boundary vertices that end at a boundary edge.
   void splitVertexNormals(VertexWeighting weighting, double featureAngleDegrees,
-    const FaceGeometry& faces, SplitNormals& out) const;
+    const FaceGeometry& faces, SplitNormals& out,
+    std::vector<BoundaryFan>* boundary = nullptr) const;
 
   std::size_t numberOfHalfedgeVertices() const;
   std::size_t numberOfHalfedgeFaces() const;

@@ -1,15 +1,12 @@
-"""mpirun -np 2 pvbatch --mpi mpi_plugin.py <PhongShading.so>: Phong Intensity on data split over
-the ranks equals the serial result. The source gives each rank a wedge of a sphere and, when a
-filter asks for ghost levels, a ring of ghost cells around it (as a ghost-aware reader would):
-Gouraud values at piece boundaries must then equal the serial ones (1e-12); flat values are
-piece-invariant; Phong Normals' point normals equal the serial ones. The serial references are
-the wrapped VTK filters on the whole sphere.
+"""mpirun -np 2|3 pvbatch --mpi mpi_plugin.py <PhongShading.so>: the ghost-cell path. Phong
+Intensity on data split over the ranks equals the serial result. The source gives each rank a
+wedge of a sphere and, when a filter asks for ghost levels, a ring of ghost cells around it (as a
+ghost-aware reader would): Gouraud values at piece boundaries must then equal the serial ones
+(1e-12) with no boundary exchange; flat values are piece-invariant; Phong Normals' point normals
+equal the serial ones. The serial references are the wrapped VTK filters on the whole sphere.
 
-(ParaView 5.11's own pipelines do not deliver ghost cells to polydata filters: after D3 +
-ExtractSurface, RedistributeDataSet or GhostCellsGenerator, even its Generate Surface Normals
-differs from serial by ~0.1 at piece boundaries. Hence the ghost-aware source here.)"""
-import builtins
-import os
+(Most of ParaView 5.11's pipelines deliver no ghost cells to polydata filters: mpi_pipelines.py
+tests those, where the filters exchange their boundary normals instead.)"""
 import builtins
 import sys
 
@@ -17,6 +14,7 @@ from paraview.simple import *  # noqa: F403  (shadows max/min/abs with numpy's: 
 from paraview import servermanager as sm
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 
+import phongshading  # noqa: F401  (wraps the client-side objects)
 from phongshading import vtkOpenMeshNormals, vtkPhongIntensityFilter
 
 LoadPlugin(sys.argv[1], ns=globals())
@@ -143,8 +141,10 @@ truth = by_position(reference.GetOutput(), "points", "Normals")
 ours = by_position(parallel, "points", "Normals")
 worst = builtins.max(builtins.max(builtins.abs(a - b) for a, b in zip(v, truth[k][0])) for k, vs in ours.items() for v in vs)
 check(worst <= 1e-12, "Phong Normals: parallel equals serial (max difference %g)" % worst)
+shares = normals.GetClientSideObject().GetNumberOfExchangedShares()
+check(shares == 0, "ghost cells arrived: no boundary exchange (%d shares)" % shares)
 
-print("%d passed, %d failed" % (6 - len(failures), len(failures)))
+print("%d passed, %d failed" % (7 - len(failures), len(failures)))
 if failures:
     # An exception makes pvbatch exit non-zero after a clean MPI shutdown (sys.exit or
     # os._exit on rank 0 would leave the other rank waiting).
