@@ -1,8 +1,9 @@
 set(classes
   vtkOpenMeshNormals
   vtkPhongIntensityFilter)
-# Plain C++ helpers shared with Rendering: installed, not wrapped.
+# Plain C++ helpers shared with Rendering (and the MPI boundary exchange): installed, not wrapped.
 set(nowrap_classes
+  vtkPhongBoundaryExchange
   vtkPhongFaceSet
   vtkPhongScene)
 
@@ -10,3 +11,25 @@ vtk_module_add_module(PhongShading::Filters
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes})
 vtk_module_link(PhongShading::Filters PUBLIC PhongShading::Core PRIVATE TBB::tbb)
+
+# vtkAlgorithm::SetContainerAlgorithm and CheckAbort came after VTK 9.2.0 (ParaView 5.11's VTK
+# has them, Debian's 9.1 does not): test the VTK we build against rather than its version.
+include(CheckCXXSourceCompiles)
+include(CMakePushCheckState)
+cmake_push_check_state(RESET)
+set(CMAKE_REQUIRED_LIBRARIES VTK::CommonExecutionModel)
+check_cxx_source_compiles([=[
+#include "vtkAlgorithm.h"
+int main()
+{
+  vtkAlgorithm* a = vtkAlgorithm::New();
+  a->SetContainerAlgorithm(a);
+  const bool aborted = a->CheckAbort();
+  a->Delete();
+  return aborted ? 1 : 0;
+}
+]=] PHONGSHADING_HAS_CONTAINER_ALGORITHM)
+cmake_pop_check_state()
+if (PHONGSHADING_HAS_CONTAINER_ALGORITHM)
+  vtk_module_definitions(PhongShading::Filters PRIVATE PHONGSHADING_HAS_CONTAINER_ALGORITHM)
+endif ()

@@ -1,5 +1,6 @@
 #include "vtkPhongFaceSet.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArrayRange.h"
@@ -194,4 +195,13 @@ void vtkPhongFaceSet::RemoveGhostCellsIfUnrequested(vtkInformationVector* output
   {
     output->RemoveGhostCells(); // new cell arrays: the cached structure is not touched
   }
+}
+
+bool vtkPhongFaceSet::CheckAbort(vtkAlgorithm* algorithm)
+{
+#ifdef PHONGSHADING_HAS_CONTAINER_ALGORITHM
+  return algorithm->CheckAbort();
+#else
+  return algorithm->GetAbortExecute() != 0;
+#endif
 }

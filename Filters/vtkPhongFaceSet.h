@@ -23,6 +23,7 @@
 #include <string> // for error text
 #include <vector> // for storage
 
+class vtkAlgorithm;
 class vtkCellArray;
 class vtkInformationVector;
 class vtkPolyData;
@@ -54,6 +55,10 @@ public:
   static void RequestGhostLevel(vtkInformationVector** inputVector, vtkInformationVector* outputVector,
     bool needNeighbours);
   static void RemoveGhostCellsIfUnrequested(vtkInformationVector* outputVector, vtkPolyData* output);
+
+  /// Whether `algorithm` should stop: vtkAlgorithm::CheckAbort where VTK has it (it also sees a
+  /// container's and upstream aborts), else the AbortExecute flag alone (VTK 9.1, 9.2).
+  static bool CheckAbort(vtkAlgorithm* algorithm);
 
 private:
   phong::PolygonMeshView MeshView;

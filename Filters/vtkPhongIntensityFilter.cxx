@@ -25,6 +25,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -91,6 +92,7 @@ struct vtkPhongIntensityFilter::vtkInternals
   vtkPolyData* Input = nullptr;
   vtkMTimeType InputMTime = 0;
   int Mode = -1, Weighting = -1, GhostLevels = -1;
+  int Piece = 0, Pieces = 1; ///< this execution's request, passed on to the inner filter
   bool Split = false;
   double Angle = -1.0;
 
@@ -122,9 +124,21 @@ vtkPhongIntensityFilter::vtkPhongIntensityFilter()
   forward->SetClientData(this);
   forward->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
     auto* inner = static_cast<vtkAlgorithm*>(caller);
-    static_cast<vtkPhongIntensityFilter*>(self)->UpdateProgress(0.7 * inner->GetProgress());
+    auto* outer = static_cast<vtkPhongIntensityFilter*>(self);
+    outer->UpdateProgress(0.7 * inner->GetProgress());
+#ifndef PHONGSHADING_HAS_CONTAINER_ALGORITHM
+    // Without vtkAlgorithm::SetContainerAlgorithm (VTK < 9.3) the inner filter sees only its own
+    // flag: pass down an abort raised on us, typically by an observer of the progress just sent.
+    if (outer->GetAbortExecute())
+    {
+      inner->SetAbortExecute(1);
+    }
+#endif
   });
   this->Internals->Normals->AddObserver(vtkCommand::ProgressEvent, forward);
+#ifdef PHONGSHADING_HAS_CONTAINER_ALGORITHM
+  this->Internals->Normals->SetContainerAlgorithm(this); // its CheckAbort also asks ours
+#endif
   // Its errors become ours, so observers of this filter (and ParaView) see the reason.
   vtkNew<vtkCallbackCommand> keep;
   keep->SetClientData(this->Internals.get());
@@ -227,17 +241,36 @@ bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input, int ghostL
 {
   vtkInternals& in = *this->Internals;
   const bool split = this->Splitting != 0;
-  if (in.Structure && in.Input == input && in.InputMTime == input->GetMTime() &&
+  const bool sameKeys = in.Input == input && in.InputMTime == input->GetMTime() &&
     in.Mode == this->ShadingMode && in.GhostLevels == ghostLevels &&
     (this->ShadingMode == FLAT ||
       (in.Weighting == this->VertexNormalWeighting && in.Split == split &&
-        (!split || in.Angle == this->FeatureAngle))))
+        (!split || in.Angle == this->FeatureAngle)));
+  // In pieces (MPI) a rank rebuilds only when the input or a setting changed, never because of
+  // its own last outcome (a failure, an empty piece): so all ranks decide alike and take part in
+  // the same boundary exchanges of the inner filter (vtkPhongBoundaryExchange).
+  if (sameKeys && (in.Structure || in.Pieces > 1))
   {
-    return true;
+    if (!in.Structure && input->GetNumberOfPoints() > 0)
+    {
+      vtkErrorMacro("Cannot shade: the last execution on this input failed.");
+    }
+    return in.Structure != nullptr;
   }
   in.Structure = nullptr;
   in.PositionCopy.clear();
   in.NormalCopy.clear();
+  in.Input = input;
+  in.InputMTime = input->GetMTime();
+  in.Mode = this->ShadingMode;
+  in.Weighting = this->VertexNormalWeighting;
+  in.Split = split;
+  in.Angle = this->FeatureAngle;
+  in.GhostLevels = ghostLevels;
+  if (input->GetNumberOfPoints() == 0 && this->ShadingMode == FLAT)
+  {
+    return false; // an empty piece: flat shading exchanges nothing
+  }
   if (this->ShadingMode == FLAT)
   {
     // Flat needs face normals and centroids only: no halfedge mesh, no vertex normals.
@@ -274,12 +307,21 @@ bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input, int ghostL
     normals->SetFeatureAngle(this->FeatureAngle);
     normals->SetComputePointNormals(true);
     normals->SetComputeCellNormals(false);
-    normals->SetContainerAlgorithm(this);
     normals->SetInputData(input);
     in.NormalsError.clear();
-    // Keep the ghost levels our consumer asked for; the extra one is dropped at the end.
-    normals->UpdatePiece(0, 1, ghostLevels);
+    // Keep the ghost levels our consumer asked for; the extra one is dropped at the end. The
+    // piece request tells it whether to exchange boundary normals with the other ranks (MPI).
+    normals->UpdatePiece(in.Piece, in.Pieces, ghostLevels);
     normals->SetInputData(nullptr);
+    if (vtkPhongFaceSet::CheckAbort(this))
+    {
+      in.Input = nullptr; // not a result: the next execution rebuilds
+      return false; // aborted, not failed: RequestData leaves the output empty
+    }
+    if (input->GetNumberOfPoints() == 0)
+    {
+      return false; // an empty piece: it ran only to take part in the other ranks' exchange
+    }
     vtkPolyData* out = normals->GetOutput();
     auto* pointNormals = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetNormals());
     if (!pointNormals || normals->GetErrorCode() || out->GetNumberOfPoints() == 0)
@@ -306,13 +348,6 @@ bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input, int ghostL
     in.NumberOfElements = in.Structure->GetNumberOfPoints();
   }
   ++this->NumberOfNormalComputations;
-  in.Input = input;
-  in.InputMTime = input->GetMTime();
-  in.Mode = this->ShadingMode;
-  in.Weighting = this->VertexNormalWeighting;
-  in.Split = split;
-  in.Angle = this->FeatureAngle;
-  in.GhostLevels = ghostLevels;
   return true;
 }
 
@@ -322,9 +357,20 @@ int vtkPhongIntensityFilter::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int ghostLevels =
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+  this->Internals->Piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+  this->Internals->Pieces =
+    std::max(1, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkDebugMacro("Empty input: nothing to shade.");
+    // In pieces the other ranks may be exchanging boundary normals now: take part, with nothing.
+    if (input && this->Internals->Pieces > 1 && this->ValidateParameters())
+    {
+      this->UpdateGeometryCache(input, ghostLevels);
+    }
     return 1;
   }
   if (!this->ValidateParameters())
@@ -332,12 +378,10 @@ int vtkPhongIntensityFilter::RequestData(
     return 0;
   }
   this->UpdateProgress(0.0);
-  const int ghostLevels = outputVector->GetInformationObject(0)->Get(
-    vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
   if (!this->UpdateGeometryCache(input, ghostLevels))
   {
     this->Internals->Structure = nullptr;
-    return 0;
+    return vtkPhongFaceSet::CheckAbort(this) ? 1 : 0;
   }
   this->UpdateProgress(0.7);
   vtkInternals& in = *this->Internals;
@@ -412,7 +456,8 @@ int vtkPhongIntensityFilter::RequestData(
   const double* P = in.Positions;
   const double* N = in.ElementNormals;
   const vtkIdType slices = n > 100000 ? 10 : 1;
-  for (vtkIdType s = 0; s < slices && !this->GetAbortExecute(); ++s)
+  bool aborted = false;
+  for (vtkIdType s = 0; s < slices && !(aborted = vtkPhongFaceSet::CheckAbort(this)); ++s)
   {
     const vtkIdType b = n * s / slices, e = n * (s + 1) / slices;
     tbb::parallel_for(tbb::blocked_range<vtkIdType>(b, e, 1024),
@@ -423,6 +468,18 @@ int vtkPhongIntensityFilter::RequestData(
         }
       });
     this->UpdateProgress(0.7 + 0.3 * double(s + 1) / double(slices));
+  }
+  if (aborted)
+  {
+    return 1; // no half-written intensities; the geometry cache stays valid
+  }
+  // Finite but huge parameters can overflow double inside the equation (∞·0, ∞ − ∞): an
+  // error, never a silent NaN (found by Testing/Fuzz/FuzzPolyData).
+  if (std::any_of(I, I + 3 * (first + n), [](double v) { return std::isnan(v); }))
+  {
+    vtkErrorMacro("The lighting overflows double (NaN from products of huge coefficients, "
+                  "colours, light intensities or attenuations); use smaller values.");
+    return 0;
   }
 
   output->ShallowCopy(in.Structure);

@@ -24,6 +24,11 @@
  * and topology of the previous execution; GetNumberOfNormalComputations() counts the
  * executions that had to compute them.
  *
+ * In parallel (one piece per MPI rank) Gouraud values at piece boundaries equal the serial ones,
+ * as vtkOpenMeshNormals' normals do; the normals are rebuilt on all ranks or none (decided by
+ * the input and the settings only, an empty or failed piece included), since a rebuild may
+ * exchange boundary normals with the other ranks.
+ *
  * @warning Errors (RequestData returns 0): NaN/Inf points, no polygons or strips, negative or
  * non-finite coefficients, colours or shininess, invalid lights (see vtkPhongScene::Validate).
  *

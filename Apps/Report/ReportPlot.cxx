@@ -11,6 +11,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPen.h" // VTK 9.1's vtkAxis.h only forward-declares it
 #include "vtkPlotPoints.h"
 #include "vtkRect.h"
 #include "vtkRenderWindow.h"

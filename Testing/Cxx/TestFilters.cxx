@@ -620,6 +620,62 @@ TEST(PhongIntensity, ReportsProgressAndPrintsEveryParameter)
   }
 }
 
+// Abort raised by an observer of this filter's progress reaches the inner normals filter
+// (CheckAbort through the container algorithm, or the flag passed down on VTK 9.1) and leaves an
+// empty output without an error; an update without abort then runs whole.
+TEST(PhongIntensity, AbortReachesTheInnerNormalsAndLeavesNoOutput)
+{
+  struct Abort
+  {
+    double Above = 0.0;        ///< abort on the first progress past this
+    std::vector<double> Seen;  ///< (VTK >= 9.3's executive reports 1.0 even after an abort)
+    bool Between(double lo, double hi) const
+    {
+      return std::any_of(Seen.begin(), Seen.end(), [&](double p) { return p > lo && p < hi; });
+    }
+  } abort;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&abort);
+  cb->SetCallback([](vtkObject* o, unsigned long, void* p, void*) {
+    auto* a = static_cast<Abort*>(p);
+    auto* f = static_cast<vtkAlgorithm*>(o);
+    a->Seen.push_back(f->GetProgress());
+    if (f->GetProgress() > a->Above)
+    {
+      f->SetAbortExecute(1);
+    }
+  });
+  vtkNew<vtkPhongIntensityFilter> f;
+  Messages messages(f);
+  f->SetInputData(Sphere(400, 400)); // > 100000 shaded points: the sliced kernel path
+  f->SetShadingModeToGouraud();
+  const unsigned long tag = f->AddObserver(vtkCommand::ProgressEvent, cb);
+  f->Update(); // aborts at the inner filter's first progress (0.1 of its 70%)
+  EXPECT_EQ(messages.errors, 0) << messages.last;
+  EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(f->GetNumberOfNormalComputations(), 0);
+  // The inner filter stops at its 0.3 (our 0.21) and never reports its mesh built (0.7 * 0.7).
+  EXPECT_FALSE(abort.Between(0.7 * 0.3 + 1e-9, 0.7 - 1e-9)) << "the inner filter went on";
+
+  abort = Abort{ 0.75, {} }; // now in the intensity kernel, after the normals
+  f->SetAbortExecute(0);     // VTK >= 9.3 keeps the flag between executions; 9.1 resets it
+  f->Modified();
+  f->Update();
+  EXPECT_EQ(messages.errors, 0) << messages.last;
+  EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(f->GetNumberOfNormalComputations(), 1);
+  EXPECT_FALSE(abort.Between(0.76 + 1e-9, 1.0)) << "slices after the abort ran"; // 0.7 + 0.3 * 2/10
+
+  f->RemoveObserver(tag);
+  f->SetAbortExecute(0);
+  f->Modified();
+  f->Update(); // relights from the cache kept by the aborted run
+  EXPECT_EQ(messages.errors, 0) << messages.last;
+  EXPECT_EQ(f->GetNumberOfNormalComputations(), 1);
+  EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 400 * 398 + 2);
+  EXPECT_NE(f->GetOutput()->GetPointData()->GetArray("PhongColor"), nullptr);
+}
+
 TEST(PhongIntensity, IndexedLightsAndViewerMatchObjectAPI)
 {
   vtkSmartPointer<vtkPolyData> sphere = Sphere(24, 12);
