@@ -9,6 +9,7 @@ set(nowrap_classes
 
 # Internal to the CPU renderer: the per-mesh cache and the shading of a draw (not installed).
 set(private_headers
+  vtkPhongAdaptiveBound.h
   vtkPhongMeshCache.h
   vtkPhongPassShading.h)
 
@@ -18,6 +19,9 @@ vtk_module_add_module(PhongShading::Rendering
   SOURCES vtkPhongMeshCache.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(PhongShading::Rendering PUBLIC PhongShading::Raster PRIVATE TBB::tbb)
+# Installed next to libphongshadingFilters, which it needs: VTK >= 9.2 gives module libraries the
+# run path $ORIGIN, 9.1 none (installed outside the linker's path, Filters would not be found).
+vtk_module_set_properties(PhongShading::Rendering INSTALL_RPATH "$ORIGIN")
 find_package(X11 QUIET)
 if (X11_FOUND)
   vtk_module_link(PhongShading::Rendering PRIVATE X11::X11)

@@ -18,6 +18,7 @@
 #include <glm/mat4x4.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <optional>
 #include <vector>
 
@@ -34,7 +35,8 @@ enum Mode
 {
   FLAT = 0,
   GOURAUD = 1,
-  PHONG = 2
+  PHONG = 2,
+  ADAPTIVE = 3 ///< per face: Gouraud's colours where a bound allows (vtkPhongAdaptiveBound.h), else PHONG
 };
 
 /// The lighting of one actor: both sides' materials, the scene, the model switches.
@@ -127,6 +129,16 @@ struct PassShader
   const Vec3* Normals;     ///< Phong: object-space normals
   glm::mat4 Model;         ///< mesh-centred object space → lighting frame (composed in double)
   glm::mat3 NormalMatrix;  ///< its inverse transpose
+  /// ADAPTIVE: per face, 1 where Gouraud's interpolated colours are within the tolerance.
+  const std::uint8_t* Interpolated = nullptr;
+  /// ADAPTIVE: fragments drawn interpolated and per pixel (added once per batch).
+  std::atomic<std::size_t>* GouraudPixels = nullptr;
+  std::atomic<std::size_t>* PhongPixels = nullptr;
+
+  Vec3 Interpolate(const Fragment& f) const
+  {
+    return interpolate(f.Front ? this->Out->FrontColors.data() : this->Out->BackColors.data(), f);
+  }
 
   Vec3 WorldPoint(const Fragment& f) const
   {
@@ -140,6 +152,11 @@ struct PassShader
   /// A batch: the mode's branch once; VTK's headlight then four fragments at a time.
   void shade(const Fragment* f, int count, Vec3* colors) const
   {
+    if (this->Mode == ADAPTIVE)
+    {
+      this->ShadeAdaptive(f, count, colors);
+      return;
+    }
     if (this->Mode != PHONG || !this->Lighting->FrontHeadlight)
     {
       for (int j = 0; j < count; ++j)
@@ -155,6 +172,44 @@ struct PassShader
     for (int j = 0; j < count; j += 4)
     {
       this->ShadeHeadlight4(f + j, std::min(4, count - j), light, colors + j);
+    }
+  }
+
+  /// ADAPTIVE's batch: interpolated faces directly, the others gathered and shaded by PHONG's
+  /// own path (so their bits are PHONG's).
+  void ShadeAdaptive(const Fragment* f, int count, Vec3* colors) const
+  {
+    constexpr int batch = raster::Rasterizer::ShadeBatch;
+    Fragment perPixel[batch];
+    int where[batch];
+    int n = 0;
+    for (int j = 0; j < count; ++j)
+    {
+      if (this->Interpolated[static_cast<std::size_t>(f[j].Face)])
+      {
+        colors[j] = this->Interpolate(f[j]);
+      }
+      else
+      {
+        perPixel[n] = f[j];
+        where[n++] = j;
+      }
+    }
+    if (n > 0)
+    {
+      PassShader phong = *this;
+      phong.Mode = PHONG;
+      Vec3 shaded[batch];
+      phong.shade(perPixel, n, shaded);
+      for (int k = 0; k < n; ++k)
+      {
+        colors[where[k]] = shaded[k];
+      }
+    }
+    if (this->GouraudPixels)
+    {
+      this->GouraudPixels->fetch_add(static_cast<std::size_t>(count - n), std::memory_order_relaxed);
+      this->PhongPixels->fetch_add(static_cast<std::size_t>(n), std::memory_order_relaxed);
     }
   }
 
@@ -220,7 +275,13 @@ struct PassShader
       case FLAT:
         return this->FaceColors[2 * static_cast<std::size_t>(f.Face) + (f.Front ? 0 : 1)];
       case GOURAUD:
-        return interpolate(f.Front ? this->Out->FrontColors.data() : this->Out->BackColors.data(), f);
+        return this->Interpolate(f);
+      case ADAPTIVE:
+        if (this->Interpolated[static_cast<std::size_t>(f.Face)])
+        {
+          return this->Interpolate(f);
+        }
+        [[fallthrough]];
       default:
         return this->Lighting->Shade(this->WorldPoint(f), this->WorldNormal(f), f.Front,
           this->Lighting->ScalarColors ? interpolate(this->Out->FrontColors.data(), f) : Vec3(1.f));

@@ -1,6 +1,7 @@
 #include "vtkPhongSoftwareRenderer.h"
 
 #include "BackFaceCones.h"
+#include "vtkPhongAdaptiveBound.h"
 #include "PhongLighting.h"
 #include "vtkPhongMeshCache.h"
 #include "vtkPhongPassShading.h"
@@ -139,6 +140,7 @@ struct DrawBuffers
   std::vector<Vec3> FaceColors;
   std::vector<std::uint8_t> SkipBlocks;
   std::vector<std::uint8_t> Needed; ///< faces (flat) or points (Gouraud) a drawn triangle uses
+  std::vector<std::uint8_t> TriangleOK, FaceOK; ///< ADAPTIVE: within the tolerance (per triangle, per face)
 };
 
 template <typename F>
@@ -218,6 +220,20 @@ struct ActorDraw
   {
     std::vector<std::uint8_t>& needed = this->In.Needed;
     needed.clear();
+    if (this->Mode == ADAPTIVE && this->Shared)
+    {
+      // Decided already: only the points of triangles drawn with Gouraud's colours are lit.
+      needed.assign(this->Vertices, 0);
+      for (std::size_t t = 0; t < this->Mesh.Shared.size(); ++t)
+      {
+        if (this->In.TriangleOK[t] == 1)
+        {
+          const Triangle& tri = this->Mesh.Shared[t];
+          needed[tri.Index[0]] = needed[tri.Index[1]] = needed[tri.Index[2]] = 1;
+        }
+      }
+      return;
+    }
     if (!this->Raster.SkipBlocks || !this->Shared || this->Mode == PHONG)
     {
       return;
@@ -244,10 +260,15 @@ struct ActorDraw
   bool IsNeeded(std::size_t i) const { return this->In.Needed.empty() || this->In.Needed[i]; }
 
   bool BackFaces() const { return !this->Raster.CullBackFaces; } // else no back-side lighting
-  bool PerVertexColor() const { return this->Mode == GOURAUD || (this->Mode == PHONG && this->Lighting.ScalarColors); }
+  bool PerVertexColor() const
+  {
+    return this->Mode == GOURAUD || this->Mode == ADAPTIVE || (this->Mode == PHONG && this->Lighting.ScalarColors);
+  }
+  bool PerPixel() const { return this->Mode == PHONG || this->Mode == ADAPTIVE; }
 
   void LightVertices(vtkDataArray* pointNormals);
   void LightFaces();
+  void Decide(double tolerance, vtkPhongSoftwareRenderer::Report& report);
   PassShader Shader() const;
 };
 
@@ -260,7 +281,7 @@ void MakeVertex(const ActorDraw& d, std::size_t i, std::size_t point, const Vec3
   {
     out.Clip[i] = d.T.ToClip * p;
   }
-  if (d.Mode != GOURAUD)
+  if (d.Mode != GOURAUD && d.Mode != ADAPTIVE)
   {
     if (d.PerVertexColor())
     {
@@ -280,13 +301,13 @@ void MakeVertex(const ActorDraw& d, std::size_t i, std::size_t point, const Vec3
 void ActorDraw::LightVertices(vtkDataArray* pointNormals)
 {
   const std::size_t nTriangles = this->Mesh.FaceOf.size();
-  const bool perPixel = this->Mode == PHONG;
+  const bool perPixel = this->PerPixel();
   VertexOutputs& out = this->In.Out;
   out.Clip.resize(this->Shared ? 0 : this->Vertices);
   out.CornerPoints.resize(perPixel && !this->Shared ? this->Vertices : 0);
   out.CornerNormals.resize(perPixel && !this->Shared ? this->Vertices : 0);
   out.FrontColors.resize(this->PerVertexColor() ? this->Vertices : 0);
-  out.BackColors.resize(this->Mode == GOURAUD ? this->Vertices : 0);
+  out.BackColors.resize(this->Mode == GOURAUD || this->Mode == ADAPTIVE ? this->Vertices : 0);
   this->In.Triangles.resize(this->Shared ? 0 : nTriangles);
   const Vec3* P = this->Mesh.Points.data();
   const Vec3* N = this->Mesh.Normals.data();
@@ -295,7 +316,8 @@ void ActorDraw::LightVertices(vtkDataArray* pointNormals)
     ParallelFor(this->Vertices, [&](std::size_t i) {
       if (this->IsNeeded(i))
       {
-        MakeVertex(*this, i, i, this->Mode == GOURAUD ? N[i] : Vec3(0.f), this->Colors(static_cast<vtkIdType>(i)));
+        MakeVertex(*this, i, i, this->Mode == GOURAUD || this->Mode == ADAPTIVE ? N[i] : Vec3(0.f),
+          this->Colors(static_cast<vtkIdType>(i)));
       }
     });
     return;
@@ -358,12 +380,83 @@ void ActorDraw::LightFaces()
   });
 }
 
+/// ADAPTIVE: which faces Gouraud's colours may draw. A triangle qualifies when the bound of
+/// vtkPhongAdaptiveBound.h for each side that can be seen is within the tolerance; a face when
+/// all its triangles do. Triangles of skipped blocks are not examined (never drawn).
+void ActorDraw::Decide(double tolerance, vtkPhongSoftwareRenderer::Report& report)
+{
+  const std::vector<Triangle>& triangles = this->Shared ? this->Mesh.Shared : this->In.Triangles;
+  const std::size_t nt = triangles.size();
+  std::vector<std::uint8_t>& ok = this->In.TriangleOK;
+  ok.assign(nt, 0);
+  const Vec3* P = this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data();
+  const Vec3* N = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
+  const glm::dmat4 toLighting(this->T.ToLighting);
+  const glm::dmat3 normalMatrix(this->T.Normal);
+  adaptive::Evaluator bound{ this->Lighting.Scene, this->Lighting.VTKCompatible, tolerance };
+  const bool back = this->BackFaces();
+  const bool lit = this->Lighting.Lighting;
+  ParallelFor(nt, [&](std::size_t t) {
+    if (this->Raster.SkipBlocks && this->Raster.SkipBlocks[t >> Options::BlockShift])
+    {
+      ok[t] = 2; // not drawn
+      return;
+    }
+    if (!lit)
+    {
+      ok[t] = 1; // the unlit colour is constant
+      return;
+    }
+    const Triangle& tri = triangles[t];
+    glm::dvec3 p[3], m[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = glm::dvec3(toLighting * glm::dvec4(glm::dvec3(P[tri.Index[k]]), 1.0));
+      m[k] = normalMatrix * glm::dvec3(N[tri.Index[k]]);
+    }
+    adaptive::Patch patch;
+    if (!adaptive::makePatch(p, m, patch))
+    {
+      return;
+    }
+    double error = bound(this->Lighting.Front, patch);
+    if (back && error <= tolerance)
+    {
+      if (this->Lighting.TwoSided)
+      {
+        patch.N = patch.N.flipped();
+      }
+      error = std::max(error, bound(this->Lighting.Back, patch));
+    }
+    ok[t] = error <= tolerance ? 1 : 0;
+  });
+  std::vector<std::uint8_t>& face = this->In.FaceOK;
+  face.assign(this->Mesh.CellOf.size(), 1);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    if (ok[t] == 2)
+    {
+      continue;
+    }
+    if (ok[t] == 1)
+    {
+      ++report.AdaptiveGouraudTriangles;
+    }
+    else
+    {
+      ++report.AdaptivePhongTriangles;
+      face[static_cast<std::size_t>(triangles[t].Face)] = 0;
+    }
+  }
+}
+
 PassShader ActorDraw::Shader() const
 {
   PassShader shader{ this->Mode, &this->Lighting, this->In.FaceColors.data(), &this->In.Out, nullptr, nullptr,
     this->T.ToLighting, this->T.Normal };
-  if (this->Mode == PHONG)
+  if (this->PerPixel())
   {
+    shader.Interpolated = this->In.FaceOK.data();
     shader.Points = this->Lighting.ReadsPosition() ? (this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data()) : nullptr;
     shader.Normals = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
   }
@@ -376,7 +469,7 @@ int ShadingOf(vtkProperty* property, const vtkPhongSoftwareRenderer::Settings& s
 {
   if (settings.ShadingOverride >= 0)
   {
-    return std::min(settings.ShadingOverride, static_cast<int>(PHONG));
+    return std::min(settings.ShadingOverride, static_cast<int>(ADAPTIVE));
   }
   const int mode = property->GetInterpolation();
   if (mode == VTK_GOURAUD && settings.VTKCompatible)
@@ -431,7 +524,14 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   lighting.ScalarColors = colors.RGBA != nullptr;
   lighting.Prepare();
 
-  const int mode = ShadingOf(property, settings);
+  int mode = ShadingOf(property, settings);
+  if (mode == ADAPTIVE && (colors.RGBA || !(settings.AdaptiveTolerance > 0)))
+  {
+    // Scalar colours (Phong interpolates them and lights per pixel) and a zero tolerance:
+    // per pixel everywhere, PHONG's image bit for bit.
+    mode = PHONG;
+    report.AdaptivePhongTriangles += mesh.FaceOf.size();
+  }
   vtkDataArray* pointNormals = mode != FLAT ? pd->GetPointData()->GetNormals() : nullptr;
   // Shared vertices when every attribute is per point (flat shading reads none: its colours are
   // per face); else one vertex per triangle corner.
@@ -440,17 +540,61 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   ActorDraw draw{ this->Buffers, mesh, transforms, lighting, colors, mode, shared,
     shared ? mesh.Points.size() : 3 * mesh.FaceOf.size(), Options() };
   draw.Cull(frame, settings);
+  if (mode == ADAPTIVE)
+  {
+    // Decide only where it can pay: many triangles per pixel → per pixel, no decision.
+    std::size_t drawn = 0;
+    const std::size_t nt = mesh.FaceOf.size();
+    for (std::size_t b = 0; b << Options::BlockShift < nt; ++b)
+    {
+      if (!(draw.Raster.SkipBlocks && draw.Raster.SkipBlocks[b]))
+      {
+        drawn += std::min<std::size_t>(std::size_t(1) << Options::BlockShift, nt - (b << Options::BlockShift));
+      }
+    }
+    if (double(drawn) > settings.AdaptiveMaxTrianglesPerPixel * double(this->FB.Width) * double(this->FB.Height))
+    {
+      mode = draw.Mode = PHONG;
+      report.AdaptivePhongTriangles += drawn;
+    }
+  }
+  auto decide = [&]() {
+    const auto d0 = Clock::now();
+    draw.Decide(settings.AdaptiveTolerance, report);
+    report.AdaptiveDecisionMs += std::chrono::duration<double, std::milli>(Clock::now() - d0).count();
+  };
+  if (mode == ADAPTIVE && shared)
+  {
+    decide(); // before lighting: only the points Gouraud's triangles use are lit
+  }
   draw.MarkNeeded();
   draw.LightVertices(pointNormals);
   if (mode == FLAT)
   {
     draw.LightFaces();
   }
+  if (mode == ADAPTIVE && !shared)
+  {
+    decide(); // reads the corners LightVertices() wrote
+  }
   const auto t1 = Clock::now();
   const Vertices vertices = shared ? Vertices::FromPoints(mesh.Points.data(), draw.Vertices, transforms.ToClip)
                                    : Vertices::FromClip(this->Buffers.Out.Clip);
+  PassShader shader = draw.Shader();
+  std::atomic<std::size_t> gouraudPixels{ 0 }, phongPixels{ 0 };
+  if (mode == ADAPTIVE)
+  {
+    shader.GouraudPixels = &gouraudPixels;
+    shader.PhongPixels = &phongPixels;
+  }
   const Statistics stats =
-    this->Raster.draw(this->FB, vertices, shared ? mesh.Shared : this->Buffers.Triangles, draw.Shader(), draw.Raster);
+    this->Raster.draw(this->FB, vertices, shared ? mesh.Shared : this->Buffers.Triangles, shader, draw.Raster);
+  report.AdaptiveGouraudPixels += gouraudPixels.load();
+  report.AdaptivePhongPixels += phongPixels.load();
+  if (mode == PHONG && settings.ShadingOverride == ADAPTIVE)
+  {
+    report.AdaptivePhongPixels += stats.Fragments; // ADAPTIVE fell back to PHONG
+  }
   report.SetupMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
   report.RasterMs += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
   report.Triangles += stats.TrianglesIn;

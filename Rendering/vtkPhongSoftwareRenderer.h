@@ -13,7 +13,10 @@
  * Shading per actor, from its property's Interpolation (or an override):
  * - FLAT: one evaluation per face (centroid, face normal);
  * - GOURAUD: true Gouraud, evaluated per vertex, colour interpolated;
- * - PHONG: position and normal interpolated, evaluated per pixel.
+ * - PHONG: position and normal interpolated, evaluated per pixel;
+ * - ADAPTIVE: per face, GOURAUD where a conservative bound (vtkPhongAdaptiveBound.h,
+ *   docs/adaptive-shading.md) guarantees |Gouraud − Phong| ≤ AdaptiveTolerance at every point,
+ *   PHONG elsewhere (and everywhere for actors with scalar colours).
  * VTK's OpenGL2 lights "Gouraud" properties (vtkProperty's default) per fragment, so with
  * VTKCompatible they are drawn as PHONG, as VTK draws them; true per-vertex Gouraud is the
  * textbook equation's (VTKCompatible off) or ShadingOverride = GOURAUD's.
@@ -46,7 +49,8 @@ public:
     FROM_PROPERTY = -1,
     FLAT = 0,
     GOURAUD = 1,
-    PHONG = 2
+    PHONG = 2,
+    ADAPTIVE = 3 ///< per face Gouraud where a derived bound keeps |Gouraud − Phong| ≤ AdaptiveTolerance, else PHONG
   };
 
   struct Settings
@@ -59,6 +63,14 @@ public:
     int ShadingOverride = FROM_PROPERTY;
     bool BlinnPhong = false;      ///< textbook equation: N·H instead of R·V
     bool Bytes = true;            ///< also keep the framebuffer's RGBA8 (for display)
+    /// ADAPTIVE: the largest |Gouraud − Phong| allowed on a face, per channel, in the unclamped
+    /// intensity's units. ≤ 0: every face per pixel (the image is PHONG's, bit for bit).
+    double AdaptiveTolerance = 0.5 / 255.0;
+    /// ADAPTIVE decides per triangle only where that can pay: a draw with more triangles (in
+    /// drawn blocks) than this × the framebuffer's pixels is drawn per pixel without deciding
+    /// (its triangles cover a few pixels each, and Gouraud's vertex lighting would cost more
+    /// than it saves). Either choice is within the tolerance; this only trades time.
+    double AdaptiveMaxTrianglesPerPixel = 0.125;
   };
 
   /// What the last Render() drew, and what it cost.
@@ -74,6 +86,12 @@ public:
     /// Building the per-mesh caches (triangulation, float points, normal cones); 0 when every
     /// mesh was unchanged since the last render (the cache is kept while its MTime holds).
     double PrepareMs = 0;
+    /// ADAPTIVE: triangles (of drawn blocks) found within the tolerance and drawn with Gouraud's
+    /// colours, and the others (per pixel); fragments shaded each way; time of the decision
+    /// (part of SetupMs).
+    std::size_t AdaptiveGouraudTriangles = 0, AdaptivePhongTriangles = 0;
+    std::size_t AdaptiveGouraudPixels = 0, AdaptivePhongPixels = 0;
+    double AdaptiveDecisionMs = 0;
   };
 
   vtkPhongSoftwareRenderer();

@@ -152,6 +152,7 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   settings.CullBackFaces = this->CullBackFaces != 0;
   settings.SkipHiddenBackFaces = this->SkipHiddenBackFaces != 0;
   settings.ShadingOverride = this->ShadingOverride;
+  settings.AdaptiveTolerance = this->AdaptiveTolerance;
   const auto start = std::chrono::steady_clock::now();
   const vtkPhongSoftwareRenderer::Report report = in.Software.Render(ren, width, height, settings);
   // Everything the CPU does for the image (clear, vertex stage, rasterise, shade), not the upload.
@@ -159,6 +160,11 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   this->LastPreparationTime = report.PrepareMs;
   this->LastNumberOfTriangles = static_cast<vtkIdType>(report.Triangles);
+  this->LastNumberOfAdaptiveGouraudTriangles = static_cast<vtkIdType>(report.AdaptiveGouraudTriangles);
+  this->LastNumberOfAdaptivePhongTriangles = static_cast<vtkIdType>(report.AdaptivePhongTriangles);
+  this->LastNumberOfAdaptiveGouraudPixels = static_cast<vtkIdType>(report.AdaptiveGouraudPixels);
+  this->LastNumberOfAdaptivePhongPixels = static_cast<vtkIdType>(report.AdaptivePhongPixels);
+  this->LastAdaptiveDecisionTime = report.AdaptiveDecisionMs;
   in.Delegate->SetRenderedProps(report.RenderedActors);
   if (report.SkippedProps && !in.Warned)
   {
@@ -302,7 +308,7 @@ void vtkSoftwarePhongPass::ReleaseGraphicsResources(vtkWindow* w)
 void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* modes[] = { "FromProperty", "Flat", "Gouraud", "Phong" };
+  static const char* modes[] = { "FromProperty", "Flat", "Gouraud", "Phong", "Adaptive" };
   os << indent << "VTKCompatible: " << (this->VTKCompatible ? "On" : "Off") << "\n";
   os << indent << "CullBackFaces: " << (this->CullBackFaces ? "On" : "Off") << "\n";
   os << indent << "SkipHiddenBackFaces: " << (this->SkipHiddenBackFaces ? "On" : "Off") << "\n";
@@ -311,4 +317,9 @@ void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastUploadTime: " << this->LastUploadTime << " ms\n";
   os << indent << "LastPreparationTime: " << this->LastPreparationTime << " ms\n";
   os << indent << "LastNumberOfTriangles: " << this->LastNumberOfTriangles << "\n";
+  os << indent << "AdaptiveTolerance: " << this->AdaptiveTolerance << "\n";
+  os << indent << "LastNumberOfAdaptiveGouraudTriangles: " << this->LastNumberOfAdaptiveGouraudTriangles << "\n";
+  os << indent << "LastNumberOfAdaptivePhongTriangles: " << this->LastNumberOfAdaptivePhongTriangles << "\n";
+  os << indent << "LastNumberOfAdaptiveGouraudPixels: " << this->LastNumberOfAdaptiveGouraudPixels << "\n";
+  os << indent << "LastNumberOfAdaptivePhongPixels: " << this->LastNumberOfAdaptivePhongPixels << "\n";
 }

@@ -48,7 +48,8 @@ public:
     FROM_PROPERTY = -1,
     FLAT = 0,
     GOURAUD = 1,
-    PHONG = 2
+    PHONG = 2,
+    ADAPTIVE = 3
   };
 
   ///@{
@@ -80,9 +81,32 @@ public:
   ///@{
   /// Force one shading method for every actor (GOURAUD: true per-vertex Gouraud, whatever
   /// VTKCompatible says), or FROM_PROPERTY to use each property's Interpolation (with
-  /// VTKCompatible, Gouraud is per pixel, as in VTK). The default value is FROM_PROPERTY.
-  vtkSetClampMacro(ShadingOverride, int, FROM_PROPERTY, PHONG);
+  /// VTKCompatible, Gouraud is per pixel, as in VTK). ADAPTIVE (3): each face is drawn with
+  /// Gouraud's interpolated vertex colours where a conservative, derived bound guarantees
+  /// |Gouraud − Phong| ≤ AdaptiveTolerance at every point of it (for whichever equation
+  /// VTKCompatible selects), and per pixel elsewhere: see docs/adaptive-shading.md. Actors with
+  /// scalar colours are drawn per pixel. The default value is FROM_PROPERTY.
+  vtkSetClampMacro(ShadingOverride, int, FROM_PROPERTY, ADAPTIVE);
   vtkGetMacro(ShadingOverride, int);
+  ///@}
+
+  ///@{
+  /// ADAPTIVE's tolerance on |Gouraud − Phong| per channel, in the unclamped intensity's units
+  /// (the HDR image's). ≤ 0 draws every face per pixel: the image is PHONG's, bit for bit.
+  /// The default value is 0.5/255.
+  vtkSetMacro(AdaptiveTolerance, double);
+  vtkGetMacro(AdaptiveTolerance, double);
+  ///@}
+
+  ///@{
+  /// ADAPTIVE's choices in the last render: triangles (of drawn blocks) and fragments drawn with
+  /// Gouraud's colours and per pixel, and the decision's time in milliseconds (part of
+  /// LastCPUTime).
+  vtkGetMacro(LastNumberOfAdaptiveGouraudTriangles, vtkIdType);
+  vtkGetMacro(LastNumberOfAdaptivePhongTriangles, vtkIdType);
+  vtkGetMacro(LastNumberOfAdaptiveGouraudPixels, vtkIdType);
+  vtkGetMacro(LastNumberOfAdaptivePhongPixels, vtkIdType);
+  vtkGetMacro(LastAdaptiveDecisionTime, double);
   ///@}
 
   /// The last render's unclamped RGB (3 floats per pixel), bottom row first.
@@ -119,6 +143,10 @@ protected:
   double LastUploadTime = 0.0;
   double LastPreparationTime = 0.0;
   vtkIdType LastNumberOfTriangles = 0;
+  double AdaptiveTolerance = 0.5 / 255.0;
+  vtkIdType LastNumberOfAdaptiveGouraudTriangles = 0, LastNumberOfAdaptivePhongTriangles = 0;
+  vtkIdType LastNumberOfAdaptiveGouraudPixels = 0, LastNumberOfAdaptivePhongPixels = 0;
+  double LastAdaptiveDecisionTime = 0.0;
 
 private:
   vtkSoftwarePhongPass(const vtkSoftwarePhongPass&) = delete;

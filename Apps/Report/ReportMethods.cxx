@@ -67,6 +67,7 @@ const std::vector<MethodSpec>& AllMethods()
     { "pass_flat", MethodSpec::Pass, 0, 0 },
     { "pass_gouraud", MethodSpec::Pass, 1, 0 },
     { "pass_phong", MethodSpec::Pass, 2, 0 },
+    { "pass_adaptive", MethodSpec::Pass, 3, 0 }, // Gouraud where a bound allows, else Phong
     { "vtk_flat", MethodSpec::VTK, 0, 0 },
     { "vtk_phong", MethodSpec::VTK, 2, 0 },
     { "vtk_phong_msaa8", MethodSpec::VTK, 2, 8 },

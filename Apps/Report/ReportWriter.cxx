@@ -176,12 +176,46 @@ void VTKAndHighlights(const std::vector<ReportRow>& rows, std::vector<std::strin
 }
 }
 
+/// Where ADAPTIVE (Gouraud where its bound allows, else Phong) lands between the pass's Gouraud
+/// and Phong, in render time and RMSE, at the coarsest and the finest level.
+void AdaptiveBetween(const std::vector<ReportRow>& rows, std::vector<std::string>& out)
+{
+  int coarsest = 1 << 30, finest = 0;
+  for (const ReportRow& r : rows)
+  {
+    coarsest = std::min(coarsest, r.Segments);
+    finest = std::max(finest, r.Segments);
+  }
+  std::ostringstream os;
+  for (int level : { coarsest, finest })
+  {
+    const ReportRow* a = Find(rows, "pass_adaptive", level);
+    const ReportRow* g = Find(rows, "pass_gouraud", level);
+    const ReportRow* p = Find(rows, "pass_phong", level);
+    if (!a || !g || !p)
+    {
+      return;
+    }
+    os << (level == coarsest ? "`pass_adaptive` (Gouraud where a derived bound keeps it within 0.5/255 of Phong) at "
+                             : "; at ")
+       << level << " segments renders in " << Ms(a->RenderMs) << " (Gouraud " << Ms(g->RenderMs) << ", Phong "
+       << Ms(p->RenderMs) << ") with RMSE " << In255(a->Error.Rmse) << " (Gouraud " << In255(g->Error.Rmse)
+       << ", Phong " << In255(p->Error.Rmse) << ")";
+    if (level == finest)
+    {
+      os << ".";
+    }
+  }
+  out.push_back(os.str());
+}
+
 std::vector<std::string> ReadNumbers(const std::vector<ReportRow>& rows)
 {
   std::vector<std::string> out;
   CheapestFor(rows, out);
   CoarsePhongAgainstFineGouraud(rows, out);
   VTKAndHighlights(rows, out);
+  AdaptiveBetween(rows, out);
   return out;
 }
 

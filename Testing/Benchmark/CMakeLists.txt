@@ -9,3 +9,12 @@ target_link_libraries(BenchRender PRIVATE PhongShading::Rendering VTK::Rendering
   VTK::FiltersSources VTK::InteractionStyle TBB::tbb)
 vtk_module_autoinit(TARGETS BenchRender MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 add_test(NAME benchmark.render.smoke COMMAND BenchRender --quick)
+
+# ADAPTIVE vs PHONG vs GOURAUD (the report's scene, ReportScene.cxx compiled in; window-less).
+add_executable(BenchAdaptive BenchAdaptive.cxx ${PROJECT_SOURCE_DIR}/Apps/Report/ReportScene.cxx)
+target_include_directories(BenchAdaptive PRIVATE ${PROJECT_SOURCE_DIR}/Apps/Report)
+target_link_libraries(BenchAdaptive PRIVATE phongshade_truth PhongShading::Filters PhongShading::Rendering
+  PhongShading::Core VTK::RenderingOpenGL2 VTK::FiltersSources VTK::FiltersGeneral VTK::FiltersCore
+  VTK::InteractionStyle TBB::tbb)
+vtk_module_autoinit(TARGETS BenchAdaptive MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+add_test(NAME benchmark.adaptive.smoke COMMAND BenchAdaptive --quick)

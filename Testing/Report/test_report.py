@@ -15,7 +15,7 @@ TMP = os.environ["REPORT_TMP"]
 HEADER = ("method,segments,triangles,width,height,preprocess_ms,render_ms,total_ms,rmse,max_abs,"
           "p99_abs,interior_rmse,highlight_peak_ratio,highlight_shift_px,edge_jump,edge_kink,"
           "coverage_mismatch")
-METHODS = ["filter_flat", "filter_gouraud", "pass_flat", "pass_gouraud", "pass_phong",
+METHODS = ["filter_flat", "filter_gouraud", "pass_flat", "pass_gouraud", "pass_phong", "pass_adaptive",
            "vtk_flat", "vtk_phong", "vtk_phong_msaa8"]
 LEVELS = [8, 24]
 
@@ -84,6 +84,10 @@ class DefaultScene(unittest.TestCase):
             self.assertLessEqual(self.value("pass_phong", s, "rmse"), self.value("pass_gouraud", s, "rmse"))
             self.assertLessEqual(self.value("pass_phong", s, "interior_rmse"),
                                  self.value("pass_gouraud", s, "interior_rmse"))
+
+    def test_adaptive_no_worse_than_gouraud(self):
+        for s in LEVELS:
+            self.assertLessEqual(self.value("pass_adaptive", s, "rmse"), self.value("pass_gouraud", s, "rmse"))
 
     def test_gouraud_loses_the_highlight(self):
         s = LEVELS[0]

@@ -1,0 +1,145 @@
+// Benchmark: ADAPTIVE shading against PHONG and GOURAUD, side by side in one run, at 1920x1080:
+// the report's default scene (sphere + torus, key and fill light) at 32 and 64 segments and a
+// 1M-triangle sphere. CPU time of the software renderer (vertex stage + decision + rasterise and
+// shade; the per-mesh caches are built before timing), the share of pixels ADAPTIVE shades per
+// pixel, and max |ADAPTIVE − PHONG| over the HDR image. Window-less (no X needed).
+#include "ReportScene.h"
+#include "vtkPhongSoftwareRenderer.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Renderer = vtkPhongSoftwareRenderer;
+
+struct Timing
+{
+  double Ms = 0;
+  Renderer::Report Report;
+  std::vector<float> Color;
+};
+
+Timing Time(Renderer& software, vtkRenderer* renderer, int w, int h, int shading, int frames)
+{
+  Renderer::Settings s;
+  s.ShadingOverride = shading;
+  s.Bytes = false;
+  std::vector<double> t;
+  Timing out;
+  for (int k = 0; k < frames + 2; ++k)
+  {
+    out.Report = software.Render(renderer, w, h, s);
+    if (k >= 2)
+    {
+      t.push_back(out.Report.SetupMs + out.Report.RasterMs);
+    }
+  }
+  std::sort(t.begin(), t.end());
+  out.Ms = t[t.size() / 2];
+  out.Color = software.GetFramebuffer().Color;
+  return out;
+}
+
+void AddActor(vtkRenderer* renderer, vtkPolyData* pd)
+{
+  const phong::report::MaterialSpec m;
+  vtkNew<vtkOpenGLPolyDataMapper> mapper;
+  mapper->SetInputData(pd);
+  mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkProperty* p = actor->GetProperty();
+  p->SetInterpolationToPhong();
+  p->SetAmbient(m.Ambient);
+  p->SetDiffuse(m.Diffuse);
+  p->SetSpecular(m.Specular);
+  p->SetSpecularPower(m.SpecularPower);
+  renderer->AddActor(actor);
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const int width = quick ? 320 : 1920, height = quick ? 180 : 1080, frames = quick ? 1 : 7;
+  const phong::report::ReportScene scene;
+  std::printf("Adaptive shading benchmark, %dx%d, VTK-compatible equation, tolerance 0.5/255, median of %d "
+              "frames (ms: vertex stage + decision + rasterise and shade)\n\n",
+    width, height, frames);
+  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s | %9s %9s\n", "scene", "triangles", "Gouraud",
+    "adaptive", "Phong", "A/P", "A/G", "per-pixel", "per-pixel", "decision", "max|A-P|");
+  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s | %9s %9s\n", "", "", "ms", "ms", "ms", "", "",
+    "triangles", "pixels", "ms", "x255");
+  struct Case
+  {
+    std::string Name;
+    int Segments;
+  };
+  std::vector<Case> cases = { { "report scene, 32 seg", 32 }, { "report scene, 64 seg", 64 },
+    { "sphere, 1M triangles", 0 } };
+  if (quick)
+  {
+    cases.resize(1);
+  }
+  for (const Case& c : cases)
+  {
+    vtkNew<vtkRenderer> renderer;
+    vtkSmartPointer<vtkPolyData> pd;
+    if (c.Segments > 0)
+    {
+      pd = scene.Tessellate(c.Segments);
+    }
+    else
+    {
+      vtkNew<vtkSphereSource> sphere; // 1000 × 500: 998,000 triangles
+      sphere->SetThetaResolution(1000);
+      sphere->SetPhiResolution(501);
+      sphere->SetCenter(0, 0, 0);
+      sphere->SetRadius(1.6);
+      sphere->Update();
+      pd = sphere->GetOutput();
+    }
+    AddActor(renderer, pd);
+    for (const auto& light : scene.Lights())
+    {
+      renderer->AddLight(light);
+    }
+    scene.SetupCamera(renderer->GetActiveCamera());
+    Renderer software;
+    const Timing g = Time(software, renderer, width, height, Renderer::GOURAUD, frames);
+    const Timing a = Time(software, renderer, width, height, Renderer::ADAPTIVE, frames);
+    const Timing p = Time(software, renderer, width, height, Renderer::PHONG, frames);
+    double maxDiff = 0;
+    for (std::size_t i = 0; i < a.Color.size(); ++i)
+    {
+      maxDiff = std::max(maxDiff, double(std::abs(a.Color[i] - p.Color[i])));
+    }
+    const Renderer::Report& r = a.Report;
+    const double triShare = double(r.AdaptivePhongTriangles) /
+      double(std::max<std::size_t>(1, r.AdaptivePhongTriangles + r.AdaptiveGouraudTriangles));
+    const double pixShare =
+      double(r.AdaptivePhongPixels) / double(std::max<std::size_t>(1, r.AdaptivePhongPixels + r.AdaptiveGouraudPixels));
+    std::printf("%-22s %9zu | %8.2f %8.2f %8.2f | %7.2f %7.2f | %9.1f%% %9.1f%% | %9.2f %9.3f\n", c.Name.c_str(),
+      r.Triangles, g.Ms, a.Ms, p.Ms, a.Ms / p.Ms, a.Ms / g.Ms, 100 * triShare, 100 * pixShare,
+      r.AdaptiveDecisionMs, 255 * maxDiff);
+  }
+  std::printf("\nA/P, A/G: adaptive's time over Phong's and Gouraud's; per-pixel: share of the triangles "
+              "(of drawn blocks) and of the shaded pixels ADAPTIVE draws per pixel; max|A-P| in 1/255 "
+              "(the tolerance is 0.5).\n");
+  return 0;
+}
