@@ -24,7 +24,7 @@ find_package(glm REQUIRED)
 find_package(TBB REQUIRED)
 
 set(phongshading_vtk_components
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms ParallelCore
   CommonComputationalGeometry FiltersCore FiltersSources FiltersGeneral
   IOXML IOLegacy IOPLY IOGeometry IOImage
   RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle TestingRendering
@@ -77,6 +77,10 @@ if (PHONGSHADING_USE_PARAVIEW)
     LIBRARY_SUBDIRECTORY "paraview-plugins"
     DISABLE_XML_DOCUMENTATION ON)
 endif ()
+
+# Installed: the CMake package (find_package(PhongShading)) and the Debian package (cpack -G DEB).
+include(cmake/PhongShadingPackage.cmake)
+include(cmake/PhongShadingCPack.cmake)
 
 add_subdirectory(Apps)
 

@@ -2,7 +2,10 @@
 # PhongShading driver: installs what is missing (Debian 12, as root), configures, builds, runs.
 #   ./run.sh demo [phongshade args]  the main job on the built-in scene (or a mesh you name)
 #   ./run.sh test                    every test (C++, Python, render, standalone-VTK configure)
+#   ./run.sh test-standalone         every test against Debian 12's own VTK 9.1, in a cached root
 #   ./run.sh bench                   the benchmark tables (normals; whole-frame rendering)
+#   ./run.sh coverage                the tests in a --coverage build, and gcovr's per-file summary
+#   ./run.sh package                 the Debian package build/phongshading_<version>_amd64.deb
 #   ./run.sh build                   configure and build only
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -12,7 +15,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 packages=(cmake g++ make pkg-config
   paraview paraview-dev python3-paraview libopenmpi-dev libglew-dev
   libopenmesh-dev libglm-dev libtbb-dev googletest libgtest-dev openmpi-bin
-  python3-numpy xvfb xauth)
+  python3-numpy xvfb xauth dpkg-dev lintian)
 
 install_missing() {
   local missing=()
@@ -35,6 +38,68 @@ configure_and_build() {
 # Everything that renders needs an X server; xvfb-run provides one (Mesa llvmpipe draws).
 with_x() {
   if [ -n "${DISPLAY:-}" ]; then "$@"; else xvfb-run -a -s "-screen 0 1920x1080x24" "$@"; fi
+}
+
+# test-standalone: Debian 12's own VTK 9.1 (libvtk9-dev, python3-vtk9) conflicts with
+# python3-paraview, so it lives in a debootstrap root, cached outside the clone (CI clones fresh).
+standalone_root="${PHONGSHADING_STANDALONE_ROOT:-${XDG_CACHE_HOME:-$HOME/.cache}/phongshading/bookworm-vtk9}"
+standalone_packages=(cmake g++ make ccache libvtk9-dev python3-vtk9 python3-numpy
+  libopenmesh-dev libglm-dev libtbb-dev googletest libgtest-dev xvfb xauth libgl1-mesa-dri)
+
+# Unmounts whatever is mounted at or below $1, deepest first (leftovers of a killed run).
+unmount_below() {
+  awk -v r="$1" '$5 == r || index($5, r "/") == 1 { print $5 }' /proc/self/mountinfo | sort -r |
+    while read -r m; do umount -l "$m" || true; done
+}
+
+# Runs "$@" chrooted in the standalone root, in private mount and PID namespaces: /proc, /dev,
+# /sys, a fresh /tmp and the sources (read-only at /src) are mounted there only, so they vanish
+# with the namespace however the run ends, and so do stray processes (Xvfb; bash stays PID 1,
+# the init that reaps). --offline adds a private network namespace: Xvfb's abstract socket then
+# cannot clash with a display on the host.
+in_root() {
+  local unshare=(unshare --mount --pid --fork --kill-child --propagation private)
+  if [ "$1" = --offline ]; then unshare+=(--net); shift; fi
+  "${unshare[@]}" /bin/bash -euo pipefail -c '
+    root=$1; src=$2; shift 2
+    mount -t proc proc "$root/proc"
+    mount --rbind /dev "$root/dev"
+    mount --rbind /sys "$root/sys"
+    mount -t tmpfs tmpfs "$root/tmp"
+    mkdir -p "$root/src"
+    mount --bind -o ro "$src" "$root/src"
+    trap "exit 143" INT TERM # PID 1 leaving ends the namespace: Ctrl-C stops everything
+    chroot "$root" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root \
+      LANG=C.UTF-8 DEBIAN_FRONTEND=noninteractive "$@" &
+    wait $!' in_root "$standalone_root" "$here" "$@"
+}
+
+# Makes the root unless its stamp (written last, naming the packages) says it is complete.
+make_standalone_root() {
+  local root=$standalone_root want="bookworm ${standalone_packages[*]}"
+  if [ "$(cat "$root/.phongshading-root" 2>/dev/null)" = "$want" ]; then return 0; fi
+  echo "run.sh: making the Debian 12 root $root (debootstrap, once)"
+  if ! command -v debootstrap >/dev/null; then
+    packages=(debootstrap)
+    install_missing
+  fi
+  unmount_below "$root"
+  rm -rf --one-file-system "$root" # never follows a mount into the host
+  mkdir -p "$(dirname "$root")"
+  # The host's Debian mirror (its apt sources), else deb.debian.org.
+  local mirror="${PHONGSHADING_DEBIAN_MIRROR:-}"
+  if [ -z "$mirror" ]; then
+    mirror=$(cat /etc/apt/sources.list /etc/apt/sources.list.d/*.list \
+      /etc/apt/sources.list.d/*.sources 2>/dev/null | grep -v '^[[:space:]]*#' |
+      grep -oE '(https?|file):[^[:space:]]*/debian/?([[:space:]]|$)' | head -1 | tr -d '[:space:]' || true)
+  fi
+  mirror="${mirror:-http://deb.debian.org/debian}"
+  unshare --mount --propagation private debootstrap --variant=minbase bookworm "$root" "$mirror"
+  echo "deb $mirror bookworm-updates main" >>"$root/etc/apt/sources.list"
+  in_root apt-get update -q
+  in_root apt-get install -y -q --no-install-recommends "${standalone_packages[@]}"
+  in_root apt-get clean
+  echo "$want" >"$root/.phongshading-root"
 }
 
 cmd="${1:-}"
@@ -62,7 +127,67 @@ case "$cmd" in
       # (Mesa's GL driver keeps allocations until exit: leaks are not checked.)
       with_x env ASAN_OPTIONS=detect_leaks=0 "$build-vtk/bin/$t" --gtest_brief=1
     done
+    # libFuzzer targets (Testing/Fuzz/README.md): the project's own code built with clang-14,
+    # ASan and UBSan (VTK's libraries as they are), a few seconds of each target from its seed
+    # corpus; a crash or a mismatch fails the test command.
+    packages=(clang-14 libclang-rt-14-dev)
+    install_missing
+    cmake -S "$here" -B "$build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+      -DCMAKE_C_COMPILER=clang-14 -DPHONGSHADING_USE_PARAVIEW=OFF -DVTK_DIR="$vtk_dir" \
+      -DPHONGSHADING_WRAP_PYTHON=OFF -DPHONGSHADING_FUZZ=ON \
+      -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
+      >/dev/null
+    cmake --build "$build-fuzz" -j "$jobs" --target FuzzShade FuzzRasterizer FuzzPolyData >/dev/null
+    for t in FuzzShade FuzzRasterizer FuzzPolyData; do
+      echo "fuzzing (5 s): $t"
+      rm -rf "$build-fuzz/fuzz/$t"
+      mkdir -p "$build-fuzz/fuzz/$t"
+      if ! "$build-fuzz/bin/$t" -max_total_time=5 -print_final_stats=1 -artifact_prefix="$build-fuzz/fuzz/$t-" \
+        "$build-fuzz/fuzz/$t" "$here/Testing/Fuzz/corpus/$t" >"$build-fuzz/fuzz/$t.log" 2>&1; then
+        cat "$build-fuzz/fuzz/$t.log"
+        exit 1
+      fi
+      grep -E '^stat::(number_of_executed_units|new_units_added)' "$build-fuzz/fuzz/$t.log"
+    done
+    # Its install: Examples/Consumer configured against it (CTest's install.tree; the install
+    # needs phongshade and the modules' wrapping hierarchies too).
+    cmake --build "$build-vtk" -j "$jobs" --target phongshade phongshadingFilters-hierarchy \
+      phongshadingRendering-hierarchy >/dev/null
+    with_x ctest --test-dir "$build-vtk" -R '^install\.tree$' --output-on-failure
     with_x ctest --test-dir "$build" --output-on-failure -j "$jobs"
+    ;;
+  test-standalone)
+    # The whole CTest suite with -DPHONGSHADING_USE_PARAVIEW=OFF against Debian's VTK 9.1 and
+    # its python3-vtk9 (the ParaView tests are not configured there), in a fresh /build; the
+    # root's ccache (it hashes contents, so a fresh clone hits) keeps a cached run short.
+    mkdir -p "$(dirname "$standalone_root")"
+    exec 9>"$standalone_root.lock"
+    flock 9 # one run at a time per root
+    trap 'unmount_below "$standalone_root"' EXIT
+    make_standalone_root
+    rm -rf --one-file-system "$standalone_root/build"
+    in_root --offline /bin/bash -euo pipefail -c '
+      cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release -DPHONGSHADING_USE_PARAVIEW=OFF \
+        -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+      cmake --build /build -j "$1"
+      xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir /build --output-on-failure -j "$1"
+    ' test-standalone "$jobs"
+    ;;
+  coverage)
+    # A debug build with gcov counters; every CTest test runs, then gcovr sums the project's own
+    # sources (Debian's gcovr 5.2 needs --gcov-ignore-parse-errors with this GCC).
+    install_missing
+    packages=(gcovr)
+    install_missing
+    cmake -S "$here" -B "$build-coverage" -DCMAKE_BUILD_TYPE=Debug \
+      -DCMAKE_CXX_FLAGS="--coverage -O0" -DCMAKE_EXE_LINKER_FLAGS=--coverage \
+      -DCMAKE_SHARED_LINKER_FLAGS=--coverage -DCMAKE_MODULE_LINKER_FLAGS=--coverage >/dev/null
+    cmake --build "$build-coverage" -j "$jobs" >/dev/null
+    find "$build-coverage" -name '*.gcda' -delete
+    with_x ctest --test-dir "$build-coverage" -j "$jobs" --output-on-failure -E '^install\.' || true
+    gcovr --gcov-ignore-parse-errors -r "$here" --object-directory "$build-coverage" \
+      -e "$here/Testing/" -e "$build-coverage/" -e "$here/Examples/" --print-summary \
+      | tee "$build-coverage/coverage.txt"
     ;;
   bench)
     install_missing
@@ -70,12 +195,18 @@ case "$cmd" in
     "$build/bin/BenchNormals"
     with_x "$build/bin/BenchRender"
     ;;
+  package)
+    install_missing
+    configure_and_build
+    (cd "$build" && cpack -G DEB)
+    lintian "$build"/phongshading_*_amd64.deb || true
+    ;;
   build)
     install_missing
     configure_and_build
     ;;
   *)
-    sed -n '2,7p' "$0"
+    sed -n '2,/^set -euo pipefail/{/^#/p}' "$0"
     exit 2
     ;;
 esac

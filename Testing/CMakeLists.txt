@@ -4,7 +4,7 @@ include(GoogleTest)
 # Core tests link no VTK (TTK's examples/c++ spirit): the equation and the kernels alone.
 add_executable(TestCore Cxx/TestPhongLighting.cxx Cxx/TestMeshNormals.cxx Cxx/TestRasterizer.cxx
   Cxx/TestBackFaceCones.cxx Cxx/TestProjection.cxx Cxx/TestTinyTriangles.cxx
-  Cxx/TestLanes.cxx)
+  Cxx/TestLanes.cxx Cxx/TestBoundaryFans.cxx)
 target_link_libraries(TestCore PRIVATE PhongShading::Core PhongShading::Raster OpenMeshCore TBB::tbb GTest::gtest_main)
 gtest_discover_tests(TestCore TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
@@ -33,6 +33,13 @@ target_link_libraries(TestPassPrecision PRIVATE PhongShading::Rendering VTK::Ren
   VTK::FiltersSources VTK::InteractionStyle TBB::tbb GTest::gtest_main)
 vtk_module_autoinit(TARGETS TestPassPrecision MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 gtest_discover_tests(TestPassPrecision TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
+
+# ADAPTIVE shading against PHONG over random scenes (window-less renderer; the pass with X).
+add_executable(TestAdaptiveShading Cxx/TestAdaptiveShading.cxx)
+target_link_libraries(TestAdaptiveShading PRIVATE PhongShading::Rendering VTK::RenderingOpenGL2
+  VTK::FiltersSources VTK::InteractionStyle TBB::tbb GTest::gtest_main)
+vtk_module_autoinit(TARGETS TestAdaptiveShading MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+gtest_discover_tests(TestAdaptiveShading TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
 
 # The extreme-case suite: the core in double against long double, the float pass against the
 # double core, each within its bound from conditioning; writes the table (docs/extreme-cases.md).
@@ -101,9 +108,50 @@ if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON)
   endif ()
   if (PHONGSHADING_MPIRUN)
     # As root, OpenMPI wants --allow-run-as-root; two ranks on two cores may need --oversubscribe.
-    add_test(NAME paraview.mpi
-      COMMAND ${PHONGSHADING_MPIRUN} --allow-run-as-root --oversubscribe -np 2 -x PYTHONPATH
-        ${PHONGSHADING_PVBATCH} --mpi ${pv_dir}/mpi_plugin.py $<TARGET_FILE:PhongShading>)
-    set_tests_properties(paraview.mpi PROPERTIES ENVIRONMENT "${pv_env}" TIMEOUT 300)
+    # paraview.mpi.ghosts: a ghost-aware source (no exchange); paraview.mpi.pipelines: ParaView's
+    # own pipelines, no ghost cells (boundary exchange), and Phong Software Image.
+    file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/Testing/Temporary/mpi)
+    foreach (ranks IN ITEMS 2 3)
+      add_test(NAME paraview.mpi.ghosts.np${ranks}
+        COMMAND ${PHONGSHADING_MPIRUN} --allow-run-as-root --oversubscribe -np ${ranks} -x PYTHONPATH
+          ${PHONGSHADING_PVBATCH} --mpi ${pv_dir}/mpi_plugin.py $<TARGET_FILE:PhongShading>)
+      add_test(NAME paraview.mpi.pipelines.np${ranks}
+        COMMAND ${PHONGSHADING_MPIRUN} --allow-run-as-root --oversubscribe -np ${ranks} -x PYTHONPATH
+          ${PHONGSHADING_PVBATCH} --mpi ${pv_dir}/mpi_pipelines.py $<TARGET_FILE:PhongShading>
+          ${CMAKE_BINARY_DIR}/Testing/Temporary/mpi)
+      set_tests_properties(paraview.mpi.ghosts.np${ranks} paraview.mpi.pipelines.np${ranks}
+        PROPERTIES ENVIRONMENT "${pv_env}" TIMEOUT 300 PROCESSORS ${ranks})
+    endforeach ()
   endif ()
+endif ()
+
+# Installed, away from the build tree: cmake --install into a temporary prefix (install.tree)
+# and the Debian package extracted into a temporary root (install.deb, ParaView builds): the
+# installed phongshade, Python package and plugin (pvpython and the GUI), and Examples/Consumer
+# built against the installed CMake package. Testing/Install/check_install.sh says what is run.
+find_program(PHONGSHADING_PVPYTHON pvpython)
+find_program(PHONGSHADING_PARAVIEW paraview)
+find_program(PHONGSHADING_DPKG_DEB dpkg-deb)
+set(install_env
+  "CMAKE=${CMAKE_COMMAND}" "CPACK=${CMAKE_CPACK_COMMAND}" "BUILD_TYPE=${CMAKE_BUILD_TYPE}"
+  "USE_PARAVIEW=${PHONGSHADING_USE_PARAVIEW}" "WRAP_PYTHON=${PHONGSHADING_WRAP_PYTHON}"
+  "LIBDIR=${CMAKE_INSTALL_LIBDIR}" "PYTHON_DIR=${PHONGSHADING_PYTHON_DIR}"
+  "PLUGIN_DIR=${CMAKE_INSTALL_LIBDIR}/paraview-plugins/PhongShading"
+  "PVPYTHON=${PHONGSHADING_PVPYTHON}" "PARAVIEW=$<$<BOOL:${PHONGSHADING_PARAVIEW}>:${PHONGSHADING_PARAVIEW}>"
+  "VTK_DIR=${VTK_DIR}" "CXX_FLAGS=${CMAKE_CXX_FLAGS}")
+add_test(NAME install.tree
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/Install/check_install.sh tree ${CMAKE_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/Testing/Temporary/install-tree)
+set_tests_properties(install.tree PROPERTIES ENVIRONMENT "${install_env}" TIMEOUT 900)
+if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON AND PHONGSHADING_DPKG_DEB)
+  add_test(NAME install.deb
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/Install/check_install.sh deb ${CMAKE_BINARY_DIR}
+      ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/Testing/Temporary/install-deb)
+  set_tests_properties(install.deb PROPERTIES ENVIRONMENT "${install_env}" TIMEOUT 900)
+endif ()
+
+# libFuzzer targets, in a separate clang configuration (Testing/Fuzz/CMakeLists.txt says how).
+option(PHONGSHADING_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if (PHONGSHADING_FUZZ)
+  add_subdirectory(Fuzz)
 endif ()
