@@ -125,7 +125,8 @@ case "$cmd" in
     for t in TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases; do
       echo "sanitized standalone-VTK build: $t"
       # (Mesa's GL driver keeps allocations until exit: leaks are not checked.)
-      with_x env ASAN_OPTIONS=detect_leaks=0 "$build-vtk/bin/$t" --gtest_brief=1
+      with_x env ASAN_OPTIONS=detect_leaks=0 PHONGSHADING_EXTREME_TABLE="$build-vtk/extreme-cases.md" \
+        "$build-vtk/bin/$t" --gtest_brief=1
     done
     # libFuzzer targets (Testing/Fuzz/README.md): the project's own code built with clang-14,
     # ASan and UBSan (VTK's libraries as they are), a few seconds of each target from its seed
