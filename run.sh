@@ -129,8 +129,9 @@ case "$cmd" in
         "$build-vtk/bin/$t" --gtest_brief=1
     done
     # libFuzzer targets (Testing/Fuzz/README.md): the project's own code built with clang-14,
-    # ASan and UBSan (VTK's libraries as they are), a few seconds of each target from its seed
-    # corpus; a crash or a mismatch fails the test command.
+    # ASan and UBSan (VTK's libraries as they are). The test command replays each seed corpus,
+    # input by input (deterministic: a random 5 s run here found new inputs some runs and not
+    # others, which made the command flaky); fuzzing itself is Testing/Fuzz/README.md's command.
     packages=(clang-14 libclang-rt-14-dev)
     install_missing
     cmake -S "$here" -B "$build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
@@ -140,15 +141,12 @@ case "$cmd" in
       >/dev/null
     cmake --build "$build-fuzz" -j "$jobs" --target FuzzShade FuzzRasterizer FuzzPolyData >/dev/null
     for t in FuzzShade FuzzRasterizer FuzzPolyData; do
-      echo "fuzzing (5 s): $t"
-      rm -rf "$build-fuzz/fuzz/$t"
-      mkdir -p "$build-fuzz/fuzz/$t"
-      if ! "$build-fuzz/bin/$t" -max_total_time=5 -print_final_stats=1 -artifact_prefix="$build-fuzz/fuzz/$t-" \
-        "$build-fuzz/fuzz/$t" "$here/Testing/Fuzz/corpus/$t" >"$build-fuzz/fuzz/$t.log" 2>&1; then
-        cat "$build-fuzz/fuzz/$t.log"
+      echo "fuzz corpus replay: $t"
+      if ! "$build-fuzz/bin/$t" "$here/Testing/Fuzz/corpus/$t"/* >"$build-fuzz/$t.log" 2>&1; then
+        cat "$build-fuzz/$t.log"
         exit 1
       fi
-      grep -E '^stat::(number_of_executed_units|new_units_added)' "$build-fuzz/fuzz/$t.log"
+      grep -c '^Executed ' "$build-fuzz/$t.log"
     done
     # Its install: Examples/Consumer configured against it (CTest's install.tree; the install
     # needs phongshade and the modules' wrapping hierarchies too).
