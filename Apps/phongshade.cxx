@@ -3,8 +3,8 @@
 // the analytic ray-cast truth pixel by pixel, and writes the error-against-run-time report.
 #include "PhongReport.h"
 
-#include "vtkRenderWindow.h"
 #include "vtkNew.h"
+#include "vtkRenderWindow.h"
 
 #include <cstdlib>
 #include <iostream>

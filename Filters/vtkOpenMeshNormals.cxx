@@ -1,8 +1,8 @@
 #include "vtkOpenMeshNormals.h"
 
 #include "MeshNormals.h"
-#include "vtkPhongFaceSet.h"
 #include "vtkPhongBoundaryExchange.h"
+#include "vtkPhongFaceSet.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -161,10 +161,9 @@ int vtkOpenMeshNormals::RequestData(
   {
     vtkWarningMacro(<< this->NumberOfDegenerateFaces << " zero-area face(s) got a zero normal"
                     << (this->NumberOfUnusableFaces ? " (" : "")
-                    << (this->NumberOfUnusableFaces
-                           ? std::to_string(this->NumberOfUnusableFaces) +
+                    << (this->NumberOfUnusableFaces ? std::to_string(this->NumberOfUnusableFaces) +
                              " with repeated points, left out of the vertex normals)"
-                           : std::string())
+                                                    : std::string())
                     << ".");
   }
   vtkPhongFaceSet::RemoveGhostCellsIfUnrequested(outputVector, output);

@@ -6,10 +6,10 @@
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTypeInt64Array.h"
@@ -187,7 +187,8 @@ void vtkPhongFaceSet::RequestGhostLevel(
   in->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + (needNeighbours && pieces > 1 ? 1 : 0));
 }
 
-void vtkPhongFaceSet::RemoveGhostCellsIfUnrequested(vtkInformationVector* outputVector, vtkPolyData* output)
+void vtkPhongFaceSet::RemoveGhostCellsIfUnrequested(
+  vtkInformationVector* outputVector, vtkPolyData* output)
 {
   vtkInformation* out = outputVector->GetInformationObject(0);
   if (out->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS()) == 0 &&

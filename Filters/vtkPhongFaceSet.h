@@ -35,7 +35,10 @@ public:
   bool Extract(vtkPolyData* input, std::string& error);
 
   const phong::PolygonMeshView& View() const { return this->MeshView; }
-  vtkIdType GetNumberOfFaces() const { return static_cast<vtkIdType>(this->MeshView.NumberOfFaces); }
+  vtkIdType GetNumberOfFaces() const
+  {
+    return static_cast<vtkIdType>(this->MeshView.NumberOfFaces);
+  }
   vtkIdType GetFirstFaceCell() const { return this->FirstFaceCell; }
   bool HasStrips() const { return !this->StripCell.empty(); }
   /// Input cell id of face f (a strip's id for each of its triangles).
@@ -52,9 +55,10 @@ public:
   /// Pipeline helpers for data in pieces (MPI): ask upstream for one more ghost level when
   /// `needNeighbours` (vertex normals at a piece boundary need the faces across it), and drop
   /// the ghost cells from an output whose consumer asked for none.
-  static void RequestGhostLevel(vtkInformationVector** inputVector, vtkInformationVector* outputVector,
-    bool needNeighbours);
-  static void RemoveGhostCellsIfUnrequested(vtkInformationVector* outputVector, vtkPolyData* output);
+  static void RequestGhostLevel(
+    vtkInformationVector** inputVector, vtkInformationVector* outputVector, bool needNeighbours);
+  static void RemoveGhostCellsIfUnrequested(
+    vtkInformationVector* outputVector, vtkPolyData* output);
 
   /// Whether `algorithm` should stop: vtkAlgorithm::CheckAbort where VTK has it (it also sees a
   /// container's and upstream aborts), else the AbortExecute flag alone (VTK 9.1, 9.2).
@@ -64,10 +68,10 @@ private:
   phong::PolygonMeshView MeshView;
   vtkIdType FirstFaceCell = 0;
   vtkIdType NumberOfPolys = 0;
-  std::vector<double> PointCopy;      ///< only when the points are not double
-  std::vector<long long> Offsets;     ///< only when copying is needed (strips, 32-bit storage)
+  std::vector<double> PointCopy;  ///< only when the points are not double
+  std::vector<long long> Offsets; ///< only when copying is needed (strips, 32-bit storage)
   std::vector<long long> Connectivity;
-  std::vector<vtkIdType> StripCell;   ///< input cell of each strip triangle
+  std::vector<vtkIdType> StripCell; ///< input cell of each strip triangle
 };
 
 #endif

@@ -87,8 +87,8 @@ struct vtkPhongIntensityFilter::vtkInternals
   std::vector<double> NormalCopy;         ///< face normals (flat)
   const double* Positions = nullptr;
   const double* ElementNormals = nullptr;
-  vtkIdType FirstElement = 0;      ///< output tuples before the shaded ones (verts, lines)
-  vtkIdType NumberOfElements = 0;  ///< shaded tuples (faces or points)
+  vtkIdType FirstElement = 0;     ///< output tuples before the shaded ones (verts, lines)
+  vtkIdType NumberOfElements = 0; ///< shaded tuples (faces or points)
   vtkPolyData* Input = nullptr;
   vtkMTimeType InputMTime = 0;
   int Mode = -1, Weighting = -1, GhostLevels = -1;
@@ -96,7 +96,10 @@ struct vtkPhongIntensityFilter::vtkInternals
   bool Split = false;
   double Angle = -1.0;
 
-  vtkCamera* ActiveCamera() { return this->Camera ? this->Camera.Get() : this->DefaultCamera.Get(); }
+  vtkCamera* ActiveCamera()
+  {
+    return this->Camera ? this->Camera.Get() : this->DefaultCamera.Get();
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -122,19 +125,21 @@ vtkPhongIntensityFilter::vtkPhongIntensityFilter()
   // The inner normals filter reports into the first 70% of this filter's progress.
   vtkNew<vtkCallbackCommand> forward;
   forward->SetClientData(this);
-  forward->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
-    auto* inner = static_cast<vtkAlgorithm*>(caller);
-    auto* outer = static_cast<vtkPhongIntensityFilter*>(self);
-    outer->UpdateProgress(0.7 * inner->GetProgress());
-#ifndef PHONGSHADING_HAS_CONTAINER_ALGORITHM
-    // Without vtkAlgorithm::SetContainerAlgorithm (VTK < 9.3) the inner filter sees only its own
-    // flag: pass down an abort raised on us, typically by an observer of the progress just sent.
-    if (outer->GetAbortExecute())
+  forward->SetCallback(
+    [](vtkObject* caller, unsigned long, void* self, void*)
     {
-      inner->SetAbortExecute(1);
-    }
+      auto* inner = static_cast<vtkAlgorithm*>(caller);
+      auto* outer = static_cast<vtkPhongIntensityFilter*>(self);
+      outer->UpdateProgress(0.7 * inner->GetProgress());
+#ifndef PHONGSHADING_HAS_CONTAINER_ALGORITHM
+      // Without vtkAlgorithm::SetContainerAlgorithm (VTK < 9.3) the inner filter sees only its own
+      // flag: pass down an abort raised on us, typically by an observer of the progress just sent.
+      if (outer->GetAbortExecute())
+      {
+        inner->SetAbortExecute(1);
+      }
 #endif
-  });
+    });
   this->Internals->Normals->AddObserver(vtkCommand::ProgressEvent, forward);
 #ifdef PHONGSHADING_HAS_CONTAINER_ALGORITHM
   this->Internals->Normals->SetContainerAlgorithm(this); // its CheckAbort also asks ours
@@ -142,12 +147,14 @@ vtkPhongIntensityFilter::vtkPhongIntensityFilter()
   // Its errors become ours, so observers of this filter (and ParaView) see the reason.
   vtkNew<vtkCallbackCommand> keep;
   keep->SetClientData(this->Internals.get());
-  keep->SetCallback([](vtkObject*, unsigned long, void* internals, void* text) {
-    std::string message = text ? static_cast<const char*>(text) : "";
-    const auto at = message.rfind("): ");
-    static_cast<vtkInternals*>(internals)->NormalsError =
-      at == std::string::npos ? message : message.substr(at + 3);
-  });
+  keep->SetCallback(
+    [](vtkObject*, unsigned long, void* internals, void* text)
+    {
+      std::string message = text ? static_cast<const char*>(text) : "";
+      const auto at = message.rfind("): ");
+      static_cast<vtkInternals*>(internals)->NormalsError =
+        at == std::string::npos ? message : message.substr(at + 3);
+    });
   this->Internals->Normals->AddObserver(vtkCommand::ErrorEvent, keep);
 }
 
@@ -210,7 +217,7 @@ vtkLight* vtkPhongIntensityFilter::GetLight(int i)
 
 vtkPhongLightSettersMacro(vtkPhongIntensityFilter)
 
-vtkMTimeType vtkPhongIntensityFilter::GetMTime()
+  vtkMTimeType vtkPhongIntensityFilter::GetMTime()
 {
   vtkMTimeType t =
     std::max(this->Superclass::GetMTime(), vtkPhongScene::LightsMTime(this->Internals->Lights));
@@ -316,7 +323,7 @@ bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input, int ghostL
     if (vtkPhongFaceSet::CheckAbort(this))
     {
       in.Input = nullptr; // not a result: the next execution rebuilds
-      return false; // aborted, not failed: RequestData leaves the output empty
+      return false;       // aborted, not failed: RequestData leaves the output empty
     }
     if (input->GetNumberOfPoints() == 0)
     {
@@ -327,7 +334,7 @@ bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input, int ghostL
     if (!pointNormals || normals->GetErrorCode() || out->GetNumberOfPoints() == 0)
     {
       vtkErrorMacro("Cannot shade: " << (in.NormalsError.empty() ? std::string("no vertex normals")
-                                                              : in.NormalsError));
+                                                                 : in.NormalsError));
       return false;
     }
     in.Structure = vtkSmartPointer<vtkPolyData>::New();
@@ -440,7 +447,8 @@ int vtkPhongIntensityFilter::RequestData(
   color->SetNumberOfTuples(first + n);
   double* I = intensity->GetPointer(0);
   unsigned char* C = color->GetPointer(0);
-  auto write = [&](vtkIdType t, const Vec3& v) {
+  auto write = [&](vtkIdType t, const Vec3& v)
+  {
     for (int c = 0; c < 3; ++c)
     {
       I[3 * t + c] = v[c];
@@ -461,7 +469,8 @@ int vtkPhongIntensityFilter::RequestData(
   {
     const vtkIdType b = n * s / slices, e = n * (s + 1) / slices;
     tbb::parallel_for(tbb::blocked_range<vtkIdType>(b, e, 1024),
-      [&](const tbb::blocked_range<vtkIdType>& r) {
+      [&](const tbb::blocked_range<vtkIdType>& r)
+      {
         for (vtkIdType i = r.begin(); i != r.end(); ++i)
         {
           write(first + i, setup.Evaluate(Load(P, i), Load(N, i)));
@@ -504,9 +513,8 @@ int vtkPhongIntensityFilter::RequestUpdateExtent(
 void vtkPhongIntensityFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  auto rgb = [&](const char* name, const double* c) {
-    os << indent << name << ": (" << c[0] << ", " << c[1] << ", " << c[2] << ")\n";
-  };
+  auto rgb = [&](const char* name, const double* c)
+  { os << indent << name << ": (" << c[0] << ", " << c[1] << ", " << c[2] << ")\n"; };
   static const char* weightings[] = { "Unweighted", "Area", "Angle" };
   os << indent << "ShadingMode: " << (this->ShadingMode == FLAT ? "Flat" : "Gouraud") << "\n";
   os << indent << "Ambient: " << this->Ambient << "\n";

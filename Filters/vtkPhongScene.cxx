@@ -3,8 +3,8 @@
 #include "vtkCamera.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
-#include "vtkNew.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 
 #include <algorithm>
 #include <cmath>
@@ -130,7 +130,8 @@ vtkLight* vtkPhongScene::LightAt(vtkLightCollection* lights, int i, vtkObject* o
 {
   if (i < 0 || i >= 16)
   {
-    vtkErrorWithObjectMacro(owner, "Cannot use light " << i << ": the index is out of range [0, 16).");
+    vtkErrorWithObjectMacro(
+      owner, "Cannot use light " << i << ": the index is out of range [0, 16).");
     return nullptr;
   }
   while (lights->GetNumberOfItems() <= i)

@@ -51,8 +51,8 @@ public:
 
   /// False (with a reason) for a material the equation cannot use: ka, kd, ks, n and the
   /// colours (Ca, Cd, Cs, Ia) must be finite and non-negative.
-  static bool ValidateMaterial(const double coefficients[4], const double* const colors[4],
-    std::string& error);
+  static bool ValidateMaterial(
+    const double coefficients[4], const double* const colors[4], std::string& error);
 
   /// Validate() for every light of the collection; the reason names the light's index.
   static bool ValidateLights(vtkLightCollection* lights, std::string& error);
@@ -63,25 +63,25 @@ public:
 
 /// Defines the indexed light setters (SetLightSwitch … SetLightExponent) of a filter class that
 /// has GetLight(int); each changes the light, whose MTime the filter's GetMTime() includes.
-#define vtkPhongLightSetter(Class, Name, Call, Args, Values)                                    \
-  void Class::SetLight##Name Args                                                                \
-  {                                                                                              \
-    if (vtkLight* light = this->GetLight(i))                                                     \
-    {                                                                                            \
-      light->Call Values;                                                                        \
-    }                                                                                            \
+#define vtkPhongLightSetter(Class, Name, Call, Args, Values)                                       \
+  void Class::SetLight##Name Args                                                                  \
+  {                                                                                                \
+    if (vtkLight* light = this->GetLight(i))                                                       \
+    {                                                                                              \
+      light->Call Values;                                                                          \
+    }                                                                                              \
   }
-#define vtkPhongLightSettersMacro(Class)                                                         \
-  vtkPhongLightSetter(Class, Switch, SetSwitch, (int i, int on), (on))                           \
-  vtkPhongLightSetter(Class, Type, SetLightType, (int i, int type), (type))                      \
-  vtkPhongLightSetter(Class, Positional, SetPositional, (int i, int positional), (positional))   \
-  vtkPhongLightSetter(Class, Position, SetPosition, (int i, double x, double y, double z), (x, y, z)) \
-  vtkPhongLightSetter(Class, FocalPoint, SetFocalPoint, (int i, double x, double y, double z), (x, y, z)) \
-  vtkPhongLightSetter(Class, Color, SetDiffuseColor, (int i, double r, double g, double b), (r, g, b)) \
-  vtkPhongLightSetter(Class, Intensity, SetIntensity, (int i, double intensity), (intensity))    \
-  vtkPhongLightSetter(Class, Attenuation, SetAttenuationValues,                                  \
-    (int i, double a0, double a1, double a2), (a0, a1, a2))                                      \
-  vtkPhongLightSetter(Class, ConeAngle, SetConeAngle, (int i, double degrees), (degrees))        \
-  vtkPhongLightSetter(Class, Exponent, SetExponent, (int i, double exponent), (exponent))
+#define vtkPhongLightSettersMacro(Class)                                                           \
+  vtkPhongLightSetter(Class, Switch, SetSwitch, (int i, int on), (on)) vtkPhongLightSetter(        \
+    Class, Type, SetLightType, (int i, int type), (type)) vtkPhongLightSetter(Class, Positional,   \
+    SetPositional, (int i, int positional), (positional)) vtkPhongLightSetter(Class, Position,     \
+    SetPosition, (int i, double x, double y, double z), (x, y, z)) vtkPhongLightSetter(Class,      \
+    FocalPoint, SetFocalPoint, (int i, double x, double y, double z), (x, y, z))                   \
+    vtkPhongLightSetter(Class, Color, SetDiffuseColor, (int i, double r, double g, double b),      \
+      (r, g, b)) vtkPhongLightSetter(Class, Intensity, SetIntensity, (int i, double intensity),    \
+      (intensity)) vtkPhongLightSetter(Class, Attenuation, SetAttenuationValues,                   \
+      (int i, double a0, double a1, double a2), (a0, a1, a2))                                      \
+      vtkPhongLightSetter(Class, ConeAngle, SetConeAngle, (int i, double degrees), (degrees))      \
+        vtkPhongLightSetter(Class, Exponent, SetExponent, (int i, double exponent), (exponent))
 
 #endif

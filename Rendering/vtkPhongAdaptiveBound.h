@@ -19,14 +19,13 @@
  *    G_t(w) − g_t(w) = Σ w_i ∫(1−s) g_t''(s) ds along the segment w → e_i (Σ w_i (e_i − w) = 0
  *    removes the first order); on that segment |u'| ≤ (1 − w_i) Du and |X'| ≤ (1 − w_i) Dx, and
  *    sup |g''| is homogeneous of degree 2 in them, so |G_t − g_t| ≤ ½ Σ w_i (1 − w_i)² S ≤ (2/9) S
- *    with S = sup |g_t''| computed for |u'| ≤ Du, |X'| ≤ Dx (max of Σ w_i(1−w_i)² = 4/9). Valid when
- *    g_t is C¹ with bounded second derivative on the triangle (max(x,0)^n with n ≥ 2 is).
- *    Along a segment, u' = m_i − u(w) (|u'| ≤ Du, the vertex normals' diameter) and
- *    X' = p_i − X(w) (|X'| ≤ Dx, the longest edge); u'' = X'' = 0.
- *    sup |g''| comes from second-order interval arithmetic ("jets": a value interval, a bound
- *    on |q'| and one on |q''|) through the equation: for N = u/|u|, |N'| ≤ |u'|/|u| and
- *    |N''| ≤ 3|u'|²/|u|² with |u| ≥ min_i m_i·a over the cone (axis a); the same for L and V
- *    (t = Q − X, |t| ≥ dist(Q, ball) ), and d = |t| with |d'| ≤ |X'|, |d''| ≤ |X'|²/d;
+ *    with S = sup |g_t''| computed for |u'| ≤ Du, |X'| ≤ Dx (max of Σ w_i(1−w_i)² = 4/9). Valid
+ * when g_t is C¹ with bounded second derivative on the triangle (max(x,0)^n with n ≥ 2 is). Along a
+ * segment, u' = m_i − u(w) (|u'| ≤ Du, the vertex normals' diameter) and X' = p_i − X(w) (|X'| ≤
+ * Dx, the longest edge); u'' = X'' = 0. sup |g''| comes from second-order interval arithmetic
+ * ("jets": a value interval, a bound on |q'| and one on |q''|) through the equation: for N = u/|u|,
+ * |N'| ≤ |u'|/|u| and |N''| ≤ 3|u'|²/|u|² with |u| ≥ min_i m_i·a over the cone (axis a); the same
+ * for L and V (t = Q − X, |t| ≥ dist(Q, ball) ), and d = |t| with |d'| ≤ |X'|, |d''| ≤ |X'|²/d;
  *    dots |(a·b)'| ≤ |a'| + |b'|, |(a·b)''| ≤ |a''| + 2|a'||b'| + |b''| (unit vectors);
  *    products by Leibniz; φ(q) by |φ'(q)| |q''| + |φ''(q)| |q'|² with sup |φ'|, |φ''| over q's
  *    interval (x^n, 1/x, √x).
@@ -93,7 +92,8 @@ inline Jet operator*(const Jet& a, const Jet& b)
 {
   const double p[4] = { a.Lo * b.Lo, a.Lo * b.Hi, a.Hi * b.Lo, a.Hi * b.Hi };
   const double ma = a.Mag(), mb = b.Mag();
-  return { *std::min_element(p, p + 4), *std::max_element(p, p + 4), mulSafe(a.D1, mb) + mulSafe(ma, b.D1),
+  return { *std::min_element(p, p + 4), *std::max_element(p, p + 4),
+    mulSafe(a.D1, mb) + mulSafe(ma, b.D1),
     mulSafe(a.D2, mb) + 2 * mulSafe(a.D1, b.D1) + mulSafe(ma, b.D2) };
 }
 /// φ∘q with φ's value interval [lo, hi] and sup |φ'| = s1, sup |φ''| = s2 over q's interval.
@@ -172,8 +172,10 @@ inline Direction fixedDirection(const dvec3& v)
 /// a·b: its interval from the cones' angles (cos(α ± (θa + θb)), no trigonometric calls).
 inline Jet dot(const Direction& a, const Direction& b)
 {
-  const double ca = std::clamp(glm::dot(a.Axis, b.Axis), -1.0, 1.0), sa = std::sqrt(std::max(0.0, 1 - ca * ca));
-  const double cs = a.Cos * b.Cos - a.Sin * b.Sin, ss = a.Sin * b.Cos + a.Cos * b.Sin; // spread θa + θb
+  const double ca = std::clamp(glm::dot(a.Axis, b.Axis), -1.0, 1.0),
+               sa = std::sqrt(std::max(0.0, 1 - ca * ca));
+  const double cs = a.Cos * b.Cos - a.Sin * b.Sin,
+               ss = a.Sin * b.Cos + a.Cos * b.Sin; // spread θa + θb
   // spread ≥ π − α  ⇔  cos(spread) ≤ −cos α (both angles in [0, π]; spread < π since each < π/2).
   const double lo = cs <= -ca ? -1.0 : ca * cs - sa * ss;
   const double hiv = cs <= ca ? 1.0 : ca * cs + sa * ss;
@@ -183,7 +185,7 @@ inline Jet dot(const Direction& a, const Direction& b)
 /// The triangle as the bound sees it, in the lighting frame.
 struct Patch
 {
-  Direction N;     ///< the normal field
+  Direction N; ///< the normal field
   dvec3 Centre{ 0 };
   double Radius = 0; ///< ball around Centre holding the triangle
   double Dx = 0;     ///< |X'| bound: the longest edge
@@ -222,12 +224,15 @@ inline bool makePatch(const dvec3 p[3], const dvec3 m[3], Patch& out)
     return false;
   }
   auto len2 = [](const dvec3& v) { return glm::dot(v, v); };
-  const double du = std::sqrt(std::max({ len2(m[0] - m[1]), len2(m[1] - m[2]), len2(m[2] - m[0]) }));
+  const double du =
+    std::sqrt(std::max({ len2(m[0] - m[1]), len2(m[1] - m[2]), len2(m[2] - m[0]) }));
   const double sigma = du / uMin;
   out.N = { axis, cosT, std::sqrt(std::max(0.0, 1 - cosT * cosT)), sigma, 3 * sigma * sigma };
   out.Centre = (p[0] + p[1] + p[2]) / 3.0;
-  out.Radius = std::sqrt(std::max({ len2(p[0] - out.Centre), len2(p[1] - out.Centre), len2(p[2] - out.Centre) })) *
-      (1 + 1e-12) + 1e-300;
+  out.Radius = std::sqrt(std::max(
+                 { len2(p[0] - out.Centre), len2(p[1] - out.Centre), len2(p[2] - out.Centre) })) *
+      (1 + 1e-12) +
+    1e-300;
   out.Dx = std::sqrt(std::max({ len2(p[0] - p[1]), len2(p[1] - p[2]), len2(p[2] - p[0]) }));
   return true;
 }
@@ -405,7 +410,8 @@ struct Evaluator
           x = clampedTo((nl + dot(t.N, v)) * reciprocal(squareRoot(h2)), -1.0, 1.0); // N·H
         }
         const double floorS = this->VTKCompatible ? 1e-5 : 0.0;
-        double slope = 0; // sup of the lobe's slope: float rounding of x (≤ 4e-6) moves it by that much
+        double slope =
+          0; // sup of the lobe's slope: float rounding of x (≤ 4e-6) moves it by that much
         if (x.Hi <= floorS)
         {
           lobe = constant(this->VTKCompatible ? std::pow(floorS, n) : (n == 0 ? 1.0 : 0.0));
@@ -427,7 +433,6 @@ struct Evaluator
           lobe.Lo = 0, lobe.D2 = Inf;
         }
         lobeRounding = roundingOf(slope, n);
-
       }
       Jet diffuse = att * nl, specular = att * lobe;
       if (!(nl.Lo > 1e-5)) // N·L can cross 0 (the gates): range only

@@ -47,7 +47,8 @@ int vtkPhongImageDifference::RequestData(
       << ").");
     return 0;
   }
-  const int w = da[0], h = da[1], ca = sa->GetNumberOfComponents(), cb = sb->GetNumberOfComponents();
+  const int w = da[0], h = da[1], ca = sa->GetNumberOfComponents(),
+            cb = sb->GetNumberOfComponents();
   const unsigned char* pa = sa->GetPointer(0);
   const unsigned char* pb = sb->GetPointer(0);
   const vtkIdType n = static_cast<vtkIdType>(w) * h;
@@ -59,7 +60,8 @@ int vtkPhongImageDifference::RequestData(
   unsigned char* diff = static_cast<unsigned char*>(out->GetScalarPointer());
   out->GetPointData()->GetScalars()->SetName("Difference");
 
-  auto covered = [&](const unsigned char* p) {
+  auto covered = [&](const unsigned char* p)
+  {
     return p[0] != this->Background[0] || p[1] != this->Background[1] ||
       p[2] != this->Background[2];
   };
@@ -99,8 +101,8 @@ int vtkPhongImageDifference::RequestData(
         for (int dx = -1; dx <= 1 && interior; ++dx)
         {
           const int xx = x + dx, yy = y + dy;
-          interior = xx >= 0 && yy >= 0 && xx < w && yy < h &&
-            both[static_cast<vtkIdType>(yy) * w + xx];
+          interior =
+            xx >= 0 && yy >= 0 && xx < w && yy < h && both[static_cast<vtkIdType>(yy) * w + xx];
         }
       }
       if (interior)

@@ -5,10 +5,10 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
@@ -26,7 +26,8 @@ std::size_t MarkNonFinite(const T* xyz, std::size_t n, std::vector<std::uint8_t>
   std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i)
   {
-    const bool b = !(std::isfinite(xyz[3 * i]) && std::isfinite(xyz[3 * i + 1]) && std::isfinite(xyz[3 * i + 2]));
+    const bool b = !(
+      std::isfinite(xyz[3 * i]) && std::isfinite(xyz[3 * i + 1]) && std::isfinite(xyz[3 * i + 2]));
     bad[i] = b;
     count += b;
   }
@@ -86,7 +87,8 @@ void MeshCache::Build(vtkPolyData* pd)
   this->MTime = pd->GetMTime();
   std::vector<std::uint8_t> bad;
   const std::size_t nBad = pd->GetPoints() ? FindNonFinitePoints(pd->GetPoints(), bad) : 0;
-  vtkSmartPointer<vtkPolyData> input = nBad ? WithFinitePoints(pd, bad) : vtkSmartPointer<vtkPolyData>(pd);
+  vtkSmartPointer<vtkPolyData> input =
+    nBad ? WithFinitePoints(pd, bad) : vtkSmartPointer<vtkPolyData>(pd);
   vtkPhongFaceSet faces;
   if (!faces.Extract(input, this->Error))
   {
@@ -107,8 +109,9 @@ void MeshCache::Build(vtkPolyData* pd)
     this->NumberOfSkippedFaces += !finite;
     for (long long k = 1; finite && k + 1 < n; ++k) // fan, as VTK's OpenGL mapper does for polygons
     {
-      this->Corners.insert(this->Corners.end(), { std::uint32_t(v.Connectivity[b]),
-        std::uint32_t(v.Connectivity[b + k]), std::uint32_t(v.Connectivity[b + k + 1]) });
+      this->Corners.insert(this->Corners.end(),
+        { std::uint32_t(v.Connectivity[b]), std::uint32_t(v.Connectivity[b + k]),
+          std::uint32_t(v.Connectivity[b + k + 1]) });
       this->FaceOf.push_back(static_cast<std::int32_t>(f));
     }
     this->CellOf.push_back(faces.InputCell(static_cast<vtkIdType>(f)));
@@ -131,7 +134,8 @@ void MeshCache::Build(vtkPolyData* pd)
     std::fill(bounds, bounds + 6, 0.0);
   }
   // The middle of the bounds (not the mean): exact for a translated copy of the same mesh.
-  this->Centre = glm::dvec3(bounds[0] + bounds[1], bounds[2] + bounds[3], bounds[4] + bounds[5]) * 0.5;
+  this->Centre =
+    glm::dvec3(bounds[0] + bounds[1], bounds[2] + bounds[3], bounds[4] + bounds[5]) * 0.5;
   this->Shared.resize(this->FaceOf.size());
   for (std::size_t t = 0; t < this->FaceOf.size(); ++t)
   {

@@ -36,17 +36,18 @@ namespace pass
 struct MeshCache
 {
   vtkMTimeType MTime = 0;
-  std::vector<std::uint32_t> Corners; ///< 3 input point ids per triangle
-  std::vector<std::int32_t> FaceOf;   ///< face (vtkPhongFaceSet order) of each triangle
-  std::vector<vtkIdType> CellOf;      ///< input cell id of each face (for cell colours)
+  std::vector<std::uint32_t> Corners;             ///< 3 input point ids per triangle
+  std::vector<std::int32_t> FaceOf;               ///< face (vtkPhongFaceSet order) of each triangle
+  std::vector<vtkIdType> CellOf;                  ///< input cell id of each face (for cell colours)
   std::vector<long long> FaceOffsets, FacePoints; ///< the faces' point ids (CSR)
-  phong::FaceGeometry Faces;          ///< object-space face normals and centroids
-  glm::dvec3 Centre{ 0.0 };           ///< middle of the finite points' bounds (object space)
-  std::vector<glm::vec3> Points;      ///< object space minus Centre, as floats
-  std::vector<glm::vec3> Normals;     ///< object space, as floats (if the data has them)
-  std::vector<raster::Triangle> Shared;  ///< the triangles over shared point ids
-  std::vector<raster::NormalCone> Cones; ///< of Shared's blocks (in Points' frame), when ClosedOutward
-  bool ClosedOutward = false;         ///< closed, consistently outward (see isClosedAndOutward)
+  phong::FaceGeometry Faces;                      ///< object-space face normals and centroids
+  glm::dvec3 Centre{ 0.0 };             ///< middle of the finite points' bounds (object space)
+  std::vector<glm::vec3> Points;        ///< object space minus Centre, as floats
+  std::vector<glm::vec3> Normals;       ///< object space, as floats (if the data has them)
+  std::vector<raster::Triangle> Shared; ///< the triangles over shared point ids
+  std::vector<raster::NormalCone>
+    Cones;                    ///< of Shared's blocks (in Points' frame), when ClosedOutward
+  bool ClosedOutward = false; ///< closed, consistently outward (see isClosedAndOutward)
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< of the finite points, object space
   std::size_t NumberOfSkippedFaces = 0;    ///< faces touching a non-finite point: not drawn
   std::string Error;

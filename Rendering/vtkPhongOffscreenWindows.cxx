@@ -19,7 +19,8 @@ namespace
 /// One connection for the process, opened on first use with up to 5 s of retries.
 Display* SharedDisplay()
 {
-  static Display* display = [] {
+  static Display* display = []
+  {
     Display* d = nullptr;
     for (int attempt = 0; attempt < 50 && !d; ++attempt)
     {

@@ -36,7 +36,8 @@ enum Mode
   FLAT = 0,
   GOURAUD = 1,
   PHONG = 2,
-  ADAPTIVE = 3 ///< per face: Gouraud's colours where a bound allows (vtkPhongAdaptiveBound.h), else PHONG
+  ADAPTIVE =
+    3 ///< per face: Gouraud's colours where a bound allows (vtkPhongAdaptiveBound.h), else PHONG
 };
 
 /// The lighting of one actor: both sides' materials, the scene, the model switches.
@@ -56,7 +57,8 @@ struct ActorLighting
   /// per-pixel loop then uses phong::VTKHeadlight directly, inlined.
   bool HeadlightOnly() const
   {
-    return this->Lighting && this->VTKCompatible && !this->ScalarColors && phong::usesVTKHeadlight(*this->Scene);
+    return this->Lighting && this->VTKCompatible && !this->ScalarColors &&
+      phong::usesVTKHeadlight(*this->Scene);
   }
 
   /// VTK's headlight for each side, set up once per draw by Prepare() when HeadlightOnly().
@@ -106,7 +108,8 @@ struct ActorLighting
 /// The vertex stage's outputs, one entry per vertex, each filled only when the mode reads it.
 struct VertexOutputs
 {
-  std::vector<glm::vec4> Clip; ///< one vertex per corner only (shared: the rasteriser transforms the points)
+  std::vector<glm::vec4>
+    Clip; ///< one vertex per corner only (shared: the rasteriser transforms the points)
   /// Phong with one vertex per corner: object-space positions and normals (with shared
   /// vertices the shader reads the mesh's own).
   std::vector<Vec3> CornerPoints, CornerNormals;
@@ -123,12 +126,13 @@ struct PassShader
 {
   int Mode;
   const ActorLighting* Lighting;
-  const Vec3* FaceColors;  ///< 2 per face: front, back
+  const Vec3* FaceColors; ///< 2 per face: front, back
   const VertexOutputs* Out;
-  const Vec3* Points;      ///< Phong: positions relative to the mesh centre, null when the lighting reads none
-  const Vec3* Normals;     ///< Phong: object-space normals
-  glm::mat4 Model;         ///< mesh-centred object space → lighting frame (composed in double)
-  glm::mat3 NormalMatrix;  ///< its inverse transpose
+  const Vec3*
+    Points; ///< Phong: positions relative to the mesh centre, null when the lighting reads none
+  const Vec3* Normals;    ///< Phong: object-space normals
+  glm::mat4 Model;        ///< mesh-centred object space → lighting frame (composed in double)
+  glm::mat3 NormalMatrix; ///< its inverse transpose
   /// ADAPTIVE: per face, 1 where Gouraud's interpolated colours are within the tolerance.
   const std::uint8_t* Interpolated = nullptr;
   /// ADAPTIVE: fragments drawn interpolated and per pixel (added once per batch).
@@ -142,7 +146,8 @@ struct PassShader
 
   Vec3 WorldPoint(const Fragment& f) const
   {
-    return this->Points ? Vec3(this->Model * glm::vec4(interpolate(this->Points, f), 1.f)) : Vec3(0.f);
+    return this->Points ? Vec3(this->Model * glm::vec4(interpolate(this->Points, f), 1.f))
+                        : Vec3(0.f);
   }
   Vec3 WorldNormal(const Fragment& f) const
   {
@@ -208,7 +213,8 @@ struct PassShader
     }
     if (this->GouraudPixels)
     {
-      this->GouraudPixels->fetch_add(static_cast<std::size_t>(count - n), std::memory_order_relaxed);
+      this->GouraudPixels->fetch_add(
+        static_cast<std::size_t>(count - n), std::memory_order_relaxed);
       this->PhongPixels->fetch_add(static_cast<std::size_t>(n), std::memory_order_relaxed);
     }
   }
@@ -240,7 +246,8 @@ struct PassShader
     };
     // interpolate(), then glm's own mat3 · vec3 (WorldNormal()'s operations, in lanes).
     const Vec3x4 n = phong::safeNormalize(light.NormalMatrix * (term(0) + term(1) + term(2)));
-    const int fronts = (isFront[0] | isFront[1] << 1 | isFront[2] << 2 | isFront[3] << 3) & ((1 << lanes) - 1);
+    const int fronts =
+      (isFront[0] | isFront[1] << 1 | isFront[2] << 2 | isFront[3] << 3) & ((1 << lanes) - 1);
     const int all = (1 << lanes) - 1;
     // gl_FrontFacing == false: the flipped normal, the back material.
     auto backColor = [&]() { return light.Back(this->Lighting->TwoSided ? -n : n); };
@@ -255,8 +262,8 @@ struct PassShader
     }
     else
     {
-      c = phong::select(phong::maskOf(isFront[0], isFront[1], isFront[2], isFront[3]),
-        light.Front(n), backColor());
+      c = phong::select(
+        phong::maskOf(isFront[0], isFront[1], isFront[2], isFront[3]), light.Front(n), backColor());
     }
     alignas(16) float rgb[3][4];
     c.x.store(rgb[0]);

@@ -78,9 +78,10 @@ vtkLight* vtkPhongSoftwareImageFilter::GetLight(int i)
 
 vtkPhongLightSettersMacro(vtkPhongSoftwareImageFilter)
 
-vtkMTimeType vtkPhongSoftwareImageFilter::GetMTime()
+  vtkMTimeType vtkPhongSoftwareImageFilter::GetMTime()
 {
-  return std::max(this->Superclass::GetMTime(), vtkPhongScene::LightsMTime(this->Internals->Lights));
+  return std::max(
+    this->Superclass::GetMTime(), vtkPhongScene::LightsMTime(this->Internals->Lights));
 }
 
 int vtkPhongSoftwareImageFilter::RequestInformation(
@@ -101,7 +102,8 @@ int vtkPhongSoftwareImageFilter::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  const double coefficients[4] = { this->Ambient, this->Diffuse, this->Specular, this->SpecularPower };
+  const double coefficients[4] = { this->Ambient, this->Diffuse, this->Specular,
+    this->SpecularPower };
   const double* const colors[4] = { this->AmbientColor, this->DiffuseColor, this->SpecularColor,
     this->AmbientLightColor };
   std::string error;
@@ -213,9 +215,8 @@ int vtkPhongSoftwareImageFilter::RequestData(
 void vtkPhongSoftwareImageFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  auto v3 = [&](const char* name, const double* v) {
-    os << indent << name << ": (" << v[0] << ", " << v[1] << ", " << v[2] << ")\n";
-  };
+  auto v3 = [&](const char* name, const double* v)
+  { os << indent << name << ": (" << v[0] << ", " << v[1] << ", " << v[2] << ")\n"; };
   os << indent << "Width: " << this->Width << "\n" << indent << "Height: " << this->Height << "\n";
   v3("CameraPosition", this->CameraPosition);
   v3("CameraFocalPoint", this->CameraFocalPoint);
@@ -227,7 +228,8 @@ void vtkPhongSoftwareImageFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShadingMode: " << modes[this->ShadingMode] << "\n";
   os << indent << "SpecularModel: " << (this->SpecularModel ? "BlinnPhong" : "Phong") << "\n";
   os << indent << "VTKCompatible: " << (this->VTKCompatible ? "On" : "Off") << "\n";
-  os << indent << "Ambient: " << this->Ambient << "\n" << indent << "Diffuse: " << this->Diffuse << "\n";
+  os << indent << "Ambient: " << this->Ambient << "\n"
+     << indent << "Diffuse: " << this->Diffuse << "\n";
   os << indent << "Specular: " << this->Specular << "\n";
   os << indent << "SpecularPower: " << this->SpecularPower << "\n";
   v3("AmbientColor", this->AmbientColor);

@@ -1,8 +1,8 @@
 #include "vtkPhongSoftwareRenderer.h"
 
 #include "BackFaceCones.h"
-#include "vtkPhongAdaptiveBound.h"
 #include "PhongLighting.h"
+#include "vtkPhongAdaptiveBound.h"
 #include "vtkPhongMeshCache.h"
 #include "vtkPhongPassShading.h"
 #include "vtkPhongScene.h"
@@ -140,18 +140,21 @@ struct DrawBuffers
   std::vector<Vec3> FaceColors;
   std::vector<std::uint8_t> SkipBlocks;
   std::vector<std::uint8_t> Needed; ///< faces (flat) or points (Gouraud) a drawn triangle uses
-  std::vector<std::uint8_t> TriangleOK, FaceOK; ///< ADAPTIVE: within the tolerance (per triangle, per face)
+  std::vector<std::uint8_t> TriangleOK,
+    FaceOK; ///< ADAPTIVE: within the tolerance (per triangle, per face)
 };
 
 template <typename F>
 void ParallelFor(std::size_t n, F&& f)
 {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i)
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
+    [&](const tbb::blocked_range<std::size_t>& r)
     {
-      f(i);
-    }
-  });
+      for (std::size_t i = r.begin(); i != r.end(); ++i)
+      {
+        f(i);
+      }
+    });
 }
 } // namespace
 
@@ -176,8 +179,8 @@ struct vtkPhongSoftwareRenderer::Internals
     return c;
   }
 
-  void DrawActor(vtkActor* actor, vtkPolyData* pd, const Frame& frame, const phong::Scene<float>& scene,
-    bool twoSided, const Settings& settings, Report& report);
+  void DrawActor(vtkActor* actor, vtkPolyData* pd, const Frame& frame,
+    const phong::Scene<float>& scene, bool twoSided, const Settings& settings, Report& report);
 };
 
 namespace
@@ -192,14 +195,15 @@ struct ActorDraw
   const ActorLighting& Lighting;
   const ScalarColors& Colors;
   int Mode;
-  bool Shared;           ///< one vertex per point (every attribute per point), else per corner
-  std::size_t Vertices;  ///< of the draw
+  bool Shared;          ///< one vertex per point (every attribute per point), else per corner
+  std::size_t Vertices; ///< of the draw
   Options Raster;
 
   /// Back faces the surface hides: culled, and blocks of them facing away not even read.
   void Cull(const Frame& frame, const vtkPhongSoftwareRenderer::Settings& settings)
   {
-    const bool hidden = settings.SkipHiddenBackFaces && BackFacesHidden(this->Mesh, this->T.Model, this->T.MVP);
+    const bool hidden =
+      settings.SkipHiddenBackFaces && BackFacesHidden(this->Mesh, this->T.Model, this->T.MVP);
     this->Raster.CullBackFaces = settings.CullBackFaces || hidden;
     if (!hidden || this->Mesh.Cones.empty()) // (per-corner triangles keep Shared's order)
     {
@@ -208,8 +212,9 @@ struct ActorDraw
     // In the cones' frame: object space relative to the mesh centre. Exactness at the
     // silhouette does not matter there (the faces are hidden).
     const glm::dmat4 toObject = glm::inverse(this->T.Model);
-    const glm::dvec3 eye = frame.Parallel ? glm::normalize(glm::dmat3(toObject) * frame.Direction)
-                                          : glm::dvec3(toObject * glm::dvec4(frame.Eye, 1.0)) - this->Mesh.Centre;
+    const glm::dvec3 eye = frame.Parallel
+      ? glm::normalize(glm::dmat3(toObject) * frame.Direction)
+      : glm::dvec3(toObject * glm::dvec4(frame.Eye, 1.0)) - this->Mesh.Centre;
     phong::raster::markBackFacingBlocks(this->Mesh.Cones, frame.Parallel, eye, this->In.SkipBlocks);
     this->Raster.SkipBlocks = this->In.SkipBlocks.data();
   }
@@ -262,7 +267,8 @@ struct ActorDraw
   bool BackFaces() const { return !this->Raster.CullBackFaces; } // else no back-side lighting
   bool PerVertexColor() const
   {
-    return this->Mode == GOURAUD || this->Mode == ADAPTIVE || (this->Mode == PHONG && this->Lighting.ScalarColors);
+    return this->Mode == GOURAUD || this->Mode == ADAPTIVE ||
+      (this->Mode == PHONG && this->Lighting.ScalarColors);
   }
   bool PerPixel() const { return this->Mode == PHONG || this->Mode == ADAPTIVE; }
 
@@ -273,7 +279,8 @@ struct ActorDraw
 };
 
 /// Vertex i of the draw at input point `point`, with object-space normal `n` and colour.
-void MakeVertex(const ActorDraw& d, std::size_t i, std::size_t point, const Vec3& n, const Vec3& color)
+void MakeVertex(
+  const ActorDraw& d, std::size_t i, std::size_t point, const Vec3& n, const Vec3& color)
 {
   VertexOutputs& out = d.In.Out;
   const glm::vec4 p(d.Mesh.Points[point], 1.f);
@@ -313,38 +320,44 @@ void ActorDraw::LightVertices(vtkDataArray* pointNormals)
   const Vec3* N = this->Mesh.Normals.data();
   if (this->Shared && this->PerVertexColor()) // colours per point (lit for Gouraud); nothing else
   {
-    ParallelFor(this->Vertices, [&](std::size_t i) {
-      if (this->IsNeeded(i))
+    ParallelFor(this->Vertices,
+      [&](std::size_t i)
       {
-        MakeVertex(*this, i, i, this->Mode == GOURAUD || this->Mode == ADAPTIVE ? N[i] : Vec3(0.f),
-          this->Colors(static_cast<vtkIdType>(i)));
-      }
-    });
+        if (this->IsNeeded(i))
+        {
+          MakeVertex(*this, i, i,
+            this->Mode == GOURAUD || this->Mode == ADAPTIVE ? N[i] : Vec3(0.f),
+            this->Colors(static_cast<vtkIdType>(i)));
+        }
+      });
     return;
   }
   if (this->Shared)
   {
     return;
   }
-  ParallelFor(nTriangles, [&](std::size_t t) {
-    const std::int32_t face = this->Mesh.FaceOf[t];
-    Triangle& tri = this->In.Triangles[t];
-    tri.Face = face;
-    const double* fn = &this->Mesh.Faces.Normals[3 * static_cast<std::size_t>(face)];
-    for (int k = 0; k < 3; ++k)
+  ParallelFor(nTriangles,
+    [&](std::size_t t)
     {
-      const std::size_t point = this->Mesh.Corners[3 * t + k];
-      const Vec3 n = pointNormals ? N[point] : Vec3(float(fn[0]), float(fn[1]), float(fn[2]));
-      const Vec3 color = this->Colors(this->Colors.CellFlag == 1 ? this->Mesh.CellOf[face] : static_cast<vtkIdType>(point));
-      tri.Index[k] = static_cast<std::uint32_t>(3 * t + k);
-      MakeVertex(*this, 3 * t + k, point, n, color);
-      if (perPixel)
+      const std::int32_t face = this->Mesh.FaceOf[t];
+      Triangle& tri = this->In.Triangles[t];
+      tri.Face = face;
+      const double* fn = &this->Mesh.Faces.Normals[3 * static_cast<std::size_t>(face)];
+      for (int k = 0; k < 3; ++k)
       {
-        out.CornerPoints[3 * t + k] = P[point];
-        out.CornerNormals[3 * t + k] = n;
+        const std::size_t point = this->Mesh.Corners[3 * t + k];
+        const Vec3 n = pointNormals ? N[point] : Vec3(float(fn[0]), float(fn[1]), float(fn[2]));
+        const Vec3 color = this->Colors(
+          this->Colors.CellFlag == 1 ? this->Mesh.CellOf[face] : static_cast<vtkIdType>(point));
+        tri.Index[k] = static_cast<std::uint32_t>(3 * t + k);
+        MakeVertex(*this, 3 * t + k, point, n, color);
+        if (perPixel)
+        {
+          out.CornerPoints[3 * t + k] = P[point];
+          out.CornerNormals[3 * t + k] = n;
+        }
       }
-    }
-  });
+    });
 }
 
 /// Flat: one evaluation per face at its centroid (relative to the mesh centre, in double
@@ -355,29 +368,34 @@ void ActorDraw::LightFaces()
   std::vector<Vec3>& faceColors = this->In.FaceColors;
   faceColors.resize(2 * nFaces);
   const bool position = this->Lighting.ReadsPosition();
-  ParallelFor(nFaces, [&](std::size_t f) {
-    if (!this->IsNeeded(f))
+  ParallelFor(nFaces,
+    [&](std::size_t f)
     {
-      return;
-    }
-    const double* c = &this->Mesh.Faces.Centroids[3 * f];
-    const double* n = &this->Mesh.Faces.Normals[3 * f];
-    const glm::vec3 centred(glm::dvec3(c[0], c[1], c[2]) - this->Mesh.Centre);
-    const Vec3 p = position ? Vec3(this->T.ToLighting * glm::vec4(centred, 1.f)) : Vec3(0.f);
-    const Vec3 normal = phong::safeNormalize(this->T.Normal * Vec3(float(n[0]), float(n[1]), float(n[2])));
-    Vec3 color = this->Colors.CellFlag == 1 ? this->Colors(this->Mesh.CellOf[f]) : Vec3(this->Colors.RGBA ? 0.f : 1.f);
-    if (this->Colors.CellFlag != 1 && this->Colors.RGBA)
-    {
-      // Point colours: their mean over the face (one colour per face, like its lighting).
-      const long long b = this->Mesh.FaceOffsets[f], e = this->Mesh.FaceOffsets[f + 1];
-      for (long long k = b; k < e; ++k)
+      if (!this->IsNeeded(f))
       {
-        color += this->Colors(this->Mesh.FacePoints[k]) / float(e - b);
+        return;
       }
-    }
-    faceColors[2 * f] = this->Lighting.Shade(p, normal, true, color);
-    faceColors[2 * f + 1] = this->BackFaces() ? this->Lighting.Shade(p, normal, false, color) : Vec3(0.f);
-  });
+      const double* c = &this->Mesh.Faces.Centroids[3 * f];
+      const double* n = &this->Mesh.Faces.Normals[3 * f];
+      const glm::vec3 centred(glm::dvec3(c[0], c[1], c[2]) - this->Mesh.Centre);
+      const Vec3 p = position ? Vec3(this->T.ToLighting * glm::vec4(centred, 1.f)) : Vec3(0.f);
+      const Vec3 normal =
+        phong::safeNormalize(this->T.Normal * Vec3(float(n[0]), float(n[1]), float(n[2])));
+      Vec3 color = this->Colors.CellFlag == 1 ? this->Colors(this->Mesh.CellOf[f])
+                                              : Vec3(this->Colors.RGBA ? 0.f : 1.f);
+      if (this->Colors.CellFlag != 1 && this->Colors.RGBA)
+      {
+        // Point colours: their mean over the face (one colour per face, like its lighting).
+        const long long b = this->Mesh.FaceOffsets[f], e = this->Mesh.FaceOffsets[f + 1];
+        for (long long k = b; k < e; ++k)
+        {
+          color += this->Colors(this->Mesh.FacePoints[k]) / float(e - b);
+        }
+      }
+      faceColors[2 * f] = this->Lighting.Shade(p, normal, true, color);
+      faceColors[2 * f + 1] =
+        this->BackFaces() ? this->Lighting.Shade(p, normal, false, color) : Vec3(0.f);
+    });
 }
 
 /// ADAPTIVE: which faces Gouraud's colours may draw. A triangle qualifies when the bound of
@@ -396,40 +414,42 @@ void ActorDraw::Decide(double tolerance, vtkPhongSoftwareRenderer::Report& repor
   adaptive::Evaluator bound{ this->Lighting.Scene, this->Lighting.VTKCompatible, tolerance };
   const bool back = this->BackFaces();
   const bool lit = this->Lighting.Lighting;
-  ParallelFor(nt, [&](std::size_t t) {
-    if (this->Raster.SkipBlocks && this->Raster.SkipBlocks[t >> Options::BlockShift])
+  ParallelFor(nt,
+    [&](std::size_t t)
     {
-      ok[t] = 2; // not drawn
-      return;
-    }
-    if (!lit)
-    {
-      ok[t] = 1; // the unlit colour is constant
-      return;
-    }
-    const Triangle& tri = triangles[t];
-    glm::dvec3 p[3], m[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      p[k] = glm::dvec3(toLighting * glm::dvec4(glm::dvec3(P[tri.Index[k]]), 1.0));
-      m[k] = normalMatrix * glm::dvec3(N[tri.Index[k]]);
-    }
-    adaptive::Patch patch;
-    if (!adaptive::makePatch(p, m, patch))
-    {
-      return;
-    }
-    double error = bound(this->Lighting.Front, patch);
-    if (back && error <= tolerance)
-    {
-      if (this->Lighting.TwoSided)
+      if (this->Raster.SkipBlocks && this->Raster.SkipBlocks[t >> Options::BlockShift])
       {
-        patch.N = patch.N.flipped();
+        ok[t] = 2; // not drawn
+        return;
       }
-      error = std::max(error, bound(this->Lighting.Back, patch));
-    }
-    ok[t] = error <= tolerance ? 1 : 0;
-  });
+      if (!lit)
+      {
+        ok[t] = 1; // the unlit colour is constant
+        return;
+      }
+      const Triangle& tri = triangles[t];
+      glm::dvec3 p[3], m[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = glm::dvec3(toLighting * glm::dvec4(glm::dvec3(P[tri.Index[k]]), 1.0));
+        m[k] = normalMatrix * glm::dvec3(N[tri.Index[k]]);
+      }
+      adaptive::Patch patch;
+      if (!adaptive::makePatch(p, m, patch))
+      {
+        return;
+      }
+      double error = bound(this->Lighting.Front, patch);
+      if (back && error <= tolerance)
+      {
+        if (this->Lighting.TwoSided)
+        {
+          patch.N = patch.N.flipped();
+        }
+        error = std::max(error, bound(this->Lighting.Back, patch));
+      }
+      ok[t] = error <= tolerance ? 1 : 0;
+    });
   std::vector<std::uint8_t>& face = this->In.FaceOK;
   face.assign(this->Mesh.CellOf.size(), 1);
   for (std::size_t t = 0; t < nt; ++t)
@@ -452,12 +472,14 @@ void ActorDraw::Decide(double tolerance, vtkPhongSoftwareRenderer::Report& repor
 
 PassShader ActorDraw::Shader() const
 {
-  PassShader shader{ this->Mode, &this->Lighting, this->In.FaceColors.data(), &this->In.Out, nullptr, nullptr,
-    this->T.ToLighting, this->T.Normal };
+  PassShader shader{ this->Mode, &this->Lighting, this->In.FaceColors.data(), &this->In.Out,
+    nullptr, nullptr, this->T.ToLighting, this->T.Normal };
   if (this->PerPixel())
   {
     shader.Interpolated = this->In.FaceOK.data();
-    shader.Points = this->Lighting.ReadsPosition() ? (this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data()) : nullptr;
+    shader.Points = this->Lighting.ReadsPosition()
+      ? (this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data())
+      : nullptr;
     shader.Normals = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
   }
   return shader;
@@ -493,8 +515,9 @@ const phong::raster::Framebuffer& vtkPhongSoftwareRenderer::GetFramebuffer() con
 }
 
 //------------------------------------------------------------------------------
-void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData* pd, const Frame& frame,
-  const phong::Scene<float>& scene, bool twoSided, const Settings& settings, Report& report)
+void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData* pd,
+  const Frame& frame, const phong::Scene<float>& scene, bool twoSided, const Settings& settings,
+  Report& report)
 {
   const auto t0 = Clock::now();
   const MeshCache& mesh = this->Mesh(pd, report.PrepareMs);
@@ -515,7 +538,8 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
   vtkProperty* property = actor->GetProperty();
   ActorLighting lighting;
   lighting.Front = MaterialOf(property);
-  lighting.Back = actor->GetBackfaceProperty() ? MaterialOf(actor->GetBackfaceProperty()) : lighting.Front;
+  lighting.Back =
+    actor->GetBackfaceProperty() ? MaterialOf(actor->GetBackfaceProperty()) : lighting.Front;
   lighting.Scene = &scene;
   lighting.Lighting = property->GetLighting();
   lighting.VTKCompatible = settings.VTKCompatible;
@@ -549,19 +573,23 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
     {
       if (!(draw.Raster.SkipBlocks && draw.Raster.SkipBlocks[b]))
       {
-        drawn += std::min<std::size_t>(std::size_t(1) << Options::BlockShift, nt - (b << Options::BlockShift));
+        drawn += std::min<std::size_t>(
+          std::size_t(1) << Options::BlockShift, nt - (b << Options::BlockShift));
       }
     }
-    if (double(drawn) > settings.AdaptiveMaxTrianglesPerPixel * double(this->FB.Width) * double(this->FB.Height))
+    if (double(drawn) >
+      settings.AdaptiveMaxTrianglesPerPixel * double(this->FB.Width) * double(this->FB.Height))
     {
       mode = draw.Mode = PHONG;
       report.AdaptivePhongTriangles += drawn;
     }
   }
-  auto decide = [&]() {
+  auto decide = [&]()
+  {
     const auto d0 = Clock::now();
     draw.Decide(settings.AdaptiveTolerance, report);
-    report.AdaptiveDecisionMs += std::chrono::duration<double, std::milli>(Clock::now() - d0).count();
+    report.AdaptiveDecisionMs +=
+      std::chrono::duration<double, std::milli>(Clock::now() - d0).count();
   };
   if (mode == ADAPTIVE && shared)
   {
@@ -578,8 +606,9 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
     decide(); // reads the corners LightVertices() wrote
   }
   const auto t1 = Clock::now();
-  const Vertices vertices = shared ? Vertices::FromPoints(mesh.Points.data(), draw.Vertices, transforms.ToClip)
-                                   : Vertices::FromClip(this->Buffers.Out.Clip);
+  const Vertices vertices = shared
+    ? Vertices::FromPoints(mesh.Points.data(), draw.Vertices, transforms.ToClip)
+    : Vertices::FromClip(this->Buffers.Out.Clip);
   PassShader shader = draw.Shader();
   std::atomic<std::size_t> gouraudPixels{ 0 }, phongPixels{ 0 };
   if (mode == ADAPTIVE)
@@ -587,8 +616,8 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
     shader.GouraudPixels = &gouraudPixels;
     shader.PhongPixels = &phongPixels;
   }
-  const Statistics stats =
-    this->Raster.draw(this->FB, vertices, shared ? mesh.Shared : this->Buffers.Triangles, shader, draw.Raster);
+  const Statistics stats = this->Raster.draw(
+    this->FB, vertices, shared ? mesh.Shared : this->Buffers.Triangles, shader, draw.Raster);
   report.AdaptiveGouraudPixels += gouraudPixels.load();
   report.AdaptivePhongPixels += phongPixels.load();
   if (mode == PHONG && settings.ShadingOverride == ADAPTIVE)
@@ -617,7 +646,8 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   Frame frame;
   frame.ViewProjection = ToGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
   frame.Parallel = camera->GetParallelProjection() != 0;
-  frame.Eye = glm::dvec3(camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
+  frame.Eye =
+    glm::dvec3(camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
   frame.Origin = frame.Eye;
   const double* dop = camera->GetDirectionOfProjection();
   frame.Direction = glm::dvec3(dop[0], dop[1], dop[2]);
@@ -657,8 +687,10 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   scene.Eye.Local = true;
   scene.Eye.Position = Vec3(eye.Position - frame.Origin);
   scene.Eye.Direction = Vec3(eye.Direction);
-  scene.Model = settings.BlinnPhong ? phong::SpecularModel::BlinnPhong : phong::SpecularModel::Phong;
-  scene.VTKHeadlightOnly = settings.VTKCompatible && vtkPhongScene::IsHeadlightOnly(on.data(), int(on.size()));
+  scene.Model =
+    settings.BlinnPhong ? phong::SpecularModel::BlinnPhong : phong::SpecularModel::Phong;
+  scene.VTKHeadlightOnly =
+    settings.VTKCompatible && vtkPhongScene::IsHeadlightOnly(on.data(), int(on.size()));
 
   vtkPropCollection* props = renderer->GetViewProps();
   vtkCollectionSimpleIterator pit;
@@ -678,7 +710,8 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
         ++report.SkippedProps;
         if (report.SkipReason.empty())
         {
-          report.SkipReason = std::string("a ") + prop->GetClassName() + " is not a vtkActor with a mapper";
+          report.SkipReason =
+            std::string("a ") + prop->GetClassName() + " is not a vtkActor with a mapper";
         }
       }
       continue; // 2D props are the overlay pass's

@@ -50,19 +50,20 @@ public:
     FLAT = 0,
     GOURAUD = 1,
     PHONG = 2,
-    ADAPTIVE = 3 ///< per face Gouraud where a derived bound keeps |Gouraud − Phong| ≤ AdaptiveTolerance, else PHONG
+    ADAPTIVE = 3 ///< per face Gouraud where a derived bound keeps |Gouraud − Phong| ≤
+                 ///< AdaptiveTolerance, else PHONG
   };
 
   struct Settings
   {
-    bool VTKCompatible = true;    ///< VTK 9.2's equation (pixel-comparable) or the textbook one
+    bool VTKCompatible = true; ///< VTK 9.2's equation (pixel-comparable) or the textbook one
     bool CullBackFaces = false;
     /// Skip back faces where they cannot be seen: closed, outward-facing surfaces lying wholly
     /// beyond the near plane (their front faces hide them). Halves the triangles of such meshes.
     bool SkipHiddenBackFaces = true;
     int ShadingOverride = FROM_PROPERTY;
-    bool BlinnPhong = false;      ///< textbook equation: N·H instead of R·V
-    bool Bytes = true;            ///< also keep the framebuffer's RGBA8 (for display)
+    bool BlinnPhong = false; ///< textbook equation: N·H instead of R·V
+    bool Bytes = true;       ///< also keep the framebuffer's RGBA8 (for display)
     /// ADAPTIVE: the largest |Gouraud − Phong| allowed on a face, per channel, in the unclamped
     /// intensity's units. ≤ 0: every face per pixel (the image is PHONG's, bit for bit).
     double AdaptiveTolerance = 0.5 / 255.0;
@@ -78,7 +79,7 @@ public:
   {
     int RenderedActors = 0;
     int SkippedProps = 0;
-    std::string SkipReason;       ///< why the first skipped prop was skipped
+    std::string SkipReason; ///< why the first skipped prop was skipped
     std::size_t Triangles = 0, Fragments = 0;
     std::size_t SkippedFaces = 0; ///< faces touching a non-finite point: left out, the rest drawn
     double SetupMs = 0;           ///< vertex stage (transform + per-vertex/face lighting)

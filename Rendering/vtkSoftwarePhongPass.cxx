@@ -160,7 +160,8 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   this->LastPreparationTime = report.PrepareMs;
   this->LastNumberOfTriangles = static_cast<vtkIdType>(report.Triangles);
-  this->LastNumberOfAdaptiveGouraudTriangles = static_cast<vtkIdType>(report.AdaptiveGouraudTriangles);
+  this->LastNumberOfAdaptiveGouraudTriangles =
+    static_cast<vtkIdType>(report.AdaptiveGouraudTriangles);
   this->LastNumberOfAdaptivePhongTriangles = static_cast<vtkIdType>(report.AdaptivePhongTriangles);
   this->LastNumberOfAdaptiveGouraudPixels = static_cast<vtkIdType>(report.AdaptiveGouraudPixels);
   this->LastNumberOfAdaptivePhongPixels = static_cast<vtkIdType>(report.AdaptivePhongPixels);
@@ -168,14 +169,15 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   in.Delegate->SetRenderedProps(report.RenderedActors);
   if (report.SkippedProps && !in.Warned)
   {
-    vtkWarningMacro("Skipped " << report.SkippedProps << " prop(s): " << report.SkipReason
-                               << ". (Warned once.)");
+    vtkWarningMacro(
+      "Skipped " << report.SkippedProps << " prop(s): " << report.SkipReason << ". (Warned once.)");
     in.Warned = true;
   }
   if (report.SkippedFaces != in.WarnedSkippedFaces && report.SkippedFaces)
   {
-    vtkWarningMacro("Skipped " << report.SkippedFaces << " face(s) touching a non-finite (NaN or Inf) "
-                               << "point; the rest is drawn. (Warned again only if the count changes.)");
+    vtkWarningMacro(
+      "Skipped " << report.SkippedFaces << " face(s) touching a non-finite (NaN or Inf) "
+                 << "point; the rest is drawn. (Warned again only if the count changes.)");
   }
   in.WarnedSkippedFaces = report.SkippedFaces;
 
@@ -229,9 +231,10 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   else
   {
     // New size: the whole image once (untouched pixels hold the background's bytes).
-    in.ColorTexture->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(rgba));
-    in.DepthTexture->CreateDepthFromRaw(width, height, vtkTextureObject::Float32, VTK_FLOAT,
-      const_cast<float*>(fb.Depth.data()));
+    in.ColorTexture->Create2DFromRaw(
+      width, height, 4, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(rgba));
+    in.DepthTexture->CreateDepthFromRaw(
+      width, height, vtkTextureObject::Float32, VTK_FLOAT, const_cast<float*>(fb.Depth.data()));
   }
   in.ColorTexture->Activate();
   in.DepthTexture->Activate();
@@ -318,8 +321,13 @@ void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastPreparationTime: " << this->LastPreparationTime << " ms\n";
   os << indent << "LastNumberOfTriangles: " << this->LastNumberOfTriangles << "\n";
   os << indent << "AdaptiveTolerance: " << this->AdaptiveTolerance << "\n";
-  os << indent << "LastNumberOfAdaptiveGouraudTriangles: " << this->LastNumberOfAdaptiveGouraudTriangles << "\n";
-  os << indent << "LastNumberOfAdaptivePhongTriangles: " << this->LastNumberOfAdaptivePhongTriangles << "\n";
-  os << indent << "LastNumberOfAdaptiveGouraudPixels: " << this->LastNumberOfAdaptiveGouraudPixels << "\n";
-  os << indent << "LastNumberOfAdaptivePhongPixels: " << this->LastNumberOfAdaptivePhongPixels << "\n";
+  os << indent
+     << "LastNumberOfAdaptiveGouraudTriangles: " << this->LastNumberOfAdaptiveGouraudTriangles
+     << "\n";
+  os << indent << "LastNumberOfAdaptivePhongTriangles: " << this->LastNumberOfAdaptivePhongTriangles
+     << "\n";
+  os << indent << "LastNumberOfAdaptiveGouraudPixels: " << this->LastNumberOfAdaptiveGouraudPixels
+     << "\n";
+  os << indent << "LastNumberOfAdaptivePhongPixels: " << this->LastNumberOfAdaptivePhongPixels
+     << "\n";
 }

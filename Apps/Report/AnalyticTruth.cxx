@@ -330,7 +330,8 @@ bool AnalyticScene::firstHit(const Ray& ray, Hit& hit) const
 {
   bool found = false;
   Hit candidate;
-  const auto keep = [&](int object) {
+  const auto keep = [&](int object)
+  {
     if (!found || candidate.T < hit.T)
     {
       hit = candidate;
@@ -465,44 +466,48 @@ void markContours(TruthImage& image, const CameraFrame& frame, const AnalyticSce
   static const int forward[4][2] = { { 1, 0 }, { -1, 1 }, { 0, 1 }, { 1, 1 } };
   const int W = image.Width, H = image.Height;
   std::vector<unsigned char> links(image.Covered.size(), 0);
-  tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
-    for (int j = rows.begin(); j != rows.end(); ++j)
+  tbb::parallel_for(tbb::blocked_range<int>(0, H),
+    [&](const tbb::blocked_range<int>& rows)
     {
-      for (int i = 0; i < W; ++i)
+      for (int j = rows.begin(); j != rows.end(); ++j)
       {
-        const std::size_t a = image.index(i, j);
-        for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < W; ++i)
         {
-          const int ni = i + forward[k][0], nj = j + forward[k][1];
-          const bool inside = ni >= 0 && ni < W && nj < H; // the image border is no silhouette
-          const std::size_t b = inside ? image.index(ni, nj) : a;
-          if (inside && (image.Covered[a] || image.Covered[b]) &&
-            (!image.Covered[a] ||
-              contourBetween(image, frame, scene, i, j, forward[k][0], forward[k][1])))
+          const std::size_t a = image.index(i, j);
+          for (int k = 0; k < 4; ++k)
           {
-            links[a] |= static_cast<unsigned char>(1 << k);
+            const int ni = i + forward[k][0], nj = j + forward[k][1];
+            const bool inside = ni >= 0 && ni < W && nj < H; // the image border is no silhouette
+            const std::size_t b = inside ? image.index(ni, nj) : a;
+            if (inside && (image.Covered[a] || image.Covered[b]) &&
+              (!image.Covered[a] ||
+                contourBetween(image, frame, scene, i, j, forward[k][0], forward[k][1])))
+            {
+              links[a] |= static_cast<unsigned char>(1 << k);
+            }
           }
         }
       }
-    }
-  });
+    });
   image.Contour.assign(image.Covered.size(), 0);
-  tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& rows) {
-    for (int j = rows.begin(); j != rows.end(); ++j)
+  tbb::parallel_for(tbb::blocked_range<int>(0, H),
+    [&](const tbb::blocked_range<int>& rows)
     {
-      for (int i = 0; i < W; ++i)
+      for (int j = rows.begin(); j != rows.end(); ++j)
       {
-        const std::size_t a = image.index(i, j);
-        bool on = links[a] != 0;
-        for (int k = 0; k < 4 && !on; ++k) // the pairs where a is the forward neighbour
+        for (int i = 0; i < W; ++i)
         {
-          const int pi = i - forward[k][0], pj = j - forward[k][1];
-          on = pi >= 0 && pi < W && pj >= 0 && (links[image.index(pi, pj)] >> k & 1);
+          const std::size_t a = image.index(i, j);
+          bool on = links[a] != 0;
+          for (int k = 0; k < 4 && !on; ++k) // the pairs where a is the forward neighbour
+          {
+            const int pi = i - forward[k][0], pj = j - forward[k][1];
+            on = pi >= 0 && pi < W && pj >= 0 && (links[image.index(pi, pj)] >> k & 1);
+          }
+          image.Contour[a] = image.Covered[a] && on ? 1 : 0;
         }
-        image.Contour[a] = image.Covered[a] && on ? 1 : 0;
       }
-    }
-  });
+    });
 }
 
 TruthImage renderTruth(const AnalyticScene& scene, const Camera& camera,
@@ -529,8 +534,9 @@ TruthImage renderTruth(const AnalyticScene& scene, const Camera& camera,
   // Both equations gate specular on the light's N·L, not on kd: ka = kd = 0 leaves it alone.
   Material<double> specularOnly = material;
   specularOnly.Ambient = specularOnly.Diffuse = 0;
-  tbb::parallel_for(
-    tbb::blocked_range<int>(0, image.Height), [&](const tbb::blocked_range<int>& rows) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, image.Height),
+    [&](const tbb::blocked_range<int>& rows)
+    {
       for (int j = rows.begin(); j != rows.end(); ++j)
       {
         for (int i = 0; i < image.Width; ++i)

@@ -278,8 +278,8 @@ struct Side
 
 /// The pixel containing `x` if it is inside the image, covered in both images and not a
 /// silhouette pixel; its signed distance to the line through `a` with unit normal `n` in `d`.
-bool usablePixel(const EdgeContext& c, glm::dvec2 x, glm::dvec2 a, glm::dvec2 n, int& i, int& j,
-  double& d)
+bool usablePixel(
+  const EdgeContext& c, glm::dvec2 x, glm::dvec2 a, glm::dvec2 n, int& i, int& j, double& d)
 {
   // Written so that NaN fails too; x < W makes floor(x) <= W - 1.
   if (!(x.x >= 0 && x.x < c.M.Width && x.y >= 0 && x.y < c.M.Height))
@@ -298,8 +298,8 @@ bool usablePixel(const EdgeContext& c, glm::dvec2 x, glm::dvec2 a, glm::dvec2 n,
 }
 
 /// Side σ of the sample at s: pixels, distances, and the triangle `shows` confirms for both.
-std::optional<Side> sideOf(const EdgeContext& c, const ScreenEdge& e, glm::dvec2 s, glm::dvec2 n,
-  double sigma)
+std::optional<Side> sideOf(
+  const EdgeContext& c, const ScreenEdge& e, glm::dvec2 s, glm::dvec2 n, double sigma)
 {
   Side side;
   if (!usablePixel(c, s + sigma * 1.5 * n, e.A, n, side.I1, side.J1, side.D1) ||

@@ -25,13 +25,13 @@
  *
  * - Highlight. lobe = compared pixels of the 8-connected region, around the truth's strongest
  *   specular pixel, of pixels whose truth Specular > 0.5 × (max Specular over the pixels covered
- *   in the truth): the strongest highlight, not the peak of another one. highlight_peak_ratio = (max over the lobe of the method's intensity) /
- *   (max over the lobe of the truth's intensity); highlight_shift_px = Euclidean distance in
- *   pixels between the two argmax pixels within the lobe (ties: the first in row-major order,
- *   i.e. the smallest j·W + i). Both NaN, LobePixels 0, when the truth has no specular (Specular
- *   empty or all 0) or the lobe is empty; the ratio is NaN when the truth's lobe peak is 0.
- *   Flat and Gouraud shading lose or smear highlights that fall inside triangles (ratio < 1,
- *   shift > 0); per-pixel Phong keeps them (ratio ≈ 1, shift ≈ 0).
+ *   in the truth): the strongest highlight, not the peak of another one. highlight_peak_ratio =
+ * (max over the lobe of the method's intensity) / (max over the lobe of the truth's intensity);
+ * highlight_shift_px = Euclidean distance in pixels between the two argmax pixels within the lobe
+ * (ties: the first in row-major order, i.e. the smallest j·W + i). Both NaN, LobePixels 0, when the
+ * truth has no specular (Specular empty or all 0) or the lobe is empty; the ratio is NaN when the
+ * truth's lobe peak is 0. Flat and Gouraud shading lose or smear highlights that fall inside
+ * triangles (ratio < 1, shift > 0); per-pixel Phong keeps them (ratio ≈ 1, shift ≈ 0).
  *
  * - Edges (Mach bands). For each edge and each sample point s = A + u(B − A), u ∈ {0.25, 0.5,
  *   0.75}: n = the unit normal of the edge (which of the two does not change the figures). On

@@ -12,34 +12,40 @@ namespace report
 {
 const char* CsvHeader()
 {
-  return "method,segments,triangles,width,height,preprocess_ms,render_ms,total_ms,rmse,max_abs,p99_abs,"
-         "interior_rmse,highlight_peak_ratio,highlight_shift_px,edge_jump,edge_kink,coverage_mismatch";
+  return "method,segments,triangles,width,height,preprocess_ms,render_ms,total_ms,rmse,max_abs,p99_"
+         "abs,"
+         "interior_rmse,highlight_peak_ratio,highlight_shift_px,edge_jump,edge_kink,coverage_"
+         "mismatch";
 }
 
 std::string Usage()
 {
   std::ostringstream os;
-  os << "usage: phongshade [mesh] [--segments 8,16,...] [--methods m1,m2,...] [--size WxH]\n"
-        "                  [--textbook] [--repetitions N] [-o folder]\n"
-        "\n"
-        "Renders the scene with every method over a sweep of tessellation levels, compares each\n"
-        "image pixel by pixel with the exact surfaces ray-cast through the same camera, and writes\n"
-        "report.md, report.csv, error_vs_time.png, images/ and heatmaps/ to the folder (default out/).\n"
-        "\n"
-        "  mesh            a .vtp .vtk .ply .stl .obj file instead of the built-in sphere and torus:\n"
-        "                  there is no analytic truth, so the reference is the software pass's\n"
-        "                  per-pixel Phong of the full mesh, and the levels are decimations\n"
-        "                  (--segments then gives the % of triangles kept; default 5,10,25,50,100)\n"
-        "  --segments L    tessellation levels (default 8,16,32,64,128,256): the sphere has 2L x L\n"
-        "                  quads, the torus 2L around the ring and L around the tube\n"
-        "  --methods M     any of:";
+  os
+    << "usage: phongshade [mesh] [--segments 8,16,...] [--methods m1,m2,...] [--size WxH]\n"
+       "                  [--textbook] [--repetitions N] [-o folder]\n"
+       "\n"
+       "Renders the scene with every method over a sweep of tessellation levels, compares each\n"
+       "image pixel by pixel with the exact surfaces ray-cast through the same camera, and writes\n"
+       "report.md, report.csv, error_vs_time.png, images/ and heatmaps/ to the folder (default "
+       "out/).\n"
+       "\n"
+       "  mesh            a .vtp .vtk .ply .stl .obj file instead of the built-in sphere and "
+       "torus:\n"
+       "                  there is no analytic truth, so the reference is the software pass's\n"
+       "                  per-pixel Phong of the full mesh, and the levels are decimations\n"
+       "                  (--segments then gives the % of triangles kept; default 5,10,25,50,100)\n"
+       "  --segments L    tessellation levels (default 8,16,32,64,128,256): the sphere has 2L x L\n"
+       "                  quads, the torus 2L around the ring and L around the tube\n"
+       "  --methods M     any of:";
   for (const MethodSpec& m : AllMethods())
   {
     os << " " << m.Name;
   }
   os << "\n                  (default: all; with --textbook all but the vtk_ ones)\n"
         "  --size WxH      window size (default 800x500)\n"
-        "  --textbook      the textbook equation (ambient light, no VTK floors) for our methods and\n"
+        "  --textbook      the textbook equation (ambient light, no VTK floors) for our methods "
+        "and\n"
         "                  the truth; VTK's rows are left out (VTK computes its own equation)\n"
         "  --repetitions N timed frames per row after one warm-up (default 5, at least 1)\n"
         "  -o folder       output folder (default out)\n";
@@ -79,7 +85,8 @@ bool ParseArguments(int argc, char* argv[], Options& o, std::string& error, bool
       help = true;
       return true;
     }
-    if ((a == "-o" || a == "--segments" || a == "--methods" || a == "--size" || a == "--repetitions") &&
+    if ((a == "-o" || a == "--segments" || a == "--methods" || a == "--size" ||
+          a == "--repetitions") &&
       !hasValue)
     {
       error = a + " needs a value";
@@ -117,8 +124,8 @@ bool ParseArguments(int argc, char* argv[], Options& o, std::string& error, bool
     {
       int w = 0, h = 0;
       char x = 0, rest = 0;
-      if (std::sscanf(argv[++i], "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 16 ||
-        h < 16 || w > 8192 || h > 8192)
+      if (std::sscanf(argv[++i], "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') ||
+        w < 16 || h < 16 || w > 8192 || h > 8192)
       {
         error = "--size wants WxH with 16 <= W, H <= 8192, got '" + std::string(argv[i]) + "'";
         return false;
@@ -177,7 +184,8 @@ bool ParseArguments(int argc, char* argv[], Options& o, std::string& error, bool
     {
       if (FindMethod(m)->NeedsVTKEquation())
       {
-        error = "--textbook leaves out VTK's rows (VTK computes its own equation); drop '" + m + "'";
+        error =
+          "--textbook leaves out VTK's rows (VTK computes its own equation); drop '" + m + "'";
         return false;
       }
     }

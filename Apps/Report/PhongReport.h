@@ -17,10 +17,10 @@ struct Options
   std::vector<int> Segments{ 8, 16, 32, 64, 128, 256 };
   std::vector<std::string> Methods; ///< empty: all (less VTK's rows with Textbook)
   int Width = 800, Height = 500;
-  bool Textbook = false;            ///< textbook equation instead of VTK's
-  int Repetitions = 5;              ///< timed frames (and preprocess runs) per row, after warm-up
+  bool Textbook = false; ///< textbook equation instead of VTK's
+  int Repetitions = 5;   ///< timed frames (and preprocess runs) per row, after warm-up
   std::string Output = "out";
-  std::string Mesh;                 ///< a mesh file: no analytic truth, decimation sweep
+  std::string Mesh; ///< a mesh file: no analytic truth, decimation sweep
 };
 
 /// One CSV row: a method at a level, its cost and its error against the truth.

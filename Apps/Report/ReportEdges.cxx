@@ -31,7 +31,8 @@ struct Geometry
 };
 
 /// Ray against triangle (Möller–Trumbore): the hit's ray parameter, or < 0 when it misses.
-double RayTriangle(const truth::Ray& ray, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c)
+double RayTriangle(
+  const truth::Ray& ray, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c)
 {
   const glm::dvec3 e1 = b - a, e2 = c - a, p = glm::cross(ray.Direction, e2);
   const double det = glm::dot(e1, p);
@@ -55,7 +56,8 @@ double RayTriangle(const truth::Ray& ray, const glm::dvec3& a, const glm::dvec3&
 /// rasteriser's interpolation error and nothing an occluder could hide in.
 bool Shows(const Geometry& g, int t, int i, int j)
 {
-  if (t < 0 || t >= static_cast<int>(g.Triangles.size()) || i < 0 || j < 0 || i >= g.Width || j >= g.Height)
+  if (t < 0 || t >= static_cast<int>(g.Triangles.size()) || i < 0 || j < 0 || i >= g.Width ||
+    j >= g.Height)
   {
     return false;
   }
@@ -142,7 +144,8 @@ EdgeSet BuildEdges(vtkPolyData* mesh, const truth::Camera& camera,
     {
       continue;
     }
-    const vtkIdType a = static_cast<vtkIdType>(kv.first >> 32), b = static_cast<vtkIdType>(kv.first & 0xffffffffULL);
+    const vtkIdType a = static_cast<vtkIdType>(kv.first >> 32),
+                    b = static_cast<vtkIdType>(kv.first & 0xffffffffULL);
     const glm::dvec3 &wa = g->Window[a], &wb = g->Window[b];
     if (glm::length(glm::dvec2(wb.x - wa.x, wb.y - wa.y)) < 6.0)
     {
@@ -164,7 +167,8 @@ EdgeSet BuildEdges(vtkPolyData* mesh, const truth::Camera& camera,
     }
     if (usable)
     {
-      out.Edges.push_back({ glm::dvec2(wa.x, wa.y), glm::dvec2(wb.x, wb.y), kv.second[0], kv.second[1] });
+      out.Edges.push_back(
+        { glm::dvec2(wa.x, wa.y), glm::dvec2(wb.x, wb.y), kv.second[0], kv.second[1] });
     }
   }
   out.Shows = [g](int t, int i, int j) { return Shows(*g, t, i, j); };

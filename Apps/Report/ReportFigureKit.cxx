@@ -4,8 +4,8 @@
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
-#include "vtkTextProperty.h"
 #include "vtkStdString.h"
+#include "vtkTextProperty.h"
 #include "vtkTextRenderer.h"
 #include "vtkWindowToImageFilter.h"
 
@@ -29,7 +29,8 @@ WindowPreparer Prepare; // see setWindowPreparer
 /// it connect. Off X the generic display id stays null and each window opens its own.
 void ShareDisplay(vtkRenderWindow* window)
 {
-  static vtkRenderWindow* const keeper = [] {
+  static vtkRenderWindow* const keeper = []
+  {
     vtkRenderWindow* w = vtkRenderWindow::New();
     w->SetOffScreenRendering(1);
     w->GetScreenSize();

@@ -35,7 +35,8 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& path)
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path, std::string& error)
 {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(
+    ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   vtkSmartPointer<vtkAlgorithm> reader;
   if (ext == ".vtp")
     reader = MakeReader<vtkXMLPolyDataReader>(path);

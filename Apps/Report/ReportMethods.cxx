@@ -155,7 +155,8 @@ struct MethodRunner::Internals
   {
     w.Mapper->SetInputData(shaded);
     w.Mapper->ScalarVisibilityOn();
-    w.Mapper->SetScalarMode(cellData ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+    w.Mapper->SetScalarMode(
+      cellData ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
     w.Mapper->SelectColorArray("PhongColor");
     w.Mapper->SetColorModeToDirectScalars();
     // Unlit, VTK draws (ka + kd) × the colour: the defaults 0 and 1 show it as computed.
@@ -191,7 +192,8 @@ struct MethodRunner::Internals
     grab->ReadFrontBufferOff();
     grab->SetInputBufferTypeToRGB();
     grab->Update();
-    vtkUnsignedCharArray* px = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+    vtkUnsignedCharArray* px =
+      vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
     const std::size_t n = static_cast<std::size_t>(this->Width) * this->Height;
     run.Rgb8.assign(px->GetPointer(0), px->GetPointer(0) + 3 * n);
     if (run.FromHDR)
@@ -232,7 +234,8 @@ struct MethodRunner::Internals
       const vtkIdType id = static_cast<vtkIdType>(i);
       for (int c = 0; c < 3; ++c)
       {
-        im.Rgb[3 * i + c] = static_cast<float>(std::min(1.0, std::max(0.0, hdr->GetComponent(id, c))));
+        im.Rgb[3 * i + c] =
+          static_cast<float>(std::min(1.0, std::max(0.0, hdr->GetComponent(id, c))));
       }
       const double z = depth->GetComponent(id, 0);
       im.Covered[i] = z < 1.0;
@@ -306,7 +309,8 @@ void MethodRunner::Internals::RunPass(const MethodSpec& method, vtkPolyData* mes
   w.Renderer->SetPass(nullptr);
 }
 
-MethodRunner::MethodRunner(const ReportScene& scene, int width, int height, bool vtkEquation, int repetitions)
+MethodRunner::MethodRunner(
+  const ReportScene& scene, int width, int height, bool vtkEquation, int repetitions)
   : I(new Internals(scene, width, height, vtkEquation, repetitions))
 {
 }

@@ -30,7 +30,7 @@ struct MethodSpec
   };
   std::string Name;
   Kind Type = Filter;
-  int Shading = 0;     ///< 0 flat, 1 Gouraud, 2 Phong
+  int Shading = 0; ///< 0 flat, 1 Gouraud, 2 Phong
   int MultiSamples = 0;
   bool NeedsVTKEquation() const { return this->Type == VTK; }
 };
@@ -46,12 +46,12 @@ struct MethodRun
   std::string Method;
   int Segments = 0;
   long Triangles = 0;
-  double PreprocessMs = 0;                  ///< median over the timed repetitions
+  double PreprocessMs = 0; ///< median over the timed repetitions
   double PreprocessMinMs = 0, PreprocessMaxMs = 0;
   double RenderMs = 0, RenderMinMs = 0, RenderMaxMs = 0; ///< whole Render(), median/min/max
-  Image Picture;                            ///< display units, row 0 at the bottom
-  std::vector<unsigned char> Rgb8;          ///< the image as written to PNG
-  bool FromHDR = false;                     ///< unclamped float source (no 8-bit quantisation)
+  Image Picture;                                         ///< display units, row 0 at the bottom
+  std::vector<unsigned char> Rgb8;                       ///< the image as written to PNG
+  bool FromHDR = false; ///< unclamped float source (no 8-bit quantisation)
 };
 
 /// The renderer, windows and timing shared by all runs of one report.

@@ -133,7 +133,8 @@ float vtkPointLabelsItem::Cost(const vtkRectf& r) const
 bool vtkPointLabelsItem::Paint(vtkContext2D* painter)
 {
   // Axis value to pixels; the axis range is in log10 units when its log scale is active.
-  const auto toScene = [](vtkAxis* axis, double value, int dim) {
+  const auto toScene = [](vtkAxis* axis, double value, int dim)
+  {
     const double v = axis->GetLogScaleActive() ? std::log10(value) : value;
     const double t = (v - axis->GetMinimum()) / (axis->GetMaximum() - axis->GetMinimum());
     const float *p1 = axis->GetPoint1(), *p2 = axis->GetPoint2();
@@ -229,7 +230,8 @@ void SetLogTicks(vtkAxis* axis, double lo, double hi, int maxLabels)
 {
   vtkNew<vtkDoubleArray> positions;
   vtkNew<vtkStringArray> texts;
-  const auto add = [&](double v, bool labelled) {
+  const auto add = [&](double v, bool labelled)
+  {
     positions->InsertNextValue(std::log10(v)); // the axis works in log10 units
     texts->InsertNextValue(labelled ? Number(v) : std::string());
   };

@@ -68,8 +68,9 @@ Reference AnalyticReference(const ReportScene& scene, const Options& o)
   vtkNew<vtkCamera> camera;
   scene.SetupCamera(camera);
   std::vector<phong::Light<double>> lights;
-  const truth::TruthImage t = truth::renderTruth(scene.Exact(), scene.TruthCamera(camera, o.Width, o.Height),
-    scene.EquationMaterial(), scene.EquationScene(camera, lights), !o.Textbook);
+  const truth::TruthImage t =
+    truth::renderTruth(scene.Exact(), scene.TruthCamera(camera, o.Width, o.Height),
+      scene.EquationMaterial(), scene.EquationScene(camera, lights), !o.Textbook);
   Reference ref;
   ref.Ms = 1e3 * Seconds(t0);
   ref.Picture.Width = o.Width;
@@ -100,7 +101,8 @@ Reference MeshReference(MethodRunner& runner, vtkPolyData* full, const Options& 
   ref.Info.Contour.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i)
   {
-    ref.Info.Specular[i] = (spec.Picture.Rgb[3 * i] + spec.Picture.Rgb[3 * i + 1] + spec.Picture.Rgb[3 * i + 2]) / 3.0;
+    ref.Info.Specular[i] =
+      (spec.Picture.Rgb[3 * i] + spec.Picture.Rgb[3 * i + 1] + spec.Picture.Rgb[3 * i + 2]) / 3.0;
   }
   for (int j = 0; j + 1 < o.Height; ++j)
   {
@@ -135,7 +137,8 @@ public:
     const double elapsed = Seconds(this->Start);
     const double left = this->Done > 0 ? elapsed * (this->Total - this->Done) / this->Done : 0.0;
     std::cout << (this->Tty ? "\r\033[K" : "") << "[" << k << "/" << n << "] " << method << " at "
-              << segments << " segments, " << std::fixed << std::setprecision(1) << elapsed << " s elapsed";
+              << segments << " segments, " << std::fixed << std::setprecision(1) << elapsed
+              << " s elapsed";
     if (this->Done > 0)
     {
       std::cout << ", about " << left << " s left";
@@ -195,7 +198,8 @@ bool Publish(const fs::path& staging, const fs::path& out, std::string& error)
     fs::rename(entry.path(), target, ec);
     if (ec)
     {
-      error = "cannot move " + entry.path().string() + " to " + target.string() + ": " + ec.message();
+      error =
+        "cannot move " + entry.path().string() + " to " + target.string() + ": " + ec.message();
       return false;
     }
   }
@@ -224,7 +228,8 @@ struct Run
 
   vtkSmartPointer<vtkPolyData> Level(int segments) const
   {
-    return this->MeshFile ? DecimatedLevel(this->MeshFile, segments) : this->Scene.Tessellate(segments);
+    return this->MeshFile ? DecimatedLevel(this->MeshFile, segments)
+                          : this->Scene.Tessellate(segments);
   }
 
   /// One method at one level: run, compare, write its image and heat map.
@@ -249,7 +254,8 @@ struct Run
     this->Rows.push_back(row);
 
     const std::string name = method.Name + "_" + std::to_string(segments) + ".png";
-    if (!WritePng(r.Rgb8, this->O.Width, this->O.Height, (this->Staging / "images" / name).string(), this->Error))
+    if (!WritePng(r.Rgb8, this->O.Width, this->O.Height, (this->Staging / "images" / name).string(),
+          this->Error))
     {
       return false;
     }
@@ -288,8 +294,9 @@ struct Run
     for (int s : this->O.Segments)
     {
       vtkSmartPointer<vtkPolyData> mesh = this->Level(s);
-      const EdgeSet edges = BuildEdges(mesh, rays,
-        [this](const double* w, double* p) { this->Runner->Project(w, p); }, this->Runner->RenderPhong(mesh, false).Depth);
+      const EdgeSet edges = BuildEdges(
+        mesh, rays, [this](const double* w, double* p) { this->Runner->Project(w, p); },
+        this->Runner->RenderPhong(mesh, false).Depth);
       for (const MethodSpec& m : methods)
       {
         progress.Step(++k, n, m.Name, s, 2e4 + 8.0 * s * s);
@@ -322,25 +329,27 @@ struct Run
         list.push_back(curves[m.Name]);
       }
     }
-    if (!writeLogLogPlot(list, "Error against run time (points: segments)", "total time per frame (ms)",
-          "RMSE against the truth (display units)", (this->Staging / "error_vs_time.png").string(), 1000, 700,
-          this->Error))
+    if (!writeLogLogPlot(list, "Error against run time (points: segments)",
+          "total time per frame (ms)", "RMSE against the truth (display units)",
+          (this->Staging / "error_vs_time.png").string(), 1000, 700, this->Error))
     {
       return false;
     }
     c.Figures.push_back("error_vs_time.png");
-    c.FigureCaptions.push_back("RMSE against total time (preprocess + render), log-log, one curve per method");
+    c.FigureCaptions.push_back(
+      "RMSE against total time (preprocess + render), log-log, one curve per method");
 
-    std::vector<Panel> panels = { { this->O.Mesh.empty() ? "truth (ray-cast)" : "reference (pass, full mesh)",
+    std::vector<Panel> panels = { { this->O.Mesh.empty() ? "truth (ray-cast)"
+                                                         : "reference (pass, full mesh)",
       this->O.Width, this->O.Height, this->Ref.Rgb8 } };
-    const std::pair<const char*, const char*> wanted[] = { { "pass_flat", "flat" }, { "pass_gouraud", "Gouraud" },
-      { "pass_phong", "Phong" }, { "vtk_phong", "VTK" } };
+    const std::pair<const char*, const char*> wanted[] = { { "pass_flat", "flat" },
+      { "pass_gouraud", "Gouraud" }, { "pass_phong", "Phong" }, { "vtk_phong", "VTK" } };
     for (const auto& w : wanted)
     {
       if (this->Coarse.count(w.first))
       {
-        panels.push_back({ std::string(w.second) + " (" + w.first + ")", this->O.Width, this->O.Height,
-          this->Coarse[w.first] });
+        panels.push_back({ std::string(w.second) + " (" + w.first + ")", this->O.Width,
+          this->O.Height, this->Coarse[w.first] });
       }
     }
     if (panels.size() > 1)
@@ -352,14 +361,17 @@ struct Run
       }
       c.Figures.push_back("comparison.png");
       c.FigureCaptions.push_back("At " + lvl + " segments: truth | flat | Gouraud | Phong | VTK");
-      const int crop[4] = { this->O.Width / 8, this->O.Height / 4, this->O.Width / 4, this->O.Height / 2 };
-      if (!writeSideBySide(panels, (this->Staging / "comparison_zoom.png").string(), this->Error, crop, 2))
+      const int crop[4] = { this->O.Width / 8, this->O.Height / 4, this->O.Width / 4,
+        this->O.Height / 2 };
+      if (!writeSideBySide(
+            panels, (this->Staging / "comparison_zoom.png").string(), this->Error, crop, 2))
       {
         return false;
       }
       c.Figures.push_back("comparison_zoom.png");
-      c.FigureCaptions.push_back("The same, the sphere's lit side enlarged 2x: flat's facets, Gouraud's bands "
-                                 "and lost highlight");
+      c.FigureCaptions.push_back(
+        "The same, the sphere's lit side enlarged 2x: flat's facets, Gouraud's bands "
+        "and lost highlight");
     }
     return true;
   }
@@ -370,7 +382,8 @@ int RunReport(const Options& o)
 {
   const auto start = Clock::now();
   Run run(o);
-  auto fail = [&](const std::string& message) {
+  auto fail = [&](const std::string& message)
+  {
     std::error_code ec;
     if (!run.Staging.empty())
     {
@@ -384,10 +397,12 @@ int RunReport(const Options& o)
   fs::create_directories(out, ec);
   run.Staging = out / ".phongshade-partial";
   fs::remove_all(run.Staging, ec);
-  if (!fs::create_directories(run.Staging / "images", ec) || !fs::create_directories(run.Staging / "heatmaps", ec))
+  if (!fs::create_directories(run.Staging / "images", ec) ||
+    !fs::create_directories(run.Staging / "heatmaps", ec))
   {
     run.Staging.clear();
-    return fail("cannot write to the output folder '" + o.Output + "'" + (ec ? ": " + ec.message() : ""));
+    return fail(
+      "cannot write to the output folder '" + o.Output + "'" + (ec ? ": " + ec.message() : ""));
   }
   if (!o.Mesh.empty())
   {
@@ -399,42 +414,56 @@ int RunReport(const Options& o)
     }
     run.Scene.FrameBounds(run.MeshFile->GetBounds());
   }
-  setWindowPreparer([](vtkRenderWindow* w) { return vtkPhongOffscreenWindows::UseSharedDisplay(w); });
+  setWindowPreparer(
+    [](vtkRenderWindow* w) { return vtkPhongOffscreenWindows::UseSharedDisplay(w); });
   run.Runner.reset(new MethodRunner(run.Scene, o.Width, o.Height, !o.Textbook, o.Repetitions));
-  run.Ref = o.Mesh.empty() ? AnalyticReference(run.Scene, o) : MeshReference(*run.Runner, DecimatedLevel(run.MeshFile, 100), o);
+  run.Ref = o.Mesh.empty() ? AnalyticReference(run.Scene, o)
+                           : MeshReference(*run.Runner, DecimatedLevel(run.MeshFile, 100), o);
   const std::vector<int>& levels = o.Segments;
-  run.FigureLevel = std::find(levels.begin(), levels.end(), 16) != levels.end() ? 16 : *std::min_element(levels.begin(), levels.end());
+  run.FigureLevel = std::find(levels.begin(), levels.end(), 16) != levels.end()
+    ? 16
+    : *std::min_element(levels.begin(), levels.end());
 
-  std::cout << "phongshade: " << (o.Mesh.empty() ? "built-in scene (sphere + torus, 2 lights)" : o.Mesh) << ", "
-            << Selected(o).size() << " methods x " << levels.size() << " levels, " << o.Width << "x" << o.Height
-            << (o.Textbook ? ", textbook equation" : ", VTK's equation") << "\n";
+  std::cout << "phongshade: "
+            << (o.Mesh.empty() ? "built-in scene (sphere + torus, 2 lights)" : o.Mesh) << ", "
+            << Selected(o).size() << " methods x " << levels.size() << " levels, " << o.Width << "x"
+            << o.Height << (o.Textbook ? ", textbook equation" : ", VTK's equation") << "\n";
   if (!run.Sweep())
   {
     return fail(run.Error);
   }
   ReportContext c;
-  c.Scene = o.Mesh.empty() ? run.Scene.Describe() : "the mesh " + o.Mesh + " (" +
-      std::to_string(run.MeshFile->GetNumberOfPolys()) + " triangles), framed by its bounds, with the built-in "
+  c.Scene = o.Mesh.empty()
+    ? run.Scene.Describe()
+    : "the mesh " + o.Mesh + " (" + std::to_string(run.MeshFile->GetNumberOfPolys()) +
+      " triangles), framed by its bounds, with the built-in "
       "scene's lights and material";
-  c.Truth = o.Mesh.empty()
-    ? "the exact sphere and torus ray-cast at every pixel centre through the same camera (first hit, exact "
-      "normal; the torus quartic's smallest positive root, isolated by its derivative's roots and polished), "
-      "lit by the same equation in double."
-    : "no analytic surface exists for a mesh file: the reference is the software pass's per-pixel Phong of "
-      "the full mesh (so `pass_phong` at 100 % is the reference itself), and occlusion contours are where its "
-      "depth jumps.";
-  c.Equation = o.Textbook
-    ? "the textbook equation (phong::shade: ambient light Ia, Phong R·V) for our methods and the truth. VTK's "
-      "rows are left out: VTK computes its own equation, so their error would be model difference, not "
-      "discretisation."
-    : "VTK 9.2's OpenGL2 equation (phong::shadeVTK) for every method and for the truth, so each error is "
-      "discretisation, not a difference of models.";
-  c.LevelsMeaning = o.Mesh.empty()
-    ? "`segments` s: the sphere has 2s × s quads (vtkSphereSource theta 2s, phi s), the torus 2s around the ring "
-      "and s around the tube, each quad two triangles, with exact point normals (as VTK's sources give them); "
-      "the filter rows compute their own (OpenMesh, angle-weighted)."
-    : "`segments` = the percentage of the mesh's triangles kept by vtkQuadricDecimation, with angle-weighted "
-      "normals (vtkOpenMeshNormals).";
+  c.Truth = o.Mesh.empty() ? "the exact sphere and torus ray-cast at every pixel centre through "
+                             "the same camera (first hit, exact "
+                             "normal; the torus quartic's smallest positive root, isolated by its "
+                             "derivative's roots and polished), "
+                             "lit by the same equation in double."
+                           : "no analytic surface exists for a mesh file: the reference is the "
+                             "software pass's per-pixel Phong of "
+                             "the full mesh (so `pass_phong` at 100 % is the reference itself), "
+                             "and occlusion contours are where its "
+                             "depth jumps.";
+  c.Equation = o.Textbook ? "the textbook equation (phong::shade: ambient light Ia, Phong R·V) for "
+                            "our methods and the truth. VTK's "
+                            "rows are left out: VTK computes its own equation, so their error "
+                            "would be model difference, not "
+                            "discretisation."
+                          : "VTK 9.2's OpenGL2 equation (phong::shadeVTK) for every method and for "
+                            "the truth, so each error is "
+                            "discretisation, not a difference of models.";
+  c.LevelsMeaning = o.Mesh.empty() ? "`segments` s: the sphere has 2s × s quads (vtkSphereSource "
+                                     "theta 2s, phi s), the torus 2s around the ring "
+                                     "and s around the tube, each quad two triangles, with exact "
+                                     "point normals (as VTK's sources give them); "
+                                     "the filter rows compute their own (OpenMesh, angle-weighted)."
+                                   : "`segments` = the percentage of the mesh's triangles kept by "
+                                     "vtkQuadricDecimation, with angle-weighted "
+                                     "normals (vtkOpenMeshNormals).";
   c.Machine = std::to_string(std::thread::hardware_concurrency()) + " cores (" + CpuModel() +
     "); OpenGL renderer:" + run.Runner->RendererString() + "; VTK " + vtkVersion::GetVTKVersion();
   c.Repetitions = o.Repetitions;
@@ -446,7 +475,8 @@ int RunReport(const Options& o)
   c.WallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   std::string error;
   if (!WriteCsv(run.Rows, (run.Staging / "report.csv").string(), error) ||
-    !WriteMarkdown(run.Rows, c, (run.Staging / "report.md").string(), error) || !Publish(run.Staging, out, error))
+    !WriteMarkdown(run.Rows, c, (run.Staging / "report.md").string(), error) ||
+    !Publish(run.Staging, out, error))
   {
     return fail(error);
   }
@@ -454,8 +484,8 @@ int RunReport(const Options& o)
   {
     std::cout << "  " << line << "\n";
   }
-  std::cout << "phongshade: report in " << fs::absolute(out).string() << " (" << std::fixed << std::setprecision(1)
-            << c.WallSeconds << " s)\n";
+  std::cout << "phongshade: report in " << fs::absolute(out).string() << " (" << std::fixed
+            << std::setprecision(1) << c.WallSeconds << " s)\n";
   return 0;
 }
 

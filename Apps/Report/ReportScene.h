@@ -46,7 +46,8 @@ public:
 
   /// The equation's view of it, as vtkPhongIntensityFilter and the pass resolve it.
   phong::Material<double> EquationMaterial() const;
-  phong::Scene<double> EquationScene(vtkCamera* camera, std::vector<phong::Light<double>>& storage) const;
+  phong::Scene<double> EquationScene(
+    vtkCamera* camera, std::vector<phong::Light<double>>& storage) const;
   truth::Camera TruthCamera(vtkCamera* camera, int width, int height) const;
 
   /// Frame a mesh of these bounds instead of the built-in surfaces (mesh-file reports).

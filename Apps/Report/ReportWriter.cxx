@@ -85,7 +85,8 @@ void CheapestFor(const std::vector<ReportRow>& rows, std::vector<std::string>& o
     if (best)
     {
       os << "cheapest is `" << best->Method << "` at " << best->Segments << " segments ("
-         << Ms(best->TotalMs) << " in all, interior RMSE " << In255(best->Error.InteriorRmse) << ").";
+         << Ms(best->TotalMs) << " in all, interior RMSE " << In255(best->Error.InteriorRmse)
+         << ").";
     }
     else
     {
@@ -95,10 +96,12 @@ void CheapestFor(const std::vector<ReportRow>& rows, std::vector<std::string>& o
   }
 }
 
-void CoarsePhongAgainstFineGouraud(const std::vector<ReportRow>& rows, std::vector<std::string>& out)
+void CoarsePhongAgainstFineGouraud(
+  const std::vector<ReportRow>& rows, std::vector<std::string>& out)
 {
-  for (const auto& pair : { std::make_pair("pass_phong", "pass_gouraud"),
-         std::make_pair("pass_phong", "filter_gouraud"), std::make_pair("vtk_phong", "filter_gouraud") })
+  for (const auto& pair :
+    { std::make_pair("pass_phong", "pass_gouraud"), std::make_pair("pass_phong", "filter_gouraud"),
+      std::make_pair("vtk_phong", "filter_gouraud") })
   {
     const ReportRow *bestP = nullptr, *bestG = nullptr;
     for (const ReportRow& p : rows)
@@ -117,10 +120,11 @@ void CoarsePhongAgainstFineGouraud(const std::vector<ReportRow>& rows, std::vect
     if (bestP)
     {
       std::ostringstream os;
-      os << "`" << bestP->Method << "` at " << bestP->Segments << " segments (" << Ms(bestP->TotalMs)
-         << ", RMSE " << In255(bestP->Error.Rmse) << ") is both cheaper and closer to the truth than `"
-         << bestG->Method << "` at " << bestG->Segments << " segments (" << Ms(bestG->TotalMs)
-         << ", RMSE " << In255(bestG->Error.Rmse) << ").";
+      os << "`" << bestP->Method << "` at " << bestP->Segments << " segments ("
+         << Ms(bestP->TotalMs) << ", RMSE " << In255(bestP->Error.Rmse)
+         << ") is both cheaper and closer to the truth than `" << bestG->Method << "` at "
+         << bestG->Segments << " segments (" << Ms(bestG->TotalMs) << ", RMSE "
+         << In255(bestG->Error.Rmse) << ").";
       out.push_back(os.str());
     }
   }
@@ -158,8 +162,8 @@ void VTKAndHighlights(const std::vector<ReportRow>& rows, std::vector<std::strin
     const ReportRow* r = Find(rows, method, coarsest);
     if (r && std::isfinite(r->Error.HighlightPeakRatio))
     {
-      out.push_back("At " + std::to_string(coarsest) + " segments `" + method +
-        "` reaches " + Num(100 * r->Error.HighlightPeakRatio, 3) + "% of the truth's highlight peak" +
+      out.push_back("At " + std::to_string(coarsest) + " segments `" + method + "` reaches " +
+        Num(100 * r->Error.HighlightPeakRatio, 3) + "% of the truth's highlight peak" +
         " (shifted " + Num(r->Error.HighlightShiftPx, 3) + " px).");
     }
   }
@@ -169,8 +173,9 @@ void VTKAndHighlights(const std::vector<ReportRow>& rows, std::vector<std::strin
     if (r && std::isfinite(r->Error.EdgeJump))
     {
       out.push_back("Across the edges at " + std::to_string(coarsest) + " segments `" + method +
-        "` steps by " + In255(r->Error.EdgeJump) + " on average beyond the truth (edge_jump) and bends by " +
-        In255(r->Error.EdgeKink) + " per pixel (edge_kink).");
+        "` steps by " + In255(r->Error.EdgeJump) +
+        " on average beyond the truth (edge_jump) and bends by " + In255(r->Error.EdgeKink) +
+        " per pixel (edge_kink).");
     }
   }
 }
@@ -196,11 +201,12 @@ void AdaptiveBetween(const std::vector<ReportRow>& rows, std::vector<std::string
     {
       return;
     }
-    os << (level == coarsest ? "`pass_adaptive` (Gouraud where a derived bound keeps it within 0.5/255 of Phong) at "
+    os << (level == coarsest ? "`pass_adaptive` (Gouraud where a derived bound keeps it within "
+                               "0.5/255 of Phong) at "
                              : "; at ")
-       << level << " segments renders in " << Ms(a->RenderMs) << " (Gouraud " << Ms(g->RenderMs) << ", Phong "
-       << Ms(p->RenderMs) << ") with RMSE " << In255(a->Error.Rmse) << " (Gouraud " << In255(g->Error.Rmse)
-       << ", Phong " << In255(p->Error.Rmse) << ")";
+       << level << " segments renders in " << Ms(a->RenderMs) << " (Gouraud " << Ms(g->RenderMs)
+       << ", Phong " << Ms(p->RenderMs) << ") with RMSE " << In255(a->Error.Rmse) << " (Gouraud "
+       << In255(g->Error.Rmse) << ", Phong " << In255(p->Error.Rmse) << ")";
     if (level == finest)
     {
       os << ".";
@@ -226,12 +232,12 @@ bool WriteCsv(const std::vector<ReportRow>& rows, const std::string& path, std::
   for (const ReportRow& r : rows)
   {
     const ErrorFigures& e = r.Error;
-    csv << r.Method << ',' << r.Segments << ',' << r.Triangles << ',' << r.Width << ',' << r.Height << ','
-        << Num(r.PreprocessMs, 6) << ',' << Num(r.RenderMs, 6) << ',' << Num(r.TotalMs, 6) << ','
-        << Num(e.Rmse, 6) << ',' << Num(e.MaxAbs, 6) << ',' << Num(e.P99Abs, 6) << ','
+    csv << r.Method << ',' << r.Segments << ',' << r.Triangles << ',' << r.Width << ',' << r.Height
+        << ',' << Num(r.PreprocessMs, 6) << ',' << Num(r.RenderMs, 6) << ',' << Num(r.TotalMs, 6)
+        << ',' << Num(e.Rmse, 6) << ',' << Num(e.MaxAbs, 6) << ',' << Num(e.P99Abs, 6) << ','
         << Num(e.InteriorRmse, 6) << ',' << Num(e.HighlightPeakRatio, 6) << ','
-        << Num(e.HighlightShiftPx, 6) << ',' << Num(e.EdgeJump, 6) << ',' << Num(e.EdgeKink, 6) << ','
-        << e.CoverageMismatch << "\n";
+        << Num(e.HighlightShiftPx, 6) << ',' << Num(e.EdgeJump, 6) << ',' << Num(e.EdgeKink, 6)
+        << ',' << e.CoverageMismatch << "\n";
   }
   csv.close();
   if (!csv)
@@ -268,58 +274,81 @@ namespace
 {
 void Definitions(std::ostream& md, const ReportContext& c)
 {
-  md << "## What each figure is\n\n"
-     << "- Errors are in display units (each channel clamped to [0, 1]). The pass's rows use its "
-        "unclamped float image, clamped; VTK's and the filters' rows read the window's 8-bit pixels "
-        "divided by 255, which puts a quantisation floor of 1/510 per pixel (RMSE ≈ 0.29/255) under "
-        "them.\n"
-     << "- Per pixel, e = max over R, G, B of |method − truth|, over pixels covered by both. `rmse` = "
-        "√mean e², `max_abs` = max e, `p99_abs` = the 99th percentile of e, `interior_rmse` = `rmse` over "
-        "pixels ≥ 2 px (Chebyshev) from every silhouette and occlusion contour (the truth's, and every "
-        "coverage edge of either image). `coverage_mismatch` = pixels covered by exactly one of the two "
-        "(left out of every error).\n"
-     << "- `highlight_peak_ratio` = the method's brightest pixel over the truth's brightest, both within "
-        "the truth's specular lobe (pixels whose specular term exceeds half its maximum), intensity = "
-        "mean of R, G, B; below 1 is Gouraud's lost highlight. `highlight_shift_px` = distance between "
-        "the two brightest lobe pixels.\n"
-     << "- Mach bands, sampled across the mesh's interior edges whose two triangles face the eye and "
-        "are ≥ 5 px from the edge on screen, at ¼, ½, ¾ of each edge: on each side a line through the "
-        "pixels nearest 1.5 and 3.5 px from the edge (both showing that side's triangle, checked by a ray "
-        "against the triangle and the drawn depth) gives the value at the edge and the slope. Step "
-        "Δ = value₊ − value₋, kink κ = slope₊ − slope₋ (per pixel), for the method and the truth at the "
-        "same pixels. `edge_jump` = mean |Δ_method − Δ_truth| (flat shading's facets), `edge_kink` = "
-        "mean |κ_method − κ_truth| (Gouraud's first-derivative discontinuity, seen as bands). Empty "
-        "(`nan`) when no edge is big enough on screen.\n"
-     << "- Time: `preprocess_ms` = normals + intensities for the filter rows (a cold "
-        "vtkPhongIntensityFilter execution: OpenMesh angle-weighted normals, then the equation), the "
-        "pass's mesh preparation (triangulation, float copies, normal cones: its per-mesh cache) for the "
-        "pass rows, 0 for VTK (its buffer upload happens in the warm-up frame). `render_ms` = the whole "
-        "`vtkRenderWindow::Render()` until the GL work is done (`WaitForCompletion`), of the same window, "
-        "median of " << c.Repetitions << " frames after one warm-up frame (min–max in the tables). "
-        "`total_ms` = preprocess + render.\n\n";
+  md
+    << "## What each figure is\n\n"
+    << "- Errors are in display units (each channel clamped to [0, 1]). The pass's rows use its "
+       "unclamped float image, clamped; VTK's and the filters' rows read the window's 8-bit pixels "
+       "divided by 255, which puts a quantisation floor of 1/510 per pixel (RMSE ≈ 0.29/255) under "
+       "them.\n"
+    << "- Per pixel, e = max over R, G, B of |method − truth|, over pixels covered by both. `rmse` "
+       "= "
+       "√mean e², `max_abs` = max e, `p99_abs` = the 99th percentile of e, `interior_rmse` = "
+       "`rmse` over "
+       "pixels ≥ 2 px (Chebyshev) from every silhouette and occlusion contour (the truth's, and "
+       "every "
+       "coverage edge of either image). `coverage_mismatch` = pixels covered by exactly one of the "
+       "two "
+       "(left out of every error).\n"
+    << "- `highlight_peak_ratio` = the method's brightest pixel over the truth's brightest, both "
+       "within "
+       "the truth's specular lobe (pixels whose specular term exceeds half its maximum), intensity "
+       "= "
+       "mean of R, G, B; below 1 is Gouraud's lost highlight. `highlight_shift_px` = distance "
+       "between "
+       "the two brightest lobe pixels.\n"
+    << "- Mach bands, sampled across the mesh's interior edges whose two triangles face the eye "
+       "and "
+       "are ≥ 5 px from the edge on screen, at ¼, ½, ¾ of each edge: on each side a line through "
+       "the "
+       "pixels nearest 1.5 and 3.5 px from the edge (both showing that side's triangle, checked by "
+       "a ray "
+       "against the triangle and the drawn depth) gives the value at the edge and the slope. Step "
+       "Δ = value₊ − value₋, kink κ = slope₊ − slope₋ (per pixel), for the method and the truth at "
+       "the "
+       "same pixels. `edge_jump` = mean |Δ_method − Δ_truth| (flat shading's facets), `edge_kink` "
+       "= "
+       "mean |κ_method − κ_truth| (Gouraud's first-derivative discontinuity, seen as bands). Empty "
+       "(`nan`) when no edge is big enough on screen.\n"
+    << "- Time: `preprocess_ms` = normals + intensities for the filter rows (a cold "
+       "vtkPhongIntensityFilter execution: OpenMesh angle-weighted normals, then the equation), "
+       "the "
+       "pass's mesh preparation (triangulation, float copies, normal cones: its per-mesh cache) "
+       "for the "
+       "pass rows, 0 for VTK (its buffer upload happens in the warm-up frame). `render_ms` = the "
+       "whole "
+       "`vtkRenderWindow::Render()` until the GL work is done (`WaitForCompletion`), of the same "
+       "window, "
+       "median of "
+    << c.Repetitions
+    << " frames after one warm-up frame (min–max in the tables). "
+       "`total_ms` = preprocess + render.\n\n";
 }
 
 void Table(std::ostream& md, const std::vector<ReportRow>& rows)
 {
-  md << "| method | segments | triangles | preprocess ms (min–max) | render ms (min–max) | total ms | "
+  md << "| method | segments | triangles | preprocess ms (min–max) | render ms (min–max) | total "
+        "ms | "
         "rmse | interior rmse | max | p99 | peak ratio | shift px | edge jump | edge kink | "
-        "coverage mismatch |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "coverage mismatch "
+        "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const ReportRow& r : rows)
   {
     const ErrorFigures& e = r.Error;
-    md << "| " << r.Method << " | " << r.Segments << " | " << r.Triangles << " | " << Num(r.PreprocessMs, 3)
-       << " (" << Num(r.PreprocessMinMs, 3) << "–" << Num(r.PreprocessMaxMs, 3) << ") | " << Num(r.RenderMs, 3)
-       << " (" << Num(r.RenderMinMs, 3) << "–" << Num(r.RenderMaxMs, 3) << ") | " << Num(r.TotalMs, 3) << " | "
-       << Num(e.Rmse, 3) << " | " << Num(e.InteriorRmse, 3) << " | " << Num(e.MaxAbs, 3) << " | "
-       << Num(e.P99Abs, 3) << " | " << Num(e.HighlightPeakRatio, 3) << " | " << Num(e.HighlightShiftPx, 3)
-       << " | " << Num(e.EdgeJump, 3) << " | " << Num(e.EdgeKink, 3) << " | " << e.CoverageMismatch << " |\n";
+    md << "| " << r.Method << " | " << r.Segments << " | " << r.Triangles << " | "
+       << Num(r.PreprocessMs, 3) << " (" << Num(r.PreprocessMinMs, 3) << "–"
+       << Num(r.PreprocessMaxMs, 3) << ") | " << Num(r.RenderMs, 3) << " (" << Num(r.RenderMinMs, 3)
+       << "–" << Num(r.RenderMaxMs, 3) << ") | " << Num(r.TotalMs, 3) << " | " << Num(e.Rmse, 3)
+       << " | " << Num(e.InteriorRmse, 3) << " | " << Num(e.MaxAbs, 3) << " | " << Num(e.P99Abs, 3)
+       << " | " << Num(e.HighlightPeakRatio, 3) << " | " << Num(e.HighlightShiftPx, 3) << " | "
+       << Num(e.EdgeJump, 3) << " | " << Num(e.EdgeKink, 3) << " | " << e.CoverageMismatch
+       << " |\n";
   }
   md << "\n";
 }
 }
 
-bool WriteMarkdown(const std::vector<ReportRow>& rows, const ReportContext& c, const std::string& path,
-  std::string& error)
+bool WriteMarkdown(const std::vector<ReportRow>& rows, const ReportContext& c,
+  const std::string& path, std::string& error)
 {
   std::ofstream md(path);
   md << "# Phong shading: error against run time\n\n"
@@ -328,8 +357,9 @@ bool WriteMarkdown(const std::vector<ReportRow>& rows, const ReportContext& c, c
      << "**Equation.** " << c.Equation << "\n\n"
      << "**Levels.** " << c.LevelsMeaning << "\n\n"
      << "**Machine.** " << c.Machine << "\n\n"
-     << "**Run.** " << rows.size() << " rows; the truth took " << Ms(c.TruthMs) << "; the whole report "
-     << std::fixed << std::setprecision(1) << c.WallSeconds << " s.\n\n" << std::defaultfloat;
+     << "**Run.** " << rows.size() << " rows; the truth took " << Ms(c.TruthMs)
+     << "; the whole report " << std::fixed << std::setprecision(1) << c.WallSeconds << " s.\n\n"
+     << std::defaultfloat;
   md << "## Reading\n\n";
   for (const std::string& line : ReadNumbers(rows))
   {
@@ -338,7 +368,8 @@ bool WriteMarkdown(const std::vector<ReportRow>& rows, const ReportContext& c, c
   md << "\n";
   for (std::size_t i = 0; i < c.Figures.size(); ++i)
   {
-    md << "![" << c.FigureCaptions[i] << "](" << c.Figures[i] << ")\n\n*" << c.FigureCaptions[i] << "*\n\n";
+    md << "![" << c.FigureCaptions[i] << "](" << c.Figures[i] << ")\n\n*" << c.FigureCaptions[i]
+       << "*\n\n";
   }
   md << "## Rows\n\n";
   Table(md, rows);

@@ -14,11 +14,11 @@ namespace report
 /// What the markdown says about the run besides the rows.
 struct ReportContext
 {
-  std::string Scene;        ///< one paragraph
-  std::string Truth;        ///< what the reference is
-  std::string Machine;      ///< cores, CPU, OpenGL renderer, VTK version
-  std::string Equation;     ///< which equation, and why VTK rows are (not) there
-  std::string LevelsMeaning;///< what `segments` counts
+  std::string Scene;         ///< one paragraph
+  std::string Truth;         ///< what the reference is
+  std::string Machine;       ///< cores, CPU, OpenGL renderer, VTK version
+  std::string Equation;      ///< which equation, and why VTK rows are (not) there
+  std::string LevelsMeaning; ///< what `segments` counts
   int Repetitions = 0;
   double TruthMs = 0, WallSeconds = 0;
   std::vector<std::string> Figures; ///< (relative path) images to inline, in order

@@ -118,7 +118,7 @@ int main()
     }
     std::cout << "\n";
   }
-  std::cout << "software pass: " << pass->GetLastNumberOfTriangles() << " triangles, "
-            << dims[0] << "x" << dims[1] << " image, " << covered << " pixels covered\n";
+  std::cout << "software pass: " << pass->GetLastNumberOfTriangles() << " triangles, " << dims[0]
+            << "x" << dims[1] << " image, " << covered << " pixels covered\n";
   return covered > 0 ? 0 : 1;
 }

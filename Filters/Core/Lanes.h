@@ -28,10 +28,16 @@ struct Mask4
 {
 #ifdef PHONG_LANES_SSE2
   __m128 V;
-  int bits() const { return _mm_movemask_ps(this->V); } ///< bit k: lane k is true
+  int bits() const
+  {
+    return _mm_movemask_ps(this->V);
+  } ///< bit k: lane k is true
 #else
   bool B[4];
-  int bits() const { return this->B[0] | this->B[1] << 1 | this->B[2] << 2 | this->B[3] << 3; }
+  int bits() const
+  {
+    return this->B[0] | this->B[1] << 1 | this->B[2] << 2 | this->B[3] << 3;
+  }
 #endif
 };
 
@@ -53,8 +59,14 @@ struct Float4
     : V(_mm_setr_ps(a, b, c, d))
   {
   }
-  static Float4 load(const float* p) { return Float4(_mm_loadu_ps(p)); }
-  void store(float* p) const { _mm_storeu_ps(p, this->V); }
+  static Float4 load(const float* p)
+  {
+    return Float4(_mm_loadu_ps(p));
+  }
+  void store(float* p) const
+  {
+    _mm_storeu_ps(p, this->V);
+  }
 #else
   Float4(float a, float b, float c, float d)
     : V{ a, b, c, d }
@@ -100,23 +112,59 @@ struct Float4
 };
 
 #ifdef PHONG_LANES_SSE2
-inline Float4 operator+(Float4 a, Float4 b) { return Float4(_mm_add_ps(a.V, b.V)); }
-inline Float4 operator-(Float4 a, Float4 b) { return Float4(_mm_sub_ps(a.V, b.V)); }
-inline Float4 operator*(Float4 a, Float4 b) { return Float4(_mm_mul_ps(a.V, b.V)); }
-inline Float4 operator/(Float4 a, Float4 b) { return Float4(_mm_div_ps(a.V, b.V)); }
-inline Float4 operator-(Float4 a) { return Float4(_mm_xor_ps(a.V, _mm_set1_ps(-0.0f))); }
-inline Mask4 operator<(Float4 a, Float4 b) { return { _mm_cmplt_ps(a.V, b.V) }; }
-inline Mask4 operator>(Float4 a, Float4 b) { return { _mm_cmpgt_ps(a.V, b.V) }; }
-inline Mask4 operator<=(Float4 a, Float4 b) { return { _mm_cmple_ps(a.V, b.V) }; }
-inline Mask4 operator>=(Float4 a, Float4 b) { return { _mm_cmpge_ps(a.V, b.V) }; }
-inline Mask4 operator&&(Mask4 a, Mask4 b) { return { _mm_and_ps(a.V, b.V) }; }
-inline Mask4 operator!(Mask4 a) { return { _mm_xor_ps(a.V, _mm_castsi128_ps(_mm_set1_epi32(-1))) }; }
+inline Float4 operator+(Float4 a, Float4 b)
+{
+  return Float4(_mm_add_ps(a.V, b.V));
+}
+inline Float4 operator-(Float4 a, Float4 b)
+{
+  return Float4(_mm_sub_ps(a.V, b.V));
+}
+inline Float4 operator*(Float4 a, Float4 b)
+{
+  return Float4(_mm_mul_ps(a.V, b.V));
+}
+inline Float4 operator/(Float4 a, Float4 b)
+{
+  return Float4(_mm_div_ps(a.V, b.V));
+}
+inline Float4 operator-(Float4 a)
+{
+  return Float4(_mm_xor_ps(a.V, _mm_set1_ps(-0.0f)));
+}
+inline Mask4 operator<(Float4 a, Float4 b)
+{
+  return { _mm_cmplt_ps(a.V, b.V) };
+}
+inline Mask4 operator>(Float4 a, Float4 b)
+{
+  return { _mm_cmpgt_ps(a.V, b.V) };
+}
+inline Mask4 operator<=(Float4 a, Float4 b)
+{
+  return { _mm_cmple_ps(a.V, b.V) };
+}
+inline Mask4 operator>=(Float4 a, Float4 b)
+{
+  return { _mm_cmpge_ps(a.V, b.V) };
+}
+inline Mask4 operator&&(Mask4 a, Mask4 b)
+{
+  return { _mm_and_ps(a.V, b.V) };
+}
+inline Mask4 operator!(Mask4 a)
+{
+  return { _mm_xor_ps(a.V, _mm_castsi128_ps(_mm_set1_epi32(-1))) };
+}
 /// m ? a : b in each lane.
 inline Float4 select(Mask4 m, Float4 a, Float4 b)
 {
   return Float4(_mm_or_ps(_mm_and_ps(m.V, a.V), _mm_andnot_ps(m.V, b.V)));
 }
-inline Float4 sqrt(Float4 a) { return Float4(_mm_sqrt_ps(a.V)); }
+inline Float4 sqrt(Float4 a)
+{
+  return Float4(_mm_sqrt_ps(a.V));
+}
 /// A mask from per-lane booleans.
 inline Mask4 maskOf(bool b0, bool b1, bool b2, bool b3)
 {
@@ -146,25 +194,79 @@ inline Mask4 maskwise(F f)
   return m;
 }
 } // namespace detail
-inline Float4 operator+(Float4 a, Float4 b) { return detail::lanewise([&](int k) { return a.V[k] + b.V[k]; }); }
-inline Float4 operator-(Float4 a, Float4 b) { return detail::lanewise([&](int k) { return a.V[k] - b.V[k]; }); }
-inline Float4 operator*(Float4 a, Float4 b) { return detail::lanewise([&](int k) { return a.V[k] * b.V[k]; }); }
-inline Float4 operator/(Float4 a, Float4 b) { return detail::lanewise([&](int k) { return a.V[k] / b.V[k]; }); }
-inline Float4 operator-(Float4 a) { return detail::lanewise([&](int k) { return -a.V[k]; }); }
-inline Mask4 operator<(Float4 a, Float4 b) { return detail::maskwise([&](int k) { return a.V[k] < b.V[k]; }); }
-inline Mask4 operator>(Float4 a, Float4 b) { return detail::maskwise([&](int k) { return a.V[k] > b.V[k]; }); }
-inline Mask4 operator<=(Float4 a, Float4 b) { return detail::maskwise([&](int k) { return a.V[k] <= b.V[k]; }); }
-inline Mask4 operator>=(Float4 a, Float4 b) { return detail::maskwise([&](int k) { return a.V[k] >= b.V[k]; }); }
-inline Mask4 operator&&(Mask4 a, Mask4 b) { return detail::maskwise([&](int k) { return a.B[k] && b.B[k]; }); }
-inline Mask4 operator!(Mask4 a) { return detail::maskwise([&](int k) { return !a.B[k]; }); }
-inline Float4 select(Mask4 m, Float4 a, Float4 b) { return detail::lanewise([&](int k) { return m.B[k] ? a.V[k] : b.V[k]; }); }
-inline Float4 sqrt(Float4 a) { return detail::lanewise([&](int k) { return std::sqrt(a.V[k]); }); }
-inline Mask4 maskOf(bool b0, bool b1, bool b2, bool b3) { return { { b0, b1, b2, b3 } }; }
+inline Float4 operator+(Float4 a, Float4 b)
+{
+  return detail::lanewise([&](int k) { return a.V[k] + b.V[k]; });
+}
+inline Float4 operator-(Float4 a, Float4 b)
+{
+  return detail::lanewise([&](int k) { return a.V[k] - b.V[k]; });
+}
+inline Float4 operator*(Float4 a, Float4 b)
+{
+  return detail::lanewise([&](int k) { return a.V[k] * b.V[k]; });
+}
+inline Float4 operator/(Float4 a, Float4 b)
+{
+  return detail::lanewise([&](int k) { return a.V[k] / b.V[k]; });
+}
+inline Float4 operator-(Float4 a)
+{
+  return detail::lanewise([&](int k) { return -a.V[k]; });
+}
+inline Mask4 operator<(Float4 a, Float4 b)
+{
+  return detail::maskwise([&](int k) { return a.V[k] < b.V[k]; });
+}
+inline Mask4 operator>(Float4 a, Float4 b)
+{
+  return detail::maskwise([&](int k) { return a.V[k] > b.V[k]; });
+}
+inline Mask4 operator<=(Float4 a, Float4 b)
+{
+  return detail::maskwise([&](int k) { return a.V[k] <= b.V[k]; });
+}
+inline Mask4 operator>=(Float4 a, Float4 b)
+{
+  return detail::maskwise([&](int k) { return a.V[k] >= b.V[k]; });
+}
+inline Mask4 operator&&(Mask4 a, Mask4 b)
+{
+  return detail::maskwise([&](int k) { return a.B[k] && b.B[k]; });
+}
+inline Mask4 operator!(Mask4 a)
+{
+  return detail::maskwise([&](int k) { return !a.B[k]; });
+}
+inline Float4 select(Mask4 m, Float4 a, Float4 b)
+{
+  return detail::lanewise([&](int k) { return m.B[k] ? a.V[k] : b.V[k]; });
+}
+inline Float4 sqrt(Float4 a)
+{
+  return detail::lanewise([&](int k) { return std::sqrt(a.V[k]); });
+}
+inline Mask4 maskOf(bool b0, bool b1, bool b2, bool b3)
+{
+  return { { b0, b1, b2, b3 } };
+}
 #endif
-inline Float4& operator+=(Float4& a, Float4 b) { return a = a + b; }
-inline Float4& operator-=(Float4& a, Float4 b) { return a = a - b; }
-inline Float4& operator*=(Float4& a, Float4 b) { return a = a * b; }
-inline Float4& operator/=(Float4& a, Float4 b) { return a = a / b; }
+inline Float4& operator+=(Float4& a, Float4 b)
+{
+  return a = a + b;
+}
+inline Float4& operator-=(Float4& a, Float4 b)
+{
+  return a = a - b;
+}
+inline Float4& operator*=(Float4& a, Float4 b)
+{
+  return a = a * b;
+}
+inline Float4& operator/=(Float4& a, Float4 b)
+{
+  return a = a / b;
+}
 /// std::pow in each lane (non-whole exponents only: Power squares whole ones).
 inline Float4 pow(Float4 x, Float4 n)
 {
@@ -186,7 +288,8 @@ inline T select(bool c, const T& a, const T& b)
 }
 /// m ? a : b in each lane, component by component.
 template <glm::qualifier Q>
-inline glm::vec<3, Float4, Q> select(Mask4 m, const glm::vec<3, Float4, Q>& a, const glm::vec<3, Float4, Q>& b)
+inline glm::vec<3, Float4, Q> select(
+  Mask4 m, const glm::vec<3, Float4, Q>& a, const glm::vec<3, Float4, Q>& b)
 {
   return { select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z) };
 }

@@ -28,7 +28,8 @@ template <typename F>
 void parallelFor(std::size_t n, F&& body)
 {
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, Grain),
-    [&](const tbb::blocked_range<std::size_t>& r) {
+    [&](const tbb::blocked_range<std::size_t>& r)
+    {
       for (std::size_t i = r.begin(); i != r.end(); ++i)
       {
         body(i);
@@ -62,38 +63,40 @@ void computeFaceGeometry(const PolygonMeshView& m, bool withCentroids, FaceGeome
   out.Normals.assign(3 * nf, 0.0);
   out.Areas.assign(nf, 0.0);
   out.Centroids.assign(withCentroids ? 3 * nf : 0, 0.0);
-  parallelFor(nf, [&](std::size_t f) {
-    const long long begin = m.Offsets[f], count = m.Offsets[f + 1] - begin;
-    if (count <= 0)
+  parallelFor(nf,
+    [&](std::size_t f)
     {
-      return;
-    }
-    const long long* ids = m.Connectivity + begin;
-    const Vec3d p0 = load(m.Points, ids[0]);
-    // Newell's normal as a sum of cross products of positions relative to the first vertex:
-    // equal to 2·area·n̂ for a planar polygon, least-squares plane normal otherwise.
-    Vec3d newell(0, 0, 0), sum(0, 0, 0);
-    double extent2 = 0.0;
-    for (long long k = 0; k < count; ++k)
-    {
-      const Vec3d q = load(m.Points, ids[k]) - p0;
-      const Vec3d qNext = load(m.Points, ids[(k + 1) % count]) - p0;
-      newell += OpenMesh::cross(q, qNext);
-      sum += q;
-      extent2 = std::max(extent2, q.sqrnorm());
-    }
-    const double len = newell.norm();
-    // Zero area relative to the face's own size: the direction is noise, say "no normal".
-    if (count >= 3 && len > 1e-15 * extent2)
-    {
-      store(out.Normals.data(), f, newell / len);
-      out.Areas[f] = 0.5 * len;
-    }
-    if (withCentroids)
-    {
-      store(out.Centroids.data(), f, p0 + sum / double(count));
-    }
-  });
+      const long long begin = m.Offsets[f], count = m.Offsets[f + 1] - begin;
+      if (count <= 0)
+      {
+        return;
+      }
+      const long long* ids = m.Connectivity + begin;
+      const Vec3d p0 = load(m.Points, ids[0]);
+      // Newell's normal as a sum of cross products of positions relative to the first vertex:
+      // equal to 2·area·n̂ for a planar polygon, least-squares plane normal otherwise.
+      Vec3d newell(0, 0, 0), sum(0, 0, 0);
+      double extent2 = 0.0;
+      for (long long k = 0; k < count; ++k)
+      {
+        const Vec3d q = load(m.Points, ids[k]) - p0;
+        const Vec3d qNext = load(m.Points, ids[(k + 1) % count]) - p0;
+        newell += OpenMesh::cross(q, qNext);
+        sum += q;
+        extent2 = std::max(extent2, q.sqrnorm());
+      }
+      const double len = newell.norm();
+      // Zero area relative to the face's own size: the direction is noise, say "no normal".
+      if (count >= 3 && len > 1e-15 * extent2)
+      {
+        store(out.Normals.data(), f, newell / len);
+        out.Areas[f] = 0.5 * len;
+      }
+      if (withCentroids)
+      {
+        store(out.Centroids.data(), f, p0 + sum / double(count));
+      }
+    });
   out.NumberOfDegenerateFaces =
     static_cast<std::size_t>(std::count(out.Areas.begin(), out.Areas.end(), 0.0));
 }
@@ -119,7 +122,8 @@ bool isClosedAndOutward(const PolygonMeshView& m)
   {
     first[v + 1] += first[v];
   }
-  std::vector<long long> fill(first.begin(), first.end() - 1), target(static_cast<std::size_t>(first[np]));
+  std::vector<long long> fill(first.begin(), first.end() - 1),
+    target(static_cast<std::size_t>(first[np]));
   for (std::size_t f = 0; f < nf; ++f)
   {
     const long long b = m.Offsets[f], n = m.Offsets[f + 1] - b;
@@ -133,20 +137,21 @@ bool isClosedAndOutward(const PolygonMeshView& m)
       target[fill[from]++] = to;
     }
   }
-  auto count = [&](long long from, long long to) {
-    return std::count(target.begin() + first[from], target.begin() + first[from + 1], to);
-  };
+  auto count = [&](long long from, long long to)
+  { return std::count(target.begin() + first[from], target.begin() + first[from + 1], to); };
   std::atomic<bool> closed{ true };
-  parallelFor(np, [&](std::size_t v) {
-    for (long long e = first[v]; e < first[v + 1] && closed.load(std::memory_order_relaxed); ++e)
+  parallelFor(np,
+    [&](std::size_t v)
     {
-      const long long to = target[e];
-      if (to == static_cast<long long>(v) || count(v, to) != 1 || count(to, v) != 1)
+      for (long long e = first[v]; e < first[v + 1] && closed.load(std::memory_order_relaxed); ++e)
       {
-        closed = false;
+        const long long to = target[e];
+        if (to == static_cast<long long>(v) || count(v, to) != 1 || count(to, v) != 1)
+        {
+          closed = false;
+        }
       }
-    }
-  });
+    });
   if (!closed)
   {
     return false;
@@ -159,8 +164,9 @@ bool isClosedAndOutward(const PolygonMeshView& m)
     const Vec3d p0 = load(m.Points, m.Connectivity[b]);
     for (long long k = 1; k + 1 < n; ++k)
     {
-      volume += OpenMesh::dot(p0, OpenMesh::cross(load(m.Points, m.Connectivity[b + k]),
-                                     load(m.Points, m.Connectivity[b + k + 1])));
+      volume += OpenMesh::dot(p0,
+        OpenMesh::cross(
+          load(m.Points, m.Connectivity[b + k]), load(m.Points, m.Connectivity[b + k + 1])));
     }
   }
   return volume > 0;
@@ -171,10 +177,10 @@ struct MeshNormals::Internals
 {
   Mesh M;
   std::size_t NumberOfPoints = 0;
-  std::vector<long long> InputFace;       ///< halfedge-mesh face → input face
-  std::vector<long long> CopyOrigin;      ///< (vertex − NumberOfPoints) → input point
+  std::vector<long long> InputFace;        ///< halfedge-mesh face → input face
+  std::vector<long long> CopyOrigin;       ///< (vertex − NumberOfPoints) → input point
   std::vector<long long> CornerOfHalfedge; ///< halfedge → connectivity index of its from-vertex
-  std::vector<long long> Connectivity;    ///< copy of the input's, for unsplit corners
+  std::vector<long long> Connectivity;     ///< copy of the input's, for unsplit corners
 
   long long origin(int v) const
   {
@@ -259,7 +265,8 @@ struct MeshNormals::Internals
   {
     bool reuseInputId = static_cast<std::size_t>(v.idx()) < NumberOfPoints;
     forEachFan(v, cosFeature, g, ring,
-      [&](const Mesh::HalfedgeHandle* b, const Mesh::HalfedgeHandle* e) {
+      [&](const Mesh::HalfedgeHandle* b, const Mesh::HalfedgeHandle* e)
+      {
         BoundaryFan f;
         f.Point = origin(v.idx());
         f.OutputPoint = reuseInputId ? v.idx() : firstNew++;
@@ -310,7 +317,8 @@ struct MeshNormals::Internals
     } while (h != h0 && ring.size() <= M.n_halfedges());
     const std::size_t k = ring.size();
     // cut[i]: faces of ring[i] and ring[i+1] (which share edge(ring[i+1])) are not smooth.
-    auto cut = [&](std::size_t i) {
+    auto cut = [&](std::size_t i)
+    {
       const Mesh::HalfedgeHandle a = ring[i], b = ring[(i + 1) % k];
       if (M.is_boundary(a) || M.is_boundary(b))
       {
@@ -431,7 +439,8 @@ BuildReport MeshNormals::build(const PolygonMeshView& m)
     in.InputFace.push_back(static_cast<long long>(f));
     if (in.CornerOfHalfedge.size() < M.n_halfedges())
     {
-      in.CornerOfHalfedge.resize(std::max<std::size_t>(M.n_halfedges(), 2 * in.CornerOfHalfedge.size()), -1);
+      in.CornerOfHalfedge.resize(
+        std::max<std::size_t>(M.n_halfedges(), 2 * in.CornerOfHalfedge.size()), -1);
     }
     for (auto h : M.fh_range(fh))
     {
@@ -452,9 +461,9 @@ void MeshNormals::vertexNormals(VertexWeighting weighting, const FaceGeometry& f
 {
   const Internals& in = *I;
   const std::size_t np = in.NumberOfPoints;
-  parallelFor(np, [&](std::size_t v) {
-    store(out, v, in.gather(weighting, Mesh::VertexHandle(static_cast<int>(v)), faces));
-  });
+  parallelFor(np,
+    [&](std::size_t v)
+    { store(out, v, in.gather(weighting, Mesh::VertexHandle(static_cast<int>(v)), faces)); });
   // Copies made for non-manifold faces add their faces to the input point they came from.
   for (std::size_t c = 0; c < in.CopyOrigin.size(); ++c)
   {
@@ -480,12 +489,13 @@ void MeshNormals::splitVertexNormals(VertexWeighting weighting, double featureAn
   // for their first fan; copies need one per fan).
   std::vector<long long> firstNew(nv + 1, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, Grain),
-    [&](const tbb::blocked_range<std::size_t>& r) {
+    [&](const tbb::blocked_range<std::size_t>& r)
+    {
       std::vector<Mesh::HalfedgeHandle> ring;
       for (std::size_t v = r.begin(); v != r.end(); ++v)
       {
-        const int fans = in.forEachFan(Mesh::VertexHandle(static_cast<int>(v)), cosFeature,
-          faces, ring, [](const Mesh::HalfedgeHandle*, const Mesh::HalfedgeHandle*) {});
+        const int fans = in.forEachFan(Mesh::VertexHandle(static_cast<int>(v)), cosFeature, faces,
+          ring, [](const Mesh::HalfedgeHandle*, const Mesh::HalfedgeHandle*) {});
         firstNew[v + 1] = v < np ? std::max(fans - 1, 0) : fans;
       }
     });
@@ -504,14 +514,16 @@ void MeshNormals::splitVertexNormals(VertexWeighting weighting, double featureAn
 
   // Pass 2: each fan's normal and corners; every corner belongs to exactly one vertex task.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, Grain),
-    [&](const tbb::blocked_range<std::size_t>& r) {
+    [&](const tbb::blocked_range<std::size_t>& r)
+    {
       std::vector<Mesh::HalfedgeHandle> ring;
       for (std::size_t v = r.begin(); v != r.end(); ++v)
       {
         long long next = np + firstNew[v];
         bool reuseInputId = v < np;
         in.forEachFan(Mesh::VertexHandle(static_cast<int>(v)), cosFeature, faces, ring,
-          [&](const Mesh::HalfedgeHandle* b, const Mesh::HalfedgeHandle* e) {
+          [&](const Mesh::HalfedgeHandle* b, const Mesh::HalfedgeHandle* e)
+          {
             const long long id = reuseInputId ? static_cast<long long>(v) : next++;
             reuseInputId = false;
             Vec3d sum(0, 0, 0);
@@ -535,8 +547,8 @@ void MeshNormals::splitVertexNormals(VertexWeighting weighting, double featureAn
       const Mesh::VertexHandle vh(static_cast<int>(v));
       if (in.onBoundary(vh))
       {
-        in.boundaryFans(weighting, vh, cosFeature, faces,
-          static_cast<long long>(np) + firstNew[v], ring, *boundary);
+        in.boundaryFans(weighting, vh, cosFeature, faces, static_cast<long long>(np) + firstNew[v],
+          ring, *boundary);
       }
     }
   }

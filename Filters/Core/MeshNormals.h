@@ -42,7 +42,7 @@ enum class VertexWeighting
 /// A read-only view of a polygon mesh: xyz points and CSR faces (vtkCellArray's layout).
 struct PolygonMeshView
 {
-  const double* Points = nullptr;        ///< 3 × NumberOfPoints
+  const double* Points = nullptr; ///< 3 × NumberOfPoints
   std::size_t NumberOfPoints = 0;
   const long long* Offsets = nullptr; ///< NumberOfFaces + 1 entries
   const long long* Connectivity = nullptr;
@@ -70,9 +70,9 @@ bool isClosedAndOutward(const PolygonMeshView& mesh);
 /// What building the halfedge mesh had to do with the input.
 struct BuildReport
 {
-  std::size_t NonManifoldFaces = 0;     ///< faces added with copies of their vertices
-  std::size_t DuplicatedVertices = 0;   ///< copies made for them
-  std::size_t UnusableFaces = 0;        ///< fewer than 3 distinct vertices: not in the halfedge mesh
+  std::size_t NonManifoldFaces = 0;   ///< faces added with copies of their vertices
+  std::size_t DuplicatedVertices = 0; ///< copies made for them
+  std::size_t UnusableFaces = 0;      ///< fewer than 3 distinct vertices: not in the halfedge mesh
 };
 
 /// Result of crease splitting: a new point set and the faces' corners re-pointed into it.
@@ -80,7 +80,7 @@ struct SplitNormals
 {
   std::vector<long long> CornerPoints; ///< per connectivity entry: output point id
   std::vector<long long> PointOrigin;  ///< per output point: input point id
-  std::vector<double> Normals;            ///< 3 × output points
+  std::vector<double> Normals;         ///< 3 × output points
 };
 
 /// OpenMesh halfedge mesh built once from a PolygonMeshView, then asked for normals as often as

@@ -43,13 +43,13 @@ enum class SpecularModel
 template <typename T>
 struct Light
 {
-  bool Positional = false;      ///< false: directional ("infinite"), rays parallel to Direction
-  Vec3<T> Position{ 0, 0, 1 };  ///< positional lights: where the light is
-  Vec3<T> Direction{ 0, 0, -1 }; ///< unit vector the light shines along (position → focal point)
-  Vec3<T> Color{ 1, 1, 1 };     ///< Ip per channel: light colour × intensity
+  bool Positional = false;        ///< false: directional ("infinite"), rays parallel to Direction
+  Vec3<T> Position{ 0, 0, 1 };    ///< positional lights: where the light is
+  Vec3<T> Direction{ 0, 0, -1 };  ///< unit vector the light shines along (position → focal point)
+  Vec3<T> Color{ 1, 1, 1 };       ///< Ip per channel: light colour × intensity
   Vec3<T> Attenuation{ 1, 0, 0 }; ///< (a0,a1,a2): att = 1/(a0 + a1·d + a2·d²); (0,0,1) is 1/R²
-  T ConeAngle = 180;            ///< spot half-angle in degrees; ≥ 90 means no cone (VTK)
-  T Exponent = 1;               ///< spot fall-off: pow(cos θ, Exponent) inside the cone
+  T ConeAngle = 180;              ///< spot half-angle in degrees; ≥ 90 means no cone (VTK)
+  T Exponent = 1;                 ///< spot fall-off: pow(cos θ, Exponent) inside the cone
 };
 
 /// Surface coefficients: ka kd ks, shininess n and the three colours.
@@ -313,7 +313,8 @@ inline Vec3<T> shadeVTKHeadlight(const Material<T>& m, const Scene<T>& s, const 
 
 /// shadeVTK() with its lights: sign(df)-gated diffuse, Phong specular with VTK's 1e-5 floor.
 template <typename T>
-inline Vec3<T> shadeVTKLights(const Material<T>& m, const Scene<T>& s, const Vec3<T>& p, const Vec3<T>& n)
+inline Vec3<T> shadeVTKLights(
+  const Material<T>& m, const Scene<T>& s, const Vec3<T>& p, const Vec3<T>& n)
 {
   const Vec3<T> ambient = m.Ambient * m.AmbientColor;
   const Vec3<T> kdCd = m.Diffuse * m.DiffuseColor;
@@ -337,7 +338,8 @@ inline Vec3<T> shadeVTKLights(const Material<T>& m, const Scene<T>& s, const Vec
     if (wantSpecular)
     {
       const T RoV = glm::dot(reflectAbout(l, n, glm::dot(n, l)), v);
-      specular += att * powNonNegative(RoV > T(1e-5) ? RoV : T(1e-5), m.SpecularPower) * light.Color;
+      specular +=
+        att * powNonNegative(RoV > T(1e-5) ? RoV : T(1e-5), m.SpecularPower) * light.Color;
     }
   }
   return ambient + diffuse * kdCd + specular * ksCs;
@@ -376,8 +378,8 @@ inline bool readsPosition(bool vtkCompatible, const Scene<T>& s)
 
 /// Either equation, picked at run time (filters and the render pass call this one).
 template <typename T>
-inline Vec3<T> evaluate(bool vtkCompatible, const Material<T>& m, const Scene<T>& s,
-  const Vec3<T>& p, const Vec3<T>& n)
+inline Vec3<T> evaluate(
+  bool vtkCompatible, const Material<T>& m, const Scene<T>& s, const Vec3<T>& p, const Vec3<T>& n)
 {
   return vtkCompatible ? shadeVTK(m, s, p, n) : shade(m, s, p, n);
 }

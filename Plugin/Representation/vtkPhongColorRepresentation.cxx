@@ -93,8 +93,8 @@ void vtkPhongColorRepresentation::UpdateColoringParameters()
   this->Superclass::UpdateColoringParameters();
 
   // ... then, when the rendered data has the colour array, show it as it is.
-  this->LastAssociation = FindAssociation(this->Mapper->GetInputDataObject(0, 0),
-    this->PhongColorArrayName);
+  this->LastAssociation =
+    FindAssociation(this->Mapper->GetInputDataObject(0, 0), this->PhongColorArrayName);
   if (this->LastAssociation < 0)
   {
     this->Superclass::SetMapScalars(this->MapScalars);
@@ -103,7 +103,8 @@ void vtkPhongColorRepresentation::UpdateColoringParameters()
   }
   ShowDirect(this->Mapper, this->PhongColorArrayName, this->LastAssociation);
   // The decimated geometry shown while interacting may keep the array elsewhere, or not at all.
-  const int lod = FindAssociation(this->LODMapper->GetInputDataObject(0, 0), this->PhongColorArrayName);
+  const int lod =
+    FindAssociation(this->LODMapper->GetInputDataObject(0, 0), this->PhongColorArrayName);
   ShowDirect(this->LODMapper, this->PhongColorArrayName, lod < 0 ? this->LastAssociation : lod);
   // Unlit: the fragment is ambient + diffuse colour; with ambient 0 and diffuse 1 that is the
   // scalar colour itself, whatever the display's Ambient/Diffuse/Specular say.

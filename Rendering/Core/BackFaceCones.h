@@ -32,13 +32,14 @@ struct NormalCone
 };
 
 /// The cone of each block of `triangles` over `points` (object space).
-std::vector<NormalCone> buildNormalCones(const glm::vec3* points, const std::vector<Triangle>& triangles);
+std::vector<NormalCone> buildNormalCones(
+  const glm::vec3* points, const std::vector<Triangle>& triangles);
 
 /// skip[b] = 1 for the blocks whose triangles all face away from the eye, else 0. Perspective:
 /// `eye` is the eye position; parallel: the direction of projection (eye towards the scene),
 /// both in the points' frame. `margin` (in cosine) keeps blocks close to the silhouette.
-void markBackFacingBlocks(const std::vector<NormalCone>& cones, bool parallel, const glm::dvec3& eye,
-  std::vector<std::uint8_t>& skip, double margin = 1e-3);
+void markBackFacingBlocks(const std::vector<NormalCone>& cones, bool parallel,
+  const glm::dvec3& eye, std::vector<std::uint8_t>& skip, double margin = 1e-3);
 
 } // namespace raster
 } // namespace phong

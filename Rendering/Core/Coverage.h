@@ -105,10 +105,12 @@ struct BoxLanes
 {
   __m128i X0, Y0, X1, Y1, ExtentX, ExtentY;
 };
-inline BoxLanes pixelBoxLanes(const __m128i x[3], const __m128i y[3], int loX, int loY, int hiX, int hiY)
+inline BoxLanes pixelBoxLanes(
+  const __m128i x[3], const __m128i y[3], int loX, int loY, int hiX, int hiY)
 {
   const int shift = Rasterizer::SubPixelBits;
-  const __m128i roundUp = _mm_set1_epi32(static_cast<int>(Step - Half - 1)), half = _mm_set1_epi32(static_cast<int>(Half));
+  const __m128i roundUp = _mm_set1_epi32(static_cast<int>(Step - Half - 1)),
+                half = _mm_set1_epi32(static_cast<int>(Half));
   const __m128i minX = min32(min32(x[0], x[1]), x[2]), maxX = max32(max32(x[0], x[1]), x[2]);
   const __m128i minY = min32(min32(y[0], y[1]), y[2]), maxY = max32(max32(y[0], y[1]), y[2]);
   BoxLanes b;
@@ -133,7 +135,8 @@ struct QuadBatch
   /// Set by coverQuads(): each lane's box, [X0, X0 + W) × [Y0, Y0 + H).
   alignas(16) std::int32_t X0[Lanes], Y0[Lanes], W[Lanes], H[Lanes];
 
-  void add(Rasterizer::Ref ref, const Rasterizer::Screen& a, const Rasterizer::Screen& b, const Rasterizer::Screen& c)
+  void add(Rasterizer::Ref ref, const Rasterizer::Screen& a, const Rasterizer::Screen& b,
+    const Rasterizer::Screen& c)
   {
     const int lane = this->Count++;
     const Rasterizer::Screen* q[3] = { &a, &b, &c };
@@ -154,7 +157,8 @@ struct QuadBatch
 template <typename Emit>
 inline void coverQuads(QuadBatch& q, int tx0, int ty0, int tx1, int ty1, Emit&& emit)
 {
-  auto load = [](const std::int32_t* v) { return _mm_load_si128(reinterpret_cast<const __m128i*>(v)); };
+  auto load = [](const std::int32_t* v)
+  { return _mm_load_si128(reinterpret_cast<const __m128i*>(v)); };
   __m128i vx[3], vy[3];
   for (int k = 0; k < 3; ++k)
   {
@@ -166,14 +170,16 @@ inline void coverQuads(QuadBatch& q, int tx0, int ty0, int tx1, int ty1, Emit&& 
   const __m128i half = _mm_set1_epi32(static_cast<int>(Half));
   const int shift = Rasterizer::SubPixelBits;
   const __m128i lanes = _mm_cmplt_epi32(_mm_setr_epi32(0, 1, 2, 3), _mm_set1_epi32(q.Count));
-  const __m128i w = _mm_and_si128(lanes, _mm_sub_epi32(_mm_add_epi32(x1, _mm_set1_epi32(1)), x0)); // 0: empty lane
+  const __m128i w =
+    _mm_and_si128(lanes, _mm_sub_epi32(_mm_add_epi32(x1, _mm_set1_epi32(1)), x0)); // 0: empty lane
   const __m128i h = _mm_sub_epi32(_mm_add_epi32(y1, _mm_set1_epi32(1)), y0);
   _mm_store_si128(reinterpret_cast<__m128i*>(q.X0), x0);
   _mm_store_si128(reinterpret_cast<__m128i*>(q.Y0), y0);
   _mm_store_si128(reinterpret_cast<__m128i*>(q.W), w);
   _mm_store_si128(reinterpret_cast<__m128i*>(q.H), h);
   // Vertices relative to the box's first centre (exact in float, below 2^11).
-  const __m128i px = _mm_add_epi32(_mm_slli_epi32(x0, shift), half), py = _mm_add_epi32(_mm_slli_epi32(y0, shift), half);
+  const __m128i px = _mm_add_epi32(_mm_slli_epi32(x0, shift), half),
+                py = _mm_add_epi32(_mm_slli_epi32(y0, shift), half);
   __m128 rx[3], ry[3];
   for (int k = 0; k < 3; ++k)
   {
@@ -190,7 +196,8 @@ inline void coverQuads(QuadBatch& q, int tx0, int ty0, int tx1, int ty1, Emit&& 
     const __m128 dx = _mm_sub_ps(rx[b], rx[a]), dy = _mm_sub_ps(ry[b], ry[a]);
     e[k] = _mm_sub_ps(_mm_mul_ps(dy, rx[a]), _mm_mul_ps(dx, ry[a])); // edge() at the first centre
     // fillBias(): 0 for a left or top edge (going down, or horizontal going left), else −1.
-    const __m128 owns = _mm_or_ps(_mm_cmplt_ps(dy, zero), _mm_and_ps(_mm_cmpeq_ps(dy, zero), _mm_cmplt_ps(dx, zero)));
+    const __m128 owns =
+      _mm_or_ps(_mm_cmplt_ps(dy, zero), _mm_and_ps(_mm_cmpeq_ps(dy, zero), _mm_cmplt_ps(dx, zero)));
     bias[k] = _mm_andnot_ps(owns, minusOne);
     across[k] = _mm_mul_ps(_mm_sub_ps(zero, dy), step);
     up[k] = _mm_mul_ps(dx, step);
@@ -206,8 +213,8 @@ inline void coverQuads(QuadBatch& q, int tx0, int ty0, int tx1, int ty1, Emit&& 
   for (int s = 0; s < 4; ++s)
   {
     const int ox = s & 1, oy = s >> 1;
-    __m128 in = _mm_castsi128_ps(_mm_and_si128(_mm_cmplt_epi32(_mm_set1_epi32(ox), w),
-      _mm_cmplt_epi32(_mm_set1_epi32(oy), h)));
+    __m128 in = _mm_castsi128_ps(_mm_and_si128(
+      _mm_cmplt_epi32(_mm_set1_epi32(ox), w), _mm_cmplt_epi32(_mm_set1_epi32(oy), h)));
     __m128 f[3];
     for (int k = 0; k < 3; ++k)
     {
@@ -220,12 +227,14 @@ inline void coverQuads(QuadBatch& q, int tx0, int ty0, int tx1, int ty1, Emit&& 
     const __m128 b2 = _mm_sub_ps(_mm_sub_ps(fone, b0), b1);
     _mm_store_ps(l0[s], b0);
     _mm_store_ps(l1[s], b1);
-    _mm_store_ps(depth[s], _mm_add_ps(_mm_add_ps(_mm_mul_ps(b0, z0), _mm_mul_ps(b1, z1)), _mm_mul_ps(b2, z2)));
+    _mm_store_ps(
+      depth[s], _mm_add_ps(_mm_add_ps(_mm_mul_ps(b0, z0), _mm_mul_ps(b1, z1)), _mm_mul_ps(b2, z2)));
   }
   for (; covered; covered &= covered - 1) // lanes in order, each lane's centres in order
   {
     const int bit = __builtin_ctz(covered), lane = bit >> 2, s = bit & 3;
-    emit(lane, q.X0[lane] + (s & 1), q.Y0[lane] + (s >> 1), l0[s][lane], l1[s][lane], depth[s][lane]);
+    emit(
+      lane, q.X0[lane] + (s & 1), q.Y0[lane] + (s >> 1), l0[s][lane], l1[s][lane], depth[s][lane]);
   }
   q.Count = 0;
 }

@@ -66,7 +66,8 @@ void Framebuffer::finishClear()
     return;
   }
   tbb::parallel_for(tbb::blocked_range<int>(this->PendingY0, this->PendingY1 + 1, 16),
-    [&](const tbb::blocked_range<int>& rows) { this->clearPart(0, rows.begin(), this->Width - 1, rows.end() - 1); });
+    [&](const tbb::blocked_range<int>& rows)
+    { this->clearPart(0, rows.begin(), this->Width - 1, rows.end() - 1); });
   this->clearCompleted();
 }
 
@@ -81,7 +82,8 @@ void Framebuffer::clearPart(int x0, int y0, int x1, int y1)
     return;
   }
   const glm::vec3 bg = this->Background;
-  const std::uint8_t bytes[4] = { phong::toByte(bg.x), phong::toByte(bg.y), phong::toByte(bg.z), 255 };
+  const std::uint8_t bytes[4] = { phong::toByte(bg.x), phong::toByte(bg.y), phong::toByte(bg.z),
+    255 };
   std::uint32_t word; // the four bytes as one word, so a row fills with word stores
   std::memcpy(&word, bytes, sizeof(word));
   const std::size_t n = static_cast<std::size_t>(x1 - x0 + 1);

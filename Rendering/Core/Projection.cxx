@@ -20,8 +20,8 @@ constexpr float Step = static_cast<float>(1 << Rasterizer::SubPixelBits);
 /// Outcode against the view frustum (OpenGL clip space): a bit per plane the vertex is outside.
 int outcode(const glm::vec4& c)
 {
-  return (c.x < -c.w) | (c.x > c.w) << 1 | (c.y < -c.w) << 2 | (c.y > c.w) << 3 | (c.z < -c.w) << 4 |
-    (c.z > c.w) << 5;
+  return (c.x < -c.w) | (c.x > c.w) << 1 | (c.y < -c.w) << 2 | (c.y > c.w) << 3 |
+    (c.z < -c.w) << 4 | (c.z > c.w) << 5;
 }
 } // namespace
 
@@ -46,8 +46,8 @@ Rasterizer::Screen projectVertex(const glm::vec4& c, const Viewport& vp)
 std::uint8_t vertexFlags(const glm::vec4& c, const Viewport& vp)
 {
   // A finite w too: an overflowed vertex (w = ∞) would pass the band test with |x| = ∞.
-  const bool clip = !(c.z >= -c.w && std::fabs(c.x) <= vp.GX * c.w && std::fabs(c.y) <= vp.GY * c.w &&
-    c.w <= std::numeric_limits<float>::max());
+  const bool clip = !(c.z >= -c.w && std::fabs(c.x) <= vp.GX * c.w &&
+    std::fabs(c.y) <= vp.GY * c.w && c.w <= std::numeric_limits<float>::max());
   return static_cast<std::uint8_t>(outcode(c) | (clip ? Rasterizer::NeedsClip : 0));
 }
 
@@ -82,7 +82,8 @@ std::uint8_t projectRange(const Vertices& v, std::size_t begin, std::size_t end,
       m[col][row] = _mm_set1_ps(v.ToClip[col][row]);
     }
   }
-  auto bit = [](__m128 mask, int b) { return _mm_and_si128(_mm_castps_si128(mask), _mm_set1_epi32(b)); };
+  auto bit = [](__m128 mask, int b)
+  { return _mm_and_si128(_mm_castps_si128(mask), _mm_set1_epi32(b)); };
   __m128i any = _mm_setzero_si128();
   std::size_t i = begin;
   for (; i + 4 <= end; i += 4)
@@ -114,10 +115,12 @@ std::uint8_t projectRange(const Vertices& v, std::size_t begin, std::size_t end,
     const __m128 inside = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(z, negW), _mm_cmple_ps(w, largest)),
       _mm_and_ps(_mm_cmple_ps(_mm_andnot_ps(sign, x), _mm_mul_ps(gx, w)),
         _mm_cmple_ps(_mm_andnot_ps(sign, y), _mm_mul_ps(gy, w))));
-    __m128i f = _mm_or_si128(_mm_or_si128(bit(_mm_cmplt_ps(x, negW), 1), bit(_mm_cmpgt_ps(x, w), 2)),
-      _mm_or_si128(bit(_mm_cmplt_ps(y, negW), 4), bit(_mm_cmpgt_ps(y, w), 8)));
+    __m128i f =
+      _mm_or_si128(_mm_or_si128(bit(_mm_cmplt_ps(x, negW), 1), bit(_mm_cmpgt_ps(x, w), 2)),
+        _mm_or_si128(bit(_mm_cmplt_ps(y, negW), 4), bit(_mm_cmpgt_ps(y, w), 8)));
     f = _mm_or_si128(f, _mm_or_si128(bit(_mm_cmplt_ps(z, negW), 16), bit(_mm_cmpgt_ps(z, w), 32)));
-    f = _mm_or_si128(f, _mm_andnot_si128(_mm_castps_si128(inside), _mm_set1_epi32(Rasterizer::NeedsClip)));
+    f = _mm_or_si128(
+      f, _mm_andnot_si128(_mm_castps_si128(inside), _mm_set1_epi32(Rasterizer::NeedsClip)));
     any = _mm_or_si128(any, f);
     const __m128i bytes = _mm_packus_epi16(_mm_packs_epi32(f, f), _mm_setzero_si128());
     const std::int32_t packed = _mm_cvtsi128_si32(bytes);
@@ -126,13 +129,16 @@ std::uint8_t projectRange(const Vertices& v, std::size_t begin, std::size_t end,
     // projectVertex(): zero where !(w > 0).
     const __m128 valid = _mm_cmpgt_ps(w, zero);
     const __m128 invW = _mm_div_ps(one, w);
-    auto snap = [&](__m128 s) {
+    auto snap = [&](__m128 s)
+    {
       const __m128 r = _mm_add_ps(s, _mm_or_ps(_mm_and_ps(s, sign), half)); // s + copysign(½, s)
       return _mm_and_ps(_mm_castsi128_ps(_mm_cvttps_epi32(r)), valid);
     };
     __m128 q[4];
-    q[0] = snap(_mm_mul_ps(_mm_mul_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(x, invW), half), half), scaleX), step));
-    q[1] = snap(_mm_mul_ps(_mm_mul_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(y, invW), half), half), scaleY), step));
+    q[0] = snap(_mm_mul_ps(
+      _mm_mul_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(x, invW), half), half), scaleX), step));
+    q[1] = snap(_mm_mul_ps(
+      _mm_mul_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(y, invW), half), half), scaleY), step));
     q[2] = _mm_and_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(z, invW), half), half), valid);
     q[3] = _mm_and_ps(invW, valid);
     _MM_TRANSPOSE4_PS(q[0], q[1], q[2], q[3]); // lanes → one Screen {X, Y, Z, InvW} each

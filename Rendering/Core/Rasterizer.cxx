@@ -29,14 +29,17 @@ namespace
 /// The pixels whose centre a triangle's box can contain, clamped to the width × height screen,
 /// as {x0, y0, x1, y1}: ceil(min − ½) … floor(max − ½) in pixels, and the box's extent in
 /// sub-pixel units. False when there are none.
-inline bool pixelBox(const Rasterizer::Screen& a, const Rasterizer::Screen& b, const Rasterizer::Screen& d, int width,
-  int height, int box[4], std::int32_t extent[2])
+inline bool pixelBox(const Rasterizer::Screen& a, const Rasterizer::Screen& b,
+  const Rasterizer::Screen& d, int width, int height, int box[4], std::int32_t extent[2])
 {
-  constexpr std::int32_t half = 1 << (Rasterizer::SubPixelBits - 1), one = 1 << Rasterizer::SubPixelBits;
+  constexpr std::int32_t half = 1 << (Rasterizer::SubPixelBits - 1),
+                         one = 1 << Rasterizer::SubPixelBits;
   // Floor and ceiling of v / 2^SubPixelBits: arithmetic shifts round towards −∞. Snapped
   // coordinates lie within the guard band, far from overflowing 32 bits.
-  const std::int32_t minX = std::min(std::min(a.X, b.X), d.X), maxX = std::max(std::max(a.X, b.X), d.X);
-  const std::int32_t minY = std::min(std::min(a.Y, b.Y), d.Y), maxY = std::max(std::max(a.Y, b.Y), d.Y);
+  const std::int32_t minX = std::min(std::min(a.X, b.X), d.X),
+                     maxX = std::max(std::max(a.X, b.X), d.X);
+  const std::int32_t minY = std::min(std::min(a.Y, b.Y), d.Y),
+                     maxY = std::max(std::max(a.Y, b.Y), d.Y);
   box[0] = std::max(0, (minX - half + one - 1) >> Rasterizer::SubPixelBits);
   box[1] = std::max(0, (minY - half + one - 1) >> Rasterizer::SubPixelBits);
   box[2] = std::min(width - 1, (maxX - half) >> Rasterizer::SubPixelBits);
@@ -49,8 +52,8 @@ inline bool pixelBox(const Rasterizer::Screen& a, const Rasterizer::Screen& b, c
 /// Sutherland–Hodgman against one plane, `distance` ≥ 0 inside; the source-vertex weights
 /// interpolate linearly, as positions do.
 template <typename Distance>
-void clipPolygon(std::vector<Rasterizer::ClippedVertex>& poly, std::vector<Rasterizer::ClippedVertex>& scratch,
-  Distance distance)
+void clipPolygon(std::vector<Rasterizer::ClippedVertex>& poly,
+  std::vector<Rasterizer::ClippedVertex>& scratch, Distance distance)
 {
   scratch.clear();
   for (std::size_t i = 0; i < poly.size(); ++i)
@@ -95,213 +98,231 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
   // the usual case) the triangle loop needs no per-vertex flags at all.
   const std::uint8_t anyFlag = tbb::parallel_reduce(
     tbb::blocked_range<std::size_t>(0, vertices.Count, 8192), std::uint8_t(0),
-    [&](const tbb::blocked_range<std::size_t>& r, std::uint8_t any) {
+    [&](const tbb::blocked_range<std::size_t>& r, std::uint8_t any)
+    {
       return static_cast<std::uint8_t>(any |
-        detail::projectRange(vertices, r.begin(), r.end(), vp, this->Projected.data(), this->Flags.data()));
+        detail::projectRange(
+          vertices, r.begin(), r.end(), vp, this->Projected.data(), this->Flags.data()));
     },
     [](std::uint8_t a, std::uint8_t b) { return static_cast<std::uint8_t>(a | b); });
 
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nChunks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-    std::vector<ClippedVertex> poly, scratch;
-    for (std::size_t c = r.begin(); c != r.end(); ++c)
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nChunks, 1),
+    [&](const tbb::blocked_range<std::size_t>& r)
     {
-      Chunk& chunk = this->Chunks[c];
-      chunk.Clipped.clear();
-      chunk.Extra.clear();
-      chunk.ExtraScreen.clear();
-      chunk.ClippedSources = 0;
-      chunk.Bins.resize(nTiles);
-      for (auto& bin : chunk.Bins)
+      std::vector<ClippedVertex> poly, scratch;
+      for (std::size_t c = r.begin(); c != r.end(); ++c)
       {
-        bin.clear();
-      }
-      // The chunk's counters in locals: the bins' stores cannot alias them.
-      std::size_t binned = 0;
-      int minX = fb.Width, minY = fb.Height, maxX = -1, maxY = -1;
-      // Binning of a triangle set up with this pixel box (QuadBit only for a one-tile box).
-      auto binBox = [&](Ref ref, const int box[4]) PHONG_RASTER_INLINE {
-        ++binned;
-        minX = std::min(minX, box[0]);
-        minY = std::min(minY, box[1]);
-        maxX = std::max(maxX, box[2]);
-        maxY = std::max(maxY, box[3]);
-        const int tx0 = box[0] >> TileShift, tx1 = box[2] >> TileShift, ty0 = box[1] >> TileShift,
-                  ty1 = box[3] >> TileShift;
-        std::vector<Ref>* row = &chunk.Bins[static_cast<std::size_t>(ty0) * this->TilesX];
-        if (tx0 == tx1 && ty0 == ty1) // most triangles of a dense mesh
+        Chunk& chunk = this->Chunks[c];
+        chunk.Clipped.clear();
+        chunk.Extra.clear();
+        chunk.ExtraScreen.clear();
+        chunk.ClippedSources = 0;
+        chunk.Bins.resize(nTiles);
+        for (auto& bin : chunk.Bins)
         {
-          row[tx0].push_back(ref);
-          return;
+          bin.clear();
         }
-        ref &= ~QuadBit;
-        for (int ty = ty0; ty <= ty1; ++ty, row += this->TilesX)
+        // The chunk's counters in locals: the bins' stores cannot alias them.
+        std::size_t binned = 0;
+        int minX = fb.Width, minY = fb.Height, maxX = -1, maxY = -1;
+        // Binning of a triangle set up with this pixel box (QuadBit only for a one-tile box).
+        auto binBox = [&](Ref ref, const int box[4]) PHONG_RASTER_INLINE
         {
-          for (int tx = tx0; tx <= tx1; ++tx)
+          ++binned;
+          minX = std::min(minX, box[0]);
+          minY = std::min(minY, box[1]);
+          maxX = std::max(maxX, box[2]);
+          maxY = std::max(maxY, box[3]);
+          const int tx0 = box[0] >> TileShift, tx1 = box[2] >> TileShift, ty0 = box[1] >> TileShift,
+                    ty1 = box[3] >> TileShift;
+          std::vector<Ref>* row = &chunk.Bins[static_cast<std::size_t>(ty0) * this->TilesX];
+          if (tx0 == tx1 && ty0 == ty1) // most triangles of a dense mesh
           {
-            row[tx].push_back(ref);
+            row[tx0].push_back(ref);
+            return;
           }
-        }
-      };
-      // Culling, set-up and binning of one triangle of window-space vertices a, b, d.
-      auto bin = [&](Ref ref, const Screen& a, const Screen& b, const Screen& d) PHONG_RASTER_INLINE {
-        const std::int64_t area = detail::edge(a.X, a.Y, b.X, b.Y, d.X, d.Y);
-        int box[4];
-        std::int32_t extent[2];
-        if (area == 0 || (area < 0 && options.CullBackFaces) ||
-          !pixelBox(a, b, d, fb.Width, fb.Height, box, extent))
-        {
-          return; // covers no sample, or culled
-        }
-        ref |= area < 0 ? BackBit : 0;
-        const bool quad = !(ref & ClippedBit) && box[2] - box[0] < 2 && box[3] - box[1] < 2 &&
-          extent[0] < detail::QuadExtent && extent[1] < detail::QuadExtent;
-        binBox(ref | (quad ? QuadBit : 0), box);
-      };
-#ifdef PHONG_RASTER_SSE2_COVERAGE
-      // Four consecutive draw triangles whose vertices are all inside the frustum: set up in
-      // SSE2 lanes (SetupLanes.h) when small, by bin() otherwise. Same bins, same order.
-      auto binFour = [&](std::size_t t) {
-        const Screen* v[4][3];
-        for (int k = 0; k < 4; ++k)
-        {
-          const Triangle& tri = triangles[t + k];
-          for (int j = 0; j < 3; ++j)
+          ref &= ~QuadBit;
+          for (int ty = ty0; ty <= ty1; ++ty, row += this->TilesX)
           {
-            v[k][j] = &this->Projected[tri.Index[j]];
-          }
-        }
-        detail::TriangleLanes lanes;
-        detail::setupLanes(v, static_cast<std::uint32_t>(t), fb.Width, fb.Height, this->TilesX,
-          options.CullBackFaces, lanes);
-        const int oneTile = lanes.Small & lanes.Drawn & lanes.OneTile; // the usual case
-        for (int todo = (~lanes.Small | lanes.Drawn) & 0xF; todo; todo &= todo - 1) // lanes in order
-        {
-          const int k = __builtin_ctz(static_cast<unsigned>(todo));
-          if (!(lanes.Small >> k & 1))
-          {
-            bin(static_cast<Ref>(t + k), *v[k][0], *v[k][1], *v[k][2]);
-            continue;
-          }
-          const int box[4] = { lanes.X0[k], lanes.Y0[k], lanes.X1[k], lanes.Y1[k] };
-          if (oneTile >> k & 1)
-          {
-            ++binned;
-            minX = std::min(minX, box[0]);
-            minY = std::min(minY, box[1]);
-            maxX = std::max(maxX, box[2]);
-            maxY = std::max(maxY, box[3]);
-            chunk.Bins[static_cast<std::size_t>(lanes.Tile[k])].push_back(lanes.Ref[k]);
-            continue;
-          }
-          binBox(lanes.Ref[k], box);
-        }
-      };
-#endif
-
-      // A triangle crossing the near plane (or leaving the guard band): clipped in homogeneous
-      // space, where positions and vertex weights are linear, then fan-triangulated and binned.
-      auto clipAndBin = [&](std::size_t t, const Triangle& tri) {
-        ++chunk.ClippedSources;
-        const std::uint32_t source = static_cast<std::uint32_t>(t);
-        poly.assign({ { vertices[tri.Index[0]], { 1, 0, 0 }, source },
-          { vertices[tri.Index[1]], { 0, 1, 0 }, source }, { vertices[tri.Index[2]], { 0, 0, 1 }, source } });
-        clipPolygon(poly, scratch, [](const glm::vec4& p) { return p.z + p.w; });
-        clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gx * p.w - p.x; });
-        clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gx * p.w + p.x; });
-        clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gy * p.w - p.y; });
-        clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gy * p.w + p.y; });
-        if (poly.size() < 3 || chunk.Clipped.size() + poly.size() >= ClippedIndexMask)
-        {
-          return; // nothing left (or beyond 2^24 clipped triangles in one chunk: not drawn)
-        }
-        const std::uint32_t first = static_cast<std::uint32_t>(chunk.Extra.size());
-        for (const ClippedVertex& v : poly)
-        {
-          chunk.Extra.push_back(v);
-          chunk.ExtraScreen.push_back(detail::projectVertex(v.Clip, vp)); // inside the clip planes now
-        }
-        for (std::uint32_t k = 1; k + 1 < poly.size(); ++k)
-        {
-          const Ref ref = ClippedBit | static_cast<Ref>(c) << ChunkShift | static_cast<Ref>(chunk.Clipped.size());
-          chunk.Clipped.push_back({ { first, first + k, first + k + 1 }, tri.Face });
-          bin(ref, chunk.ExtraScreen[first], chunk.ExtraScreen[first + k], chunk.ExtraScreen[first + k + 1]);
-        }
-      };
-
-      // Triangles past 2^29 are not drawn: their index would read as a flag.
-      const std::size_t last = std::min<std::size_t>(n, QuadBit);
-      const std::size_t begin = last * c / nChunks, end = last * (c + 1) / nChunks;
-      // Whether the vertices of triangles [t, t + 4) are all inside the frustum.
-      auto inView = [&](std::size_t t) {
-        if (!anyFlag)
-        {
-          return true;
-        }
-        std::uint8_t any = 0;
-        for (std::size_t k = t; k < t + 4; ++k)
-        {
-          any |= this->Flags[triangles[k].Index[0]] | this->Flags[triangles[k].Index[1]] |
-            this->Flags[triangles[k].Index[2]];
-        }
-        return any == 0;
-      };
-      for (std::size_t t = begin; t < end;)
-      {
-        const std::size_t blockEnd = std::min(end, ((t >> Options::BlockShift) + 1) << Options::BlockShift);
-        if (options.SkipBlocks && options.SkipBlocks[t >> Options::BlockShift])
-        {
-          t = blockEnd;
-          continue; // the caller's: a block that draws nothing
-        }
-        for (; t < blockEnd; ++t)
-        {
-#ifdef PHONG_RASTER_SSE2_COVERAGE
-          if (t + 4 <= blockEnd && inView(t))
-          {
-            binFour(t);
-            t += 3;
-            continue;
-          }
-#endif
-          const Triangle& tri = triangles[t];
-          if (anyFlag) // else every vertex is inside the frustum
-          {
-            const std::uint8_t fa = this->Flags[tri.Index[0]], fb_ = this->Flags[tri.Index[1]],
-                               fd = this->Flags[tri.Index[2]];
-            if (fa & fb_ & fd & ~NeedsClip)
+            for (int tx = tx0; tx <= tx1; ++tx)
             {
-              continue; // entirely outside one frustum plane
+              row[tx].push_back(ref);
             }
-            if ((fa | fb_ | fd) & NeedsClip)
+          }
+        };
+        // Culling, set-up and binning of one triangle of window-space vertices a, b, d.
+        auto bin = [&](Ref ref, const Screen& a, const Screen& b, const Screen& d)
+                     PHONG_RASTER_INLINE
+        {
+          const std::int64_t area = detail::edge(a.X, a.Y, b.X, b.Y, d.X, d.Y);
+          int box[4];
+          std::int32_t extent[2];
+          if (area == 0 || (area < 0 && options.CullBackFaces) ||
+            !pixelBox(a, b, d, fb.Width, fb.Height, box, extent))
+          {
+            return; // covers no sample, or culled
+          }
+          ref |= area < 0 ? BackBit : 0;
+          const bool quad = !(ref & ClippedBit) && box[2] - box[0] < 2 && box[3] - box[1] < 2 &&
+            extent[0] < detail::QuadExtent && extent[1] < detail::QuadExtent;
+          binBox(ref | (quad ? QuadBit : 0), box);
+        };
+#ifdef PHONG_RASTER_SSE2_COVERAGE
+        // Four consecutive draw triangles whose vertices are all inside the frustum: set up in
+        // SSE2 lanes (SetupLanes.h) when small, by bin() otherwise. Same bins, same order.
+        auto binFour = [&](std::size_t t)
+        {
+          const Screen* v[4][3];
+          for (int k = 0; k < 4; ++k)
+          {
+            const Triangle& tri = triangles[t + k];
+            for (int j = 0; j < 3; ++j)
             {
-              clipAndBin(t, tri);
+              v[k][j] = &this->Projected[tri.Index[j]];
+            }
+          }
+          detail::TriangleLanes lanes;
+          detail::setupLanes(v, static_cast<std::uint32_t>(t), fb.Width, fb.Height, this->TilesX,
+            options.CullBackFaces, lanes);
+          const int oneTile = lanes.Small & lanes.Drawn & lanes.OneTile; // the usual case
+          for (int todo = (~lanes.Small | lanes.Drawn) & 0xF; todo;
+               todo &= todo - 1) // lanes in order
+          {
+            const int k = __builtin_ctz(static_cast<unsigned>(todo));
+            if (!(lanes.Small >> k & 1))
+            {
+              bin(static_cast<Ref>(t + k), *v[k][0], *v[k][1], *v[k][2]);
               continue;
             }
+            const int box[4] = { lanes.X0[k], lanes.Y0[k], lanes.X1[k], lanes.Y1[k] };
+            if (oneTile >> k & 1)
+            {
+              ++binned;
+              minX = std::min(minX, box[0]);
+              minY = std::min(minY, box[1]);
+              maxX = std::max(maxX, box[2]);
+              maxY = std::max(maxY, box[3]);
+              chunk.Bins[static_cast<std::size_t>(lanes.Tile[k])].push_back(lanes.Ref[k]);
+              continue;
+            }
+            binBox(lanes.Ref[k], box);
           }
-          bin(static_cast<Ref>(t), this->Projected[tri.Index[0]], this->Projected[tri.Index[1]],
-            this->Projected[tri.Index[2]]);
+        };
+#endif
+
+        // A triangle crossing the near plane (or leaving the guard band): clipped in homogeneous
+        // space, where positions and vertex weights are linear, then fan-triangulated and binned.
+        auto clipAndBin = [&](std::size_t t, const Triangle& tri)
+        {
+          ++chunk.ClippedSources;
+          const std::uint32_t source = static_cast<std::uint32_t>(t);
+          poly.assign({ { vertices[tri.Index[0]], { 1, 0, 0 }, source },
+            { vertices[tri.Index[1]], { 0, 1, 0 }, source },
+            { vertices[tri.Index[2]], { 0, 0, 1 }, source } });
+          clipPolygon(poly, scratch, [](const glm::vec4& p) { return p.z + p.w; });
+          clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gx * p.w - p.x; });
+          clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gx * p.w + p.x; });
+          clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gy * p.w - p.y; });
+          clipPolygon(poly, scratch, [&](const glm::vec4& p) { return gy * p.w + p.y; });
+          if (poly.size() < 3 || chunk.Clipped.size() + poly.size() >= ClippedIndexMask)
+          {
+            return; // nothing left (or beyond 2^24 clipped triangles in one chunk: not drawn)
+          }
+          const std::uint32_t first = static_cast<std::uint32_t>(chunk.Extra.size());
+          for (const ClippedVertex& v : poly)
+          {
+            chunk.Extra.push_back(v);
+            chunk.ExtraScreen.push_back(
+              detail::projectVertex(v.Clip, vp)); // inside the clip planes now
+          }
+          for (std::uint32_t k = 1; k + 1 < poly.size(); ++k)
+          {
+            const Ref ref = ClippedBit | static_cast<Ref>(c) << ChunkShift |
+              static_cast<Ref>(chunk.Clipped.size());
+            chunk.Clipped.push_back({ { first, first + k, first + k + 1 }, tri.Face });
+            bin(ref, chunk.ExtraScreen[first], chunk.ExtraScreen[first + k],
+              chunk.ExtraScreen[first + k + 1]);
+          }
+        };
+
+        // Triangles past 2^29 are not drawn: their index would read as a flag.
+        const std::size_t last = std::min<std::size_t>(n, QuadBit);
+        const std::size_t begin = last * c / nChunks, end = last * (c + 1) / nChunks;
+        // Whether the vertices of triangles [t, t + 4) are all inside the frustum.
+        auto inView = [&](std::size_t t)
+        {
+          if (!anyFlag)
+          {
+            return true;
+          }
+          std::uint8_t any = 0;
+          for (std::size_t k = t; k < t + 4; ++k)
+          {
+            any |= this->Flags[triangles[k].Index[0]] | this->Flags[triangles[k].Index[1]] |
+              this->Flags[triangles[k].Index[2]];
+          }
+          return any == 0;
+        };
+        for (std::size_t t = begin; t < end;)
+        {
+          const std::size_t blockEnd =
+            std::min(end, ((t >> Options::BlockShift) + 1) << Options::BlockShift);
+          if (options.SkipBlocks && options.SkipBlocks[t >> Options::BlockShift])
+          {
+            t = blockEnd;
+            continue; // the caller's: a block that draws nothing
+          }
+          for (; t < blockEnd; ++t)
+          {
+#ifdef PHONG_RASTER_SSE2_COVERAGE
+            if (t + 4 <= blockEnd && inView(t))
+            {
+              binFour(t);
+              t += 3;
+              continue;
+            }
+#endif
+            const Triangle& tri = triangles[t];
+            if (anyFlag) // else every vertex is inside the frustum
+            {
+              const std::uint8_t fa = this->Flags[tri.Index[0]], fb_ = this->Flags[tri.Index[1]],
+                                 fd = this->Flags[tri.Index[2]];
+              if (fa & fb_ & fd & ~NeedsClip)
+              {
+                continue; // entirely outside one frustum plane
+              }
+              if ((fa | fb_ | fd) & NeedsClip)
+              {
+                clipAndBin(t, tri);
+                continue;
+              }
+            }
+            bin(static_cast<Ref>(t), this->Projected[tri.Index[0]], this->Projected[tri.Index[1]],
+              this->Projected[tri.Index[2]]);
+          }
         }
+        chunk.Binned = binned;
+        chunk.MinX = minX;
+        chunk.MinY = minY;
+        chunk.MaxX = maxX;
+        chunk.MaxY = maxY;
       }
-      chunk.Binned = binned;
-      chunk.MinX = minX;
-      chunk.MinY = minY;
-      chunk.MaxX = maxX;
-      chunk.MaxY = maxY;
-    }
-  });
+    });
 }
 
-std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangle>& triangles, int tile,
-  TileBuffers& tb, const Options& options) const
+std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangle>& triangles,
+  int tile, TileBuffers& tb, const Options& options) const
 {
   const int tx0 = (tile % this->TilesX) * TileSize, ty0 = (tile / this->TilesX) * TileSize;
-  const int tx1 = std::min(tx0 + TileSize, fb.Width) - 1, ty1 = std::min(ty0 + TileSize, fb.Height) - 1;
+  const int tx1 = std::min(tx0 + TileSize, fb.Width) - 1,
+            ty1 = std::min(ty0 + TileSize, fb.Height) - 1;
   tb.X0 = tx0;
   tb.Y0 = ty0;
   tb.MinX = tx1 + 1;
   tb.MinY = ty1 + 1;
   tb.MaxX = tb.MaxY = -1;
-  const auto binned = [tile](const Chunk& c) { return !c.Bins[static_cast<std::size_t>(tile)].empty(); };
+  const auto binned = [tile](const Chunk& c)
+  { return !c.Bins[static_cast<std::size_t>(tile)].empty(); };
   if (std::none_of(this->Chunks.begin(), this->Chunks.end(), binned))
   {
     return 0;
@@ -314,7 +335,8 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
   for (int y = ty0; y <= ty1; ++y) // this draw starts from the frame's depth, with no fragments
   {
     const std::size_t row = static_cast<std::size_t>(y - ty0) * TileSize;
-    std::copy_n(&fb.Depth[static_cast<std::size_t>(y) * fb.Width + tx0], tx1 - tx0 + 1, &tb.Depth[row]);
+    std::copy_n(
+      &fb.Depth[static_cast<std::size_t>(y) * fb.Width + tx0], tx1 - tx0 + 1, &tb.Depth[row]);
     std::fill_n(&tb.Triangle[row], tx1 - tx0 + 1, None);
   }
   constexpr std::int32_t half = 1 << (SubPixelBits - 1), one = 1 << SubPixelBits;
@@ -324,7 +346,8 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
   Ref* visibleRef = tb.Triangle.data();
   std::uint16_t* hits = fb.Hits.data();
   // The depth test of a covered sample and, when it passes, the visibility buffer.
-  auto store = [&](Ref ref, int x, int y, float l0, float l1, float z) {
+  auto store = [&](Ref ref, int x, int y, float l0, float l1, float z)
+  {
     if (options.CountHits)
     {
       ++hits[static_cast<std::size_t>(y) * fb.Width + x];
@@ -342,7 +365,8 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
     return true;
   };
   // The box shadeTile() scans: grown by the box of each triangle with a visible sample.
-  auto grow = [&](int x0, int y0, int x1, int y1) {
+  auto grow = [&](int x0, int y0, int x1, int y1)
+  {
     minX = std::min(minX, x0);
     minY = std::min(minY, y0);
     maxX = std::max(maxX, x1);
@@ -352,15 +376,17 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
   // Tiny triangles (QuadBit) wait in a batch of four and go through coverQuads() together; any
   // other triangle first flushes the batch, so samples still reach store() in submission order.
   detail::QuadBatch quads;
-  auto flushQuads = [&]() {
+  auto flushQuads = [&]()
+  {
     unsigned visible = 0;
-    detail::coverQuads(quads, tx0, ty0, tx1, ty1, [&](int lane, int x, int y, float l0, float l1, float z) {
-      visible |= store(quads.Ref[lane], x, y, l0, l1, z) ? 1u << lane : 0u;
-    });
+    detail::coverQuads(quads, tx0, ty0, tx1, ty1,
+      [&](int lane, int x, int y, float l0, float l1, float z)
+      { visible |= store(quads.Ref[lane], x, y, l0, l1, z) ? 1u << lane : 0u; });
     for (; visible; visible &= visible - 1)
     {
       const int lane = __builtin_ctz(visible);
-      grow(quads.X0[lane], quads.Y0[lane], quads.X0[lane] + quads.W[lane] - 1, quads.Y0[lane] + quads.H[lane] - 1);
+      grow(quads.X0[lane], quads.Y0[lane], quads.X0[lane] + quads.W[lane] - 1,
+        quads.Y0[lane] + quads.H[lane] - 1);
     }
   };
 #endif
@@ -375,7 +401,8 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
 #ifdef PHONG_RASTER_SSE2_COVERAGE
         const std::uint32_t* v = triangles[ref & TriangleMask].Index;
         const bool back = (ref & BackBit) != 0; // counter-clockwise for the edge functions
-        quads.add(ref, projected[v[0]], projected[back ? v[2] : v[1]], projected[back ? v[1] : v[2]]);
+        quads.add(
+          ref, projected[v[0]], projected[back ? v[2] : v[1]], projected[back ? v[1] : v[2]]);
         if (quads.Count == detail::QuadBatch::Lanes)
         {
           flushQuads();
@@ -392,8 +419,10 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
       const Resolved r = this->resolve(ref, triangles);
       // The pixel centres of the triangle's box within this tile (pixelBox(), clamped here).
       const Screen &q0 = *r.Q[0], &q1 = *r.Q[1], &q2 = *r.Q[2];
-      const std::int32_t minXs = std::min(std::min(q0.X, q1.X), q2.X), maxXs = std::max(std::max(q0.X, q1.X), q2.X);
-      const std::int32_t minYs = std::min(std::min(q0.Y, q1.Y), q2.Y), maxYs = std::max(std::max(q0.Y, q1.Y), q2.Y);
+      const std::int32_t minXs = std::min(std::min(q0.X, q1.X), q2.X),
+                         maxXs = std::max(std::max(q0.X, q1.X), q2.X);
+      const std::int32_t minYs = std::min(std::min(q0.Y, q1.Y), q2.Y),
+                         maxYs = std::max(std::max(q0.Y, q1.Y), q2.Y);
       const int x0 = std::max(tx0, (minXs - half + one - 1) >> SubPixelBits);
       const int y0 = std::max(ty0, (minYs - half + one - 1) >> SubPixelBits);
       const int x1 = std::min(tx1, (maxXs - half) >> SubPixelBits);
@@ -406,17 +435,20 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
       const detail::EdgeSetup edges(r.Q);
       float invArea = 0.0f; // only once a sample is covered: many small triangles cover none
       bool visible = false;
-      detail::coverBox(edges, x0, y0, x1, y1, [&](int x, int y, std::int64_t e0, std::int64_t e1) {
-        if (invArea == 0.0f)
+      detail::coverBox(edges, x0, y0, x1, y1,
+        [&](int x, int y, std::int64_t e0, std::int64_t e1)
         {
-          invArea = 1.0f / static_cast<float>(edges.at(2, edges.X[2], edges.Y[2])); // twice the area, > 0
-        }
-        // Screen-space barycentrics, then depth, affine in screen space.
-        const float l0 = static_cast<float>(e0) * invArea;
-        const float l1 = static_cast<float>(e1) * invArea;
-        const float l2 = 1.0f - l0 - l1;
-        visible |= store(ref, x, y, l0, l1, l0 * Z[0] + l1 * Z[1] + l2 * Z[2]);
-      });
+          if (invArea == 0.0f)
+          {
+            invArea =
+              1.0f / static_cast<float>(edges.at(2, edges.X[2], edges.Y[2])); // twice the area, > 0
+          }
+          // Screen-space barycentrics, then depth, affine in screen space.
+          const float l0 = static_cast<float>(e0) * invArea;
+          const float l1 = static_cast<float>(e1) * invArea;
+          const float l2 = 1.0f - l0 - l1;
+          visible |= store(ref, x, y, l0, l1, l0 * Z[0] + l1 * Z[1] + l2 * Z[2]);
+        });
       if (visible)
       {
         grow(x0, y0, x1, y1);

@@ -94,9 +94,10 @@ inline A interpolate(const A* attribute, const Fragment& f)
 struct Framebuffer
 {
   int Width = 0, Height = 0;
-  std::vector<float> Color;        ///< 3 floats per pixel, unclamped
-  std::vector<float> Depth;        ///< window depth in [0,1]; 1 where nothing was drawn
-  std::vector<std::int32_t> Face;  ///< face id of the visible fragment, −1 for background (if enabled)
+  std::vector<float> Color; ///< 3 floats per pixel, unclamped
+  std::vector<float> Depth; ///< window depth in [0,1]; 1 where nothing was drawn
+  std::vector<std::int32_t>
+    Face; ///< face id of the visible fragment, −1 for background (if enabled)
   std::vector<std::uint16_t> Hits; ///< fragments that passed coverage, when CountHits is set
   /// RGBA8 of Color as an 8-bit framebuffer holds it (phong::toByte), kept up to date by every
   /// fragment when enabled in resize(): what a display needs, without a conversion pass.
@@ -124,7 +125,10 @@ struct Framebuffer
   /// The pending clear within [x0, x1] × [y0, y1] (the draw's tiles call this), and the
   /// bookkeeping once clearPart() has covered every pixel.
   void clearPart(int x0, int y0, int x1, int y1);
-  void clearCompleted() { this->PendingX0 = this->PendingY0 = 0, this->PendingX1 = this->PendingY1 = -1; }
+  void clearCompleted()
+  {
+    this->PendingX0 = this->PendingY0 = 0, this->PendingX1 = this->PendingY1 = -1;
+  }
   bool clearIsPending() const { return this->PendingX0 <= this->PendingX1; }
 
 private:
@@ -170,8 +174,8 @@ public:
     const Shader& shader, const Options& options);
   /// The same with clip-space positions.
   template <typename Shader>
-  Statistics draw(Framebuffer& fb, const std::vector<glm::vec4>& clip, const std::vector<Triangle>& triangles,
-    const Shader& shader, const Options& options)
+  Statistics draw(Framebuffer& fb, const std::vector<glm::vec4>& clip,
+    const std::vector<Triangle>& triangles, const Shader& shader, const Options& options)
   {
     return this->draw(fb, Vertices::FromClip(clip), triangles, shader, options);
   }
@@ -205,23 +209,23 @@ public:
   /// facing is decided once, at set-up).
   using Ref = std::uint32_t;
   static constexpr Ref ClippedBit = 0x80000000u, BackBit = 0x40000000u;
-  static constexpr Ref IndexMask = BackBit - 1;               ///< chunk and index of a clipped one
+  static constexpr Ref IndexMask = BackBit - 1; ///< chunk and index of a clipped one
   /// A draw triangle whose pixel box (at most 2×2 centres) lies in one tile and whose extent
   /// is below detail::QuadExtent: the tile loop batches it without recomputing its box.
   static constexpr Ref QuadBit = 0x20000000u;
-  static constexpr Ref TriangleMask = QuadBit - 1;            ///< draw triangles: < 2^29
-  static constexpr int ChunkShift = 24;                       ///< ≤ 64 chunks
+  static constexpr Ref TriangleMask = QuadBit - 1; ///< draw triangles: < 2^29
+  static constexpr int ChunkShift = 24;            ///< ≤ 64 chunks
   static constexpr Ref ClippedIndexMask = (1u << ChunkShift) - 1;
-  static constexpr Ref None = 0xFFFFFFFFu;                    ///< no triangle (no such chunk)
+  static constexpr Ref None = 0xFFFFFFFFu; ///< no triangle (no such chunk)
 
   struct Chunk
   {
-    std::vector<Triangle> Clipped;                 ///< triangles made by clipping, over Extra
-    std::vector<ClippedVertex> Extra;              ///< vertices made by clipping
-    std::vector<Screen> ExtraScreen;               ///< and their window coordinates
-    std::vector<std::vector<Ref>> Bins;            ///< per tile, in submission order
-    std::size_t Binned = 0, ClippedSources = 0;    ///< triangles binned; triangles clipped
-    int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;  ///< union of its triangles' pixel boxes
+    std::vector<Triangle> Clipped;                ///< triangles made by clipping, over Extra
+    std::vector<ClippedVertex> Extra;             ///< vertices made by clipping
+    std::vector<Screen> ExtraScreen;              ///< and their window coordinates
+    std::vector<std::vector<Ref>> Bins;           ///< per tile, in submission order
+    std::size_t Binned = 0, ClippedSources = 0;   ///< triangles binned; triangles clipped
+    int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1; ///< union of its triangles' pixel boxes
   };
 
   /// A triangle as the edge functions see it: window-space vertices counter-clockwise, the
@@ -240,9 +244,9 @@ public:
   /// afterwards shades each pixel once, from L1/L2-resident buffers.
   struct TileBuffers
   {
-    int X0 = 0, Y0 = 0;                            ///< the tile's first pixel
-    int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;  ///< pixels that may hold a fragment
-    std::vector<float> Depth, L0, L1;              ///< TileSize² each, row by row
+    int X0 = 0, Y0 = 0;                           ///< the tile's first pixel
+    int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1; ///< pixels that may hold a fragment
+    std::vector<float> Depth, L0, L1;             ///< TileSize² each, row by row
     std::vector<Ref> Triangle;
   };
 
@@ -261,7 +265,7 @@ private:
 
   std::vector<Chunk> Chunks;
   tbb::enumerable_thread_specific<TileBuffers> Scratch; ///< one visibility buffer per thread
-  std::vector<Screen> Projected; ///< window coordinates of the draw's vertices, once each
+  std::vector<Screen> Projected;   ///< window coordinates of the draw's vertices, once each
   std::vector<std::uint8_t> Flags; ///< their outcodes and NeedsClip
   int TilesX = 0, TilesY = 0;
 };

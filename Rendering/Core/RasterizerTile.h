@@ -22,8 +22,14 @@ struct DenormalsAreZero
 {
 #ifdef PHONG_RASTER_HAS_MXCSR
   unsigned int Saved = _mm_getcsr();
-  DenormalsAreZero() { _mm_setcsr(this->Saved | 0x8040u); } // FTZ | DAZ
-  ~DenormalsAreZero() { _mm_setcsr(this->Saved); }
+  DenormalsAreZero()
+  {
+    _mm_setcsr(this->Saved | 0x8040u);
+  } // FTZ | DAZ
+  ~DenormalsAreZero()
+  {
+    _mm_setcsr(this->Saved);
+  }
 #endif
 };
 
@@ -61,8 +67,8 @@ inline std::int64_t fillBias(std::int64_t ax, std::int64_t ay, std::int64_t bx, 
 } // namespace detail
 
 template <typename Shader>
-Statistics Rasterizer::draw(Framebuffer& fb, const Vertices& vertices, const std::vector<Triangle>& triangles,
-  const Shader& shader, const Options& options)
+Statistics Rasterizer::draw(Framebuffer& fb, const Vertices& vertices,
+  const std::vector<Triangle>& triangles, const Shader& shader, const Options& options)
 {
   this->setup(fb, vertices, triangles, options);
   Statistics stats;
@@ -85,20 +91,23 @@ Statistics Rasterizer::draw(Framebuffer& fb, const Vertices& vertices, const std
   std::vector<std::size_t> fragments(static_cast<std::size_t>(nTiles), 0);
 
   const bool clear = fb.clearIsPending();
-  tbb::parallel_for(tbb::blocked_range<int>(0, nTiles, 1), [&](const tbb::blocked_range<int>& r) {
-    detail::DenormalsAreZero ftz;
-    TileBuffers& tb = this->Scratch.local();
-    for (int tile = r.begin(); tile != r.end(); ++tile)
+  tbb::parallel_for(tbb::blocked_range<int>(0, nTiles, 1),
+    [&](const tbb::blocked_range<int>& r)
     {
-      if (clear) // the frame's clear, while this tile is about to be in cache anyway
+      detail::DenormalsAreZero ftz;
+      TileBuffers& tb = this->Scratch.local();
+      for (int tile = r.begin(); tile != r.end(); ++tile)
       {
-        const int x0 = (tile % this->TilesX) * TileSize, y0 = (tile / this->TilesX) * TileSize;
-        fb.clearPart(x0, y0, x0 + TileSize - 1, y0 + TileSize - 1);
+        if (clear) // the frame's clear, while this tile is about to be in cache anyway
+        {
+          const int x0 = (tile % this->TilesX) * TileSize, y0 = (tile / this->TilesX) * TileSize;
+          fb.clearPart(x0, y0, x0 + TileSize - 1, y0 + TileSize - 1);
+        }
+        fragments[static_cast<std::size_t>(tile)] =
+          this->rasterizeTile(fb, triangles, tile, tb, options);
+        this->shadeTile(fb, triangles, tb, shader);
       }
-      fragments[static_cast<std::size_t>(tile)] = this->rasterizeTile(fb, triangles, tile, tb, options);
-      this->shadeTile(fb, triangles, tb, shader);
-    }
-  });
+    });
   if (clear)
   {
     fb.clearCompleted(); // every tile has done its part
@@ -110,12 +119,14 @@ Statistics Rasterizer::draw(Framebuffer& fb, const Vertices& vertices, const std
   return stats;
 }
 
-inline Rasterizer::Resolved Rasterizer::resolve(Ref ref, const std::vector<Triangle>& triangles) const
+inline Rasterizer::Resolved Rasterizer::resolve(
+  Ref ref, const std::vector<Triangle>& triangles) const
 {
   Resolved r;
   const bool clipped = (ref & ClippedBit) != 0;
   r.ClippedIn = clipped ? &this->Chunks[(ref & IndexMask) >> ChunkShift] : nullptr;
-  const Triangle& t = clipped ? r.ClippedIn->Clipped[ref & ClippedIndexMask] : triangles[ref & TriangleMask];
+  const Triangle& t =
+    clipped ? r.ClippedIn->Clipped[ref & ClippedIndexMask] : triangles[ref & TriangleMask];
   const Screen* screen = clipped ? r.ClippedIn->ExtraScreen.data() : this->Projected.data();
   r.Front = !(ref & BackBit);
   r.Index[0] = t.Index[0];
@@ -130,8 +141,8 @@ inline Rasterizer::Resolved Rasterizer::resolve(Ref ref, const std::vector<Trian
 }
 
 template <typename Shader>
-void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangles, const TileBuffers& tb,
-  const Shader& shader) const
+void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangles,
+  const TileBuffers& tb, const Shader& shader) const
 {
   const bool bytes = !fb.Bytes.empty(), faces = !fb.Face.empty();
   // Visible fragments in batches: shade a batch, then write it.
@@ -140,7 +151,8 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
   std::size_t pixels[ShadeBatch];
   float depths[ShadeBatch];
   int n = 0;
-  auto flush = [&]() {
+  auto flush = [&]()
+  {
     detail::shadeBatch(shader, f, n, colors, 0);
     for (int j = 0; j < n; ++j)
     {

@@ -27,14 +27,14 @@ struct TriangleLanes
   int Back = 0;    ///< bit k: clockwise on screen
   int OneTile = 0; ///< bit k: its box lies in one tile
   int Quad = 0;    ///< bit k: Rasterizer::QuadBit
-  alignas(16) std::uint32_t Ref[4];   ///< first + k with BackBit and QuadBit as set up
-  alignas(16) std::int32_t Tile[4];   ///< index of the tile of a OneTile lane
+  alignas(16) std::uint32_t Ref[4]; ///< first + k with BackBit and QuadBit as set up
+  alignas(16) std::int32_t Tile[4]; ///< index of the tile of a OneTile lane
 };
 
 /// Sets up the draw triangles first … first + 3, vertices v[k][0..2], on a width × height
 /// screen of tilesX tiles a row.
-inline void setupLanes(const Rasterizer::Screen* const v[4][3], std::uint32_t first, int width, int height,
-  int tilesX, bool cullBackFaces, TriangleLanes& out)
+inline void setupLanes(const Rasterizer::Screen* const v[4][3], std::uint32_t first, int width,
+  int height, int tilesX, bool cullBackFaces, TriangleLanes& out)
 {
   auto bits = [](__m128i mask) { return _mm_movemask_ps(_mm_castsi128_ps(mask)); };
   __m128i x[3], y[3];
@@ -46,12 +46,13 @@ inline void setupLanes(const Rasterizer::Screen* const v[4][3], std::uint32_t fi
   const BoxLanes box = pixelBoxLanes(x, y, 0, 0, width - 1, height - 1); // clamped to the screen
   const __m128i x0 = box.X0, y0 = box.Y0, x1 = box.X1, y1 = box.Y1;
   const __m128i extent = _mm_set1_epi32(QuadExtent);
-  const __m128i small = _mm_and_si128(_mm_cmplt_epi32(box.ExtentX, extent), _mm_cmplt_epi32(box.ExtentY, extent));
+  const __m128i small =
+    _mm_and_si128(_mm_cmplt_epi32(box.ExtentX, extent), _mm_cmplt_epi32(box.ExtentY, extent));
 
   // edge(a, b, d): (bx − ax)(dy − ay) − (by − ay)(dx − ax), exact in float for small lanes.
   auto diff = [](__m128i p, __m128i q) { return _mm_cvtepi32_ps(_mm_sub_epi32(p, q)); };
-  const __m128 area = _mm_sub_ps(_mm_mul_ps(diff(x[1], x[0]), diff(y[2], y[0])),
-    _mm_mul_ps(diff(y[1], y[0]), diff(x[2], x[0])));
+  const __m128 area = _mm_sub_ps(
+    _mm_mul_ps(diff(x[1], x[0]), diff(y[2], y[0])), _mm_mul_ps(diff(y[1], y[0]), diff(x[2], x[0])));
   const __m128i zeroArea = _mm_castps_si128(_mm_cmpeq_ps(area, _mm_setzero_ps()));
   const __m128i back = _mm_castps_si128(_mm_cmplt_ps(area, _mm_setzero_ps()));
 
@@ -62,17 +63,21 @@ inline void setupLanes(const Rasterizer::Screen* const v[4][3], std::uint32_t fi
     rejected = _mm_or_si128(rejected, back);
   }
   const int ts = Rasterizer::TileShift;
-  const __m128i oneTile = _mm_and_si128(_mm_cmpeq_epi32(_mm_srai_epi32(x0, ts), _mm_srai_epi32(x1, ts)),
-    _mm_cmpeq_epi32(_mm_srai_epi32(y0, ts), _mm_srai_epi32(y1, ts)));
+  const __m128i oneTile =
+    _mm_and_si128(_mm_cmpeq_epi32(_mm_srai_epi32(x0, ts), _mm_srai_epi32(x1, ts)),
+      _mm_cmpeq_epi32(_mm_srai_epi32(y0, ts), _mm_srai_epi32(y1, ts)));
   const __m128i two = _mm_set1_epi32(2);
   const __m128i quad = _mm_and_si128(_mm_and_si128(small, oneTile),
-    _mm_and_si128(_mm_cmplt_epi32(_mm_sub_epi32(x1, x0), two), _mm_cmplt_epi32(_mm_sub_epi32(y1, y0), two)));
+    _mm_and_si128(
+      _mm_cmplt_epi32(_mm_sub_epi32(x1, x0), two), _mm_cmplt_epi32(_mm_sub_epi32(y1, y0), two)));
 
   // The refs as binned, and the tile of one-tile lanes: ty·tilesX + tx, exact in float.
-  const __m128i refs = _mm_or_si128(_mm_add_epi32(_mm_set1_epi32(static_cast<int>(first)), _mm_setr_epi32(0, 1, 2, 3)),
-    _mm_or_si128(_mm_and_si128(back, _mm_set1_epi32(static_cast<int>(Rasterizer::BackBit))),
-      _mm_and_si128(quad, _mm_set1_epi32(static_cast<int>(Rasterizer::QuadBit)))));
-  const __m128 tile = _mm_add_ps(_mm_mul_ps(_mm_cvtepi32_ps(_mm_srai_epi32(y0, ts)), _mm_set1_ps(static_cast<float>(tilesX))),
+  const __m128i refs =
+    _mm_or_si128(_mm_add_epi32(_mm_set1_epi32(static_cast<int>(first)), _mm_setr_epi32(0, 1, 2, 3)),
+      _mm_or_si128(_mm_and_si128(back, _mm_set1_epi32(static_cast<int>(Rasterizer::BackBit))),
+        _mm_and_si128(quad, _mm_set1_epi32(static_cast<int>(Rasterizer::QuadBit)))));
+  const __m128 tile = _mm_add_ps(
+    _mm_mul_ps(_mm_cvtepi32_ps(_mm_srai_epi32(y0, ts)), _mm_set1_ps(static_cast<float>(tilesX))),
     _mm_cvtepi32_ps(_mm_srai_epi32(x0, ts)));
   _mm_store_si128(reinterpret_cast<__m128i*>(out.Ref), refs);
   _mm_store_si128(reinterpret_cast<__m128i*>(out.Tile), _mm_cvttps_epi32(tile));

@@ -78,13 +78,14 @@ int main(int argc, char* argv[])
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const int width = quick ? 320 : 1920, height = quick ? 180 : 1080, frames = quick ? 1 : 7;
   const phong::report::ReportScene scene;
-  std::printf("Adaptive shading benchmark, %dx%d, VTK-compatible equation, tolerance 0.5/255, median of %d "
-              "frames (ms: vertex stage + decision + rasterise and shade)\n\n",
+  std::printf(
+    "Adaptive shading benchmark, %dx%d, VTK-compatible equation, tolerance 0.5/255, median of %d "
+    "frames (ms: vertex stage + decision + rasterise and shade)\n\n",
     width, height, frames);
-  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s | %9s %9s\n", "scene", "triangles", "Gouraud",
-    "adaptive", "Phong", "A/P", "A/G", "per-pixel", "per-pixel", "decision", "max|A-P|");
-  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s | %9s %9s\n", "", "", "ms", "ms", "ms", "", "",
-    "triangles", "pixels", "ms", "x255");
+  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s | %9s %9s\n", "scene", "triangles",
+    "Gouraud", "adaptive", "Phong", "A/P", "A/G", "per-pixel", "per-pixel", "decision", "max|A-P|");
+  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s | %9s %9s\n", "", "", "ms", "ms", "ms",
+    "", "", "triangles", "pixels", "ms", "x255");
   struct Case
   {
     std::string Name;
@@ -132,14 +133,15 @@ int main(int argc, char* argv[])
     const Renderer::Report& r = a.Report;
     const double triShare = double(r.AdaptivePhongTriangles) /
       double(std::max<std::size_t>(1, r.AdaptivePhongTriangles + r.AdaptiveGouraudTriangles));
-    const double pixShare =
-      double(r.AdaptivePhongPixels) / double(std::max<std::size_t>(1, r.AdaptivePhongPixels + r.AdaptiveGouraudPixels));
-    std::printf("%-22s %9zu | %8.2f %8.2f %8.2f | %7.2f %7.2f | %9.1f%% %9.1f%% | %9.2f %9.3f\n", c.Name.c_str(),
-      r.Triangles, g.Ms, a.Ms, p.Ms, a.Ms / p.Ms, a.Ms / g.Ms, 100 * triShare, 100 * pixShare,
-      r.AdaptiveDecisionMs, 255 * maxDiff);
+    const double pixShare = double(r.AdaptivePhongPixels) /
+      double(std::max<std::size_t>(1, r.AdaptivePhongPixels + r.AdaptiveGouraudPixels));
+    std::printf("%-22s %9zu | %8.2f %8.2f %8.2f | %7.2f %7.2f | %9.1f%% %9.1f%% | %9.2f %9.3f\n",
+      c.Name.c_str(), r.Triangles, g.Ms, a.Ms, p.Ms, a.Ms / p.Ms, a.Ms / g.Ms, 100 * triShare,
+      100 * pixShare, r.AdaptiveDecisionMs, 255 * maxDiff);
   }
-  std::printf("\nA/P, A/G: adaptive's time over Phong's and Gouraud's; per-pixel: share of the triangles "
-              "(of drawn blocks) and of the shaded pixels ADAPTIVE draws per pixel; max|A-P| in 1/255 "
-              "(the tolerance is 0.5).\n");
+  std::printf(
+    "\nA/P, A/G: adaptive's time over Phong's and Gouraud's; per-pixel: share of the triangles "
+    "(of drawn blocks) and of the shaded pixels ADAPTIVE draws per pixel; max|A-P| in 1/255 "
+    "(the tolerance is 0.5).\n");
   return 0;
 }

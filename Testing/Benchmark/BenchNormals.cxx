@@ -56,7 +56,8 @@ struct Row
 int main(int argc, char* argv[])
 {
   const bool quick = argc > 1 && !std::strcmp(argv[1], "--quick");
-  const std::vector<int> thetas = quick ? std::vector<int>{ 100 } : std::vector<int>{ 100, 316, 708 };
+  const std::vector<int> thetas =
+    quick ? std::vector<int>{ 100 } : std::vector<int>{ 100, 316, 708 };
   const int reps = quick ? 1 : 3;
   std::printf("PhongShading benchmark (best of %d; %u hardware threads; ParaView's VTK is -O0)\n",
     reps, std::thread::hardware_concurrency());
@@ -94,36 +95,43 @@ int main(int argc, char* argv[])
     reference->ConsistencyOff();
     reference->SplittingOff();
     reference->ComputeCellNormalsOff();
-    row.vtkNormals = Best(reps, [&] { reference->Modified(); }, [&] { reference->Update(); });
+    row.vtkNormals = Best(
+      reps, [&] { reference->Modified(); }, [&] { reference->Update(); });
 
     // OpenMesh's floor: add every face, then its own update_normals (single-threaded).
     vtkTypeInt64Array* conn = sphere->GetPolys()->GetConnectivityArray64();
     const vtkIdType nPts = sphere->GetNumberOfPoints();
     std::vector<TriMesh> meshes(reps);
     int which = 0;
-    row.omBuild = Best(reps, [] {}, [&] {
-      TriMesh& m = meshes[which++];
-      m.reserve(nPts, 3 * row.triangles / 2, row.triangles);
-      for (vtkIdType i = 0; i < nPts; ++i)
+    row.omBuild = Best(
+      reps, [] {},
+      [&]
       {
-        double p[3];
-        sphere->GetPoint(i, p);
-        m.add_vertex(TriMesh::Point(p[0], p[1], p[2]));
-      }
-      const vtkTypeInt64* c = conn->GetPointer(0);
-      for (vtkIdType f = 0; f < row.triangles; ++f)
-      {
-        m.add_face(TriMesh::VertexHandle(int(c[3 * f])), TriMesh::VertexHandle(int(c[3 * f + 1])),
-          TriMesh::VertexHandle(int(c[3 * f + 2])));
-      }
-    });
+        TriMesh& m = meshes[which++];
+        m.reserve(nPts, 3 * row.triangles / 2, row.triangles);
+        for (vtkIdType i = 0; i < nPts; ++i)
+        {
+          double p[3];
+          sphere->GetPoint(i, p);
+          m.add_vertex(TriMesh::Point(p[0], p[1], p[2]));
+        }
+        const vtkTypeInt64* c = conn->GetPointer(0);
+        for (vtkIdType f = 0; f < row.triangles; ++f)
+        {
+          m.add_face(TriMesh::VertexHandle(int(c[3 * f])), TriMesh::VertexHandle(int(c[3 * f + 1])),
+            TriMesh::VertexHandle(int(c[3 * f + 2])));
+        }
+      });
     which = 0;
-    row.omNormals = Best(reps, [] {}, [&] {
-      TriMesh& m = meshes[which++];
-      m.request_face_normals();
-      m.request_vertex_normals();
-      m.update_normals();
-    });
+    row.omNormals = Best(
+      reps, [] {},
+      [&]
+      {
+        TriMesh& m = meshes[which++];
+        m.request_face_normals();
+        m.request_vertex_normals();
+        m.update_normals();
+      });
     rows.push_back(row);
   }
 
@@ -132,15 +140,17 @@ int main(int argc, char* argv[])
     "OM build", "OM norm", "cold/vtk", "cold/OM");
   for (const Row& r : rows)
   {
-    std::printf("%10lld | %9.1f %9.1f | %9.2f %9.2f | %9.1f %9.2f | %12.1f | %9.1f %9.1f | %8.2f %8.2f\n",
+    std::printf(
+      "%10lld | %9.1f %9.1f | %9.2f %9.2f | %9.1f %9.2f | %12.1f | %9.1f %9.1f | %8.2f %8.2f\n",
       static_cast<long long>(r.triangles), r.cold1, r.cold2, r.relight1, r.relight2, r.flatCold,
       r.flatRelight, r.vtkNormals, r.omBuild, r.omNormals, r.cold2 / r.vtkNormals,
       r.cold2 / (r.omBuild + r.omNormals));
   }
-  std::printf("\ncold = Gouraud intensity filter from scratch (conversion + OpenMesh build + vertex\n"
-              "normals + intensities under the default headlight); relit = lighting changed\n"
-              "only; vtkPDNormals = vtkPolyDataNormals, Consistency and Splitting off; OM = OpenMesh\n"
-              "add_face for every face of a TriMesh and its update_normals. Ratios use the\n"
-              "2-thread cold run.\n");
+  std::printf(
+    "\ncold = Gouraud intensity filter from scratch (conversion + OpenMesh build + vertex\n"
+    "normals + intensities under the default headlight); relit = lighting changed\n"
+    "only; vtkPDNormals = vtkPolyDataNormals, Consistency and Splitting off; OM = OpenMesh\n"
+    "add_face for every face of a TriMesh and its update_normals. Ratios use the\n"
+    "2-thread cold run.\n");
   return 0;
 }

@@ -29,7 +29,8 @@ struct Timing
 };
 
 /// Median whole-Render() time (and the pass's own times) over `frames` after 2 warm-up frames.
-Timing Measure(vtkPolyDataMapper* mapper, int width, int height, int msaa, vtkSoftwarePhongPass* pass, int frames)
+Timing Measure(vtkPolyDataMapper* mapper, int width, int height, int msaa,
+  vtkSoftwarePhongPass* pass, int frames)
 {
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
@@ -54,7 +55,8 @@ Timing Measure(vtkPolyDataMapper* mapper, int width, int height, int msaa, vtkSo
     const auto t0 = std::chrono::steady_clock::now();
     window->Render();
     window->WaitForCompletion(); // llvmpipe draws asynchronously: time the finished frame
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (f >= 2)
     {
       render.push_back(ms);
@@ -62,7 +64,8 @@ Timing Measure(vtkPolyDataMapper* mapper, int width, int height, int msaa, vtkSo
       upload.push_back(pass ? pass->GetLastUploadTime() : 0);
     }
   }
-  auto median = [](std::vector<double> v) {
+  auto median = [](std::vector<double> v)
+  {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
@@ -74,7 +77,8 @@ int main(int argc, char* argv[])
 {
   const bool quick = argc > 1 && !std::strcmp(argv[1], "--quick");
   const int width = quick ? 640 : 1920, height = quick ? 360 : 1080, frames = quick ? 1 : 11;
-  const std::vector<int> thetas = quick ? std::vector<int>{ 100 } : std::vector<int>{ 100, 300, 708 };
+  const std::vector<int> thetas =
+    quick ? std::vector<int>{ 100 } : std::vector<int>{ 100, 300, 708 };
   std::printf("Render benchmark, %dx%d, median of %d frames (ms); VTK on Mesa llvmpipe\n\n", width,
     height, frames);
   std::printf("%10s | %10s %10s | %10s %10s | %9s %9s %9s | %9s %9s\n", "triangles", "VTK MSAA0",
@@ -97,12 +101,13 @@ int main(int argc, char* argv[])
       vtkNew<vtkSoftwarePhongPass> p;
       pass[threads - 1] = Measure(mapper, width, height, 0, p, frames);
     }
-    std::printf("%10lld | %10.1f %10.1f | %10.1f %10.1f | %9.1f %9.1f %9.1f | %9.2f %9.2f\n", triangles,
-      vtk0.Render, vtk8.Render, pass[1].Render, pass[0].Render, pass[1].CPU, pass[1].CPUMin, pass[1].Upload,
-      vtk0.Render / pass[1].Render, vtk8.Render / pass[1].Render);
+    std::printf("%10lld | %10.1f %10.1f | %10.1f %10.1f | %9.1f %9.1f %9.1f | %9.2f %9.2f\n",
+      triangles, vtk0.Render, vtk8.Render, pass[1].Render, pass[0].Render, pass[1].CPU,
+      pass[1].CPUMin, pass[1].Upload, vtk0.Render / pass[1].Render, vtk8.Render / pass[1].Render);
   }
-  std::printf("\npass = whole Render() with vtkSoftwarePhongPass (per-pixel Phong, VTK-compatible);\n"
-              "CPU = its vertex stage + rasterise + shade (median, and the fastest frame);\n"
-              "upload = bytes + textures + quad.\n");
+  std::printf(
+    "\npass = whole Render() with vtkSoftwarePhongPass (per-pixel Phong, VTK-compatible);\n"
+    "CPU = its vertex stage + rasterise + shade (median, and the fastest frame);\n"
+    "upload = bytes + textures + quad.\n");
   return 0;
 }

@@ -115,12 +115,15 @@ inline double Measured(const phong::Vec3<double>& d, const phong::Vec3<LD>& ref,
 {
   double err = 0;
   finite = true;
-  const LD scale = std::max(LD(1), std::max({ std::fabs(ref.x), std::fabs(ref.y), std::fabs(ref.z) }));
+  const LD scale =
+    std::max(LD(1), std::max({ std::fabs(ref.x), std::fabs(ref.y), std::fabs(ref.z) }));
   for (int k = 0; k < 3; ++k)
   {
     finite = finite && std::isfinite(d[k]);
     const double rounded = static_cast<double>(ref[k]); // the correctly rounded double answer
-    const double diff = (std::isinf(rounded) && rounded == d[k]) ? 0.0 : double(std::fabs(LD(d[k]) - LD(rounded)) / scale);
+    const double diff = (std::isinf(rounded) && rounded == d[k])
+      ? 0.0
+      : double(std::fabs(LD(d[k]) - LD(rounded)) / scale);
     err = std::max(err, std::isnan(diff) ? std::numeric_limits<double>::infinity() : diff);
   }
   return err;

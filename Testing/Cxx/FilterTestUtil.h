@@ -13,6 +13,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkIntArray.h"
 #include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
@@ -24,15 +25,14 @@
 #include "vtkStripper.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkLightCollection.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -50,11 +50,13 @@ struct Messages
   explicit Messages(vtkObject* o)
   {
     cb->SetClientData(this);
-    cb->SetCallback([](vtkObject*, unsigned long id, void* self, void* data) {
-      auto* m = static_cast<Messages*>(self);
-      (id == vtkCommand::ErrorEvent ? m->errors : m->warnings)++;
-      m->last = data ? static_cast<const char*>(data) : "";
-    });
+    cb->SetCallback(
+      [](vtkObject*, unsigned long id, void* self, void* data)
+      {
+        auto* m = static_cast<Messages*>(self);
+        (id == vtkCommand::ErrorEvent ? m->errors : m->warnings)++;
+        m->last = data ? static_cast<const char*>(data) : "";
+      });
     o->AddObserver(vtkCommand::ErrorEvent, cb);
     o->AddObserver(vtkCommand::WarningEvent, cb);
   }

@@ -37,7 +37,8 @@ inline bool Owns(long long dx, long long dy)
 /// Whether the centre of pixel (x, y) lies in t under the top-left rule.
 inline bool Covers(const Tri& t, int x, int y)
 {
-  const long long px = static_cast<long long>(x) * Sub + Sub / 2, py = static_cast<long long>(y) * Sub + Sub / 2;
+  const long long px = static_cast<long long>(x) * Sub + Sub / 2,
+                  py = static_cast<long long>(y) * Sub + Sub / 2;
   long long X[3] = { t.X[0], t.X[1], t.X[2] }, Y[3] = { t.Y[0], t.Y[1], t.Y[2] };
   const long long area = Area2(t);
   if (area == 0)
@@ -74,7 +75,8 @@ struct Pixel
 inline Pixel Reference(const std::vector<Tri>& tris, int x, int y, bool cullBack = false)
 {
   Pixel r;
-  const long long px = static_cast<long long>(x) * Sub + Sub / 2, py = static_cast<long long>(y) * Sub + Sub / 2;
+  const long long px = static_cast<long long>(x) * Sub + Sub / 2,
+                  py = static_cast<long long>(y) * Sub + Sub / 2;
   for (std::size_t i = 0; i < tris.size(); ++i)
   {
     // Cheap reject by the triangle's box before the exact test.
@@ -97,7 +99,8 @@ inline Pixel Reference(const std::vector<Tri>& tris, int x, int y, bool cullBack
 
 /// Reference() at every pixel of a width × height screen (row by row, bottom first), the same
 /// answers in one pass per triangle over its pixel box: what a fuzzer can afford per input.
-inline std::vector<Pixel> ReferenceImage(const std::vector<Tri>& tris, int width, int height, bool cullBack = false)
+inline std::vector<Pixel> ReferenceImage(
+  const std::vector<Tri>& tris, int width, int height, bool cullBack = false)
 {
   std::vector<Pixel> image(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
   // Floor of v / Sub for negative v too.
@@ -110,10 +113,14 @@ inline std::vector<Pixel> ReferenceImage(const std::vector<Tri>& tris, int width
       continue;
     }
     // Pixels whose centre x·Sub + Sub/2 lies in [min, max].
-    const long long x0 = std::max(0LL, floorDiv(std::min({ t.X[0], t.X[1], t.X[2] }) - Sub / 2 + Sub - 1));
-    const long long y0 = std::max(0LL, floorDiv(std::min({ t.Y[0], t.Y[1], t.Y[2] }) - Sub / 2 + Sub - 1));
-    const long long x1 = std::min<long long>(width - 1, floorDiv(std::max({ t.X[0], t.X[1], t.X[2] }) - Sub / 2));
-    const long long y1 = std::min<long long>(height - 1, floorDiv(std::max({ t.Y[0], t.Y[1], t.Y[2] }) - Sub / 2));
+    const long long x0 =
+      std::max(0LL, floorDiv(std::min({ t.X[0], t.X[1], t.X[2] }) - Sub / 2 + Sub - 1));
+    const long long y0 =
+      std::max(0LL, floorDiv(std::min({ t.Y[0], t.Y[1], t.Y[2] }) - Sub / 2 + Sub - 1));
+    const long long x1 =
+      std::min<long long>(width - 1, floorDiv(std::max({ t.X[0], t.X[1], t.X[2] }) - Sub / 2));
+    const long long y1 =
+      std::min<long long>(height - 1, floorDiv(std::max({ t.Y[0], t.Y[1], t.Y[2] }) - Sub / 2));
     for (long long y = y0; y <= y1; ++y)
     {
       for (long long x = x0; x <= x1; ++x)
@@ -122,7 +129,8 @@ inline std::vector<Pixel> ReferenceImage(const std::vector<Tri>& tris, int width
         {
           continue;
         }
-        Pixel& r = image[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
+        Pixel& r = image[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+          static_cast<std::size_t>(x)];
         ++r.Hits;
         if (t.Z <= r.Depth) // LEQUAL, in submission order
         {
@@ -169,6 +177,9 @@ inline Draw MakeDraw(const std::vector<Tri>& tris, int width, int height, float 
 struct PositionShader
 {
   const std::vector<glm::vec3>* P;
-  glm::vec3 operator()(const phong::raster::Fragment& f) const { return phong::raster::interpolate(this->P->data(), f); }
+  glm::vec3 operator()(const phong::raster::Fragment& f) const
+  {
+    return phong::raster::interpolate(this->P->data(), f);
+  }
 };
 } // namespace raster_reference

@@ -47,7 +47,8 @@ Result Draw(vtkRenderer* renderer, int shading, double tolerance, bool vtkCompat
   s.AdaptiveTolerance = tolerance;
   s.VTKCompatible = vtkCompatible;
   s.BlinnPhong = blinn;
-  if (decideEverywhere) // the bound on every mesh, however fine (else many triangles per pixel: PHONG)
+  if (decideEverywhere) // the bound on every mesh, however fine (else many triangles per pixel:
+                        // PHONG)
   {
     s.AdaptiveMaxTrianglesPerPixel = 1e30;
   }
@@ -115,8 +116,10 @@ struct RandomScene
       p->SetDiffuseColor(0.5 + 0.5 * u(rng), 0.5 + 0.5 * u(rng), 0.5 + 0.5 * u(rng));
       this->Renderer->AddActor(actor);
     }
-    const int kind = int(5 * u(rng)); // 0 headlight only, 1 directional, 2 positional, 3 spot, 4 all
-    auto addLight = [&](int k) {
+    const int kind =
+      int(5 * u(rng)); // 0 headlight only, 1 directional, 2 positional, 3 spot, 4 all
+    auto addLight = [&](int k)
+    {
       vtkNew<vtkLight> l;
       l->SetIntensity(0.5 + 0.5 * u(rng));
       if (k == 0)
@@ -156,8 +159,8 @@ struct RandomScene
     camera->SetViewAngle(40);
     camera->SetClippingRange(1, 8);
     char text[200];
-    std::snprintf(text, sizeof text, "segments %d/%d, n %.1f, lights kind %d, %s", s1, s2, shininess, kind,
-      this->VTKCompatible ? "VTK" : (this->Blinn ? "Blinn" : "textbook"));
+    std::snprintf(text, sizeof text, "segments %d/%d, n %.1f, lights kind %d, %s", s1, s2,
+      shininess, kind, this->VTKCompatible ? "VTK" : (this->Blinn ? "Blinn" : "textbook"));
     this->Describe = text;
   }
 };
@@ -172,8 +175,10 @@ TEST(AdaptiveShading, WithinToleranceOfPhongOverRandomScenes)
   {
     const double tolerance = (i % 3 == 2 ? 4.0 : 0.5) / 255.0; // the default, and a looser one
     RandomScene scene(rng);
-    const Result p = Draw(scene.Renderer, Renderer::PHONG, tolerance, scene.VTKCompatible, scene.Blinn);
-    const Result a = Draw(scene.Renderer, Renderer::ADAPTIVE, tolerance, scene.VTKCompatible, scene.Blinn);
+    const Result p =
+      Draw(scene.Renderer, Renderer::PHONG, tolerance, scene.VTKCompatible, scene.Blinn);
+    const Result a =
+      Draw(scene.Renderer, Renderer::ADAPTIVE, tolerance, scene.VTKCompatible, scene.Blinn);
     ASSERT_EQ(p.Depth, a.Depth) << scene.Describe;
     const double difference = MaxDifference(a, p);
     EXPECT_LE(difference, tolerance) << scene.Describe;
@@ -183,9 +188,11 @@ TEST(AdaptiveShading, WithinToleranceOfPhongOverRandomScenes)
     gouraudPixels += a.Report.AdaptiveGouraudPixels;
     phongPixels += a.Report.AdaptivePhongPixels;
     // Shaded fragments (the visible ones) are at most the rasterised ones (depth-test passes).
-    EXPECT_LE(a.Report.AdaptiveGouraudPixels + a.Report.AdaptivePhongPixels, a.Report.Fragments) << scene.Describe;
+    EXPECT_LE(a.Report.AdaptiveGouraudPixels + a.Report.AdaptivePhongPixels, a.Report.Fragments)
+      << scene.Describe;
   }
-  std::printf("random scenes: %zu triangles interpolated, %zu per pixel; %zu pixels interpolated, %zu per pixel; "
+  std::printf("random scenes: %zu triangles interpolated, %zu per pixel; %zu pixels interpolated, "
+              "%zu per pixel; "
               "largest |ADAPTIVE - PHONG| = %.3f x tolerance\n",
     gouraud, phong, gouraudPixels, phongPixels, worst);
   EXPECT_GT(gouraud, 0u); // not vacuous
@@ -200,9 +207,11 @@ TEST(AdaptiveShading, ToleranceZeroIsPhongBitForBit)
   {
     RandomScene scene(rng);
     const Result p = Draw(scene.Renderer, Renderer::PHONG, 0.0, scene.VTKCompatible, scene.Blinn);
-    const Result a = Draw(scene.Renderer, Renderer::ADAPTIVE, 0.0, scene.VTKCompatible, scene.Blinn);
+    const Result a =
+      Draw(scene.Renderer, Renderer::ADAPTIVE, 0.0, scene.VTKCompatible, scene.Blinn);
     ASSERT_EQ(p.Color.size(), a.Color.size());
-    EXPECT_EQ(0, std::memcmp(p.Color.data(), a.Color.data(), p.Color.size() * sizeof(float))) << scene.Describe;
+    EXPECT_EQ(0, std::memcmp(p.Color.data(), a.Color.data(), p.Color.size() * sizeof(float)))
+      << scene.Describe;
     EXPECT_EQ(a.Report.AdaptiveGouraudTriangles, 0u);
   }
 }
@@ -300,7 +309,10 @@ TEST(AdaptiveShading, PassGettersInAWindow)
   EXPECT_DOUBLE_EQ(pass->GetAdaptiveTolerance(), 0.5 / 255.0);
   renderer->SetPass(pass);
   window->Render();
-  EXPECT_GT(pass->GetLastNumberOfAdaptiveGouraudTriangles() + pass->GetLastNumberOfAdaptivePhongTriangles(), 0);
-  EXPECT_GT(pass->GetLastNumberOfAdaptiveGouraudPixels() + pass->GetLastNumberOfAdaptivePhongPixels(), 0);
+  EXPECT_GT(
+    pass->GetLastNumberOfAdaptiveGouraudTriangles() + pass->GetLastNumberOfAdaptivePhongTriangles(),
+    0);
+  EXPECT_GT(
+    pass->GetLastNumberOfAdaptiveGouraudPixels() + pass->GetLastNumberOfAdaptivePhongPixels(), 0);
   renderer->SetPass(nullptr);
 }

@@ -24,7 +24,6 @@ namespace
 using namespace truthtest;
 const double kInf = std::numeric_limits<double>::infinity();
 
-
 /// A warm directional key light and a cool attenuated positional fill (or VTK's headlight
 /// shortcut with the key light), built from the same literals in double and in long double.
 template <typename T>

@@ -40,7 +40,8 @@ void Sphere(int theta, int phi, std::vector<glm::vec3>& points, std::vector<Tria
 
 /// Whether triangle t faces away from the eye at all three corners (perspective), or along
 /// the direction of projection (parallel); in double, independently of the cones.
-bool FacesAway(const std::vector<glm::vec3>& p, const Triangle& t, bool parallel, const glm::dvec3& eye)
+bool FacesAway(
+  const std::vector<glm::vec3>& p, const Triangle& t, bool parallel, const glm::dvec3& eye)
 {
   const glm::dvec3 a(p[t.Index[0]]), b(p[t.Index[1]]), c(p[t.Index[2]]);
   const glm::dvec3 n = glm::cross(b - a, c - a);
@@ -63,7 +64,8 @@ TEST(BackFaceCones, SkippedBlocksHoldOnlyBackFaces)
 {
   std::vector<glm::vec3> points;
   std::vector<Triangle> triangles;
-  Sphere(100, 640, points, triangles); // a block: half a degree by ten (cf. the 1M benchmark sphere)
+  Sphere(
+    100, 640, points, triangles); // a block: half a degree by ten (cf. the 1M benchmark sphere)
   const std::vector<NormalCone> cones = buildNormalCones(points.data(), triangles);
   ASSERT_EQ(cones.size(), (triangles.size() + 63) / 64);
   const std::size_t block = std::size_t(1) << Options::BlockShift;
@@ -74,7 +76,8 @@ TEST(BackFaceCones, SkippedBlocksHoldOnlyBackFaces)
     double Slack; ///< blocks that may stay: across the silhouette (wide from close by)
   };
   for (const Case& c : { Case{ false, { 0, 0, 40 }, 0.1 }, Case{ false, { 1.5, -2, 0.5 }, 0.1 },
-         Case{ false, { 0, 0, 1.05 }, 0.25 }, Case{ true, glm::normalize(glm::dvec3(1, 2, -3)), 0.1 } })
+         Case{ false, { 0, 0, 1.05 }, 0.25 },
+         Case{ true, glm::normalize(glm::dvec3(1, 2, -3)), 0.1 } })
   {
     // The share of a unit sphere facing away from an eye at distance D is (1 + 1/D)/2 (1/2 for
     // a parallel view); blocks across the silhouette stay.
@@ -91,11 +94,13 @@ TEST(BackFaceCones, SkippedBlocksHoldOnlyBackFaces)
       ++skipped;
       for (std::size_t t = b * block; t < std::min(triangles.size(), (b + 1) * block); ++t)
       {
-        ASSERT_TRUE(FacesAway(points, triangles[t], c.Parallel, c.Eye)) << "triangle " << t << " of block " << b;
+        ASSERT_TRUE(FacesAway(points, triangles[t], c.Parallel, c.Eye))
+          << "triangle " << t << " of block " << b;
       }
     }
     const double share = double(skipped) / skip.size();
-    std::printf("[eye %.2f,%.2f,%.2f%s] blocks skipped %.1f%% (facing away: %.1f%% of the sphere)\n", c.Eye.x,
+    std::printf(
+      "[eye %.2f,%.2f,%.2f%s] blocks skipped %.1f%% (facing away: %.1f%% of the sphere)\n", c.Eye.x,
       c.Eye.y, c.Eye.z, c.Parallel ? " parallel" : "", 100 * share, 100 * away);
     EXPECT_LE(share, away + 0.01) << "eye " << c.Eye.x << "," << c.Eye.y << "," << c.Eye.z;
     EXPECT_GE(share, away - c.Slack) << "eye " << c.Eye.x << "," << c.Eye.y << "," << c.Eye.z;
@@ -106,7 +111,8 @@ TEST(BackFaceCones, DegenerateBlocksAreNeverSkipped)
 {
   const float nan = std::nanf("");
   std::vector<glm::vec3> points{ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { nan, 0, 0 } };
-  std::vector<Triangle> collinear(64, Triangle{ { 0, 1, 2 }, 0 }), withNaN(64, Triangle{ { 0, 1, 3 }, 0 });
+  std::vector<Triangle> collinear(64, Triangle{ { 0, 1, 2 }, 0 }),
+    withNaN(64, Triangle{ { 0, 1, 3 }, 0 });
   for (const auto& triangles : { collinear, withNaN })
   {
     std::vector<std::uint8_t> skip;
@@ -125,10 +131,12 @@ TEST(BackFaceCones, DrawSkipsExactlyTheMarkedBlocks)
   for (int q = 0; q < 96; ++q)
   {
     // 3×3-pixel squares 4 pixels apart: each triangle owns several sample centres.
-    const float x0 = -1.f + 2.f * (4 * (q % 16) + 0.2f) / W, y0 = -1.f + 2.f * (4 * (q / 16) + 0.2f) / H;
+    const float x0 = -1.f + 2.f * (4 * (q % 16) + 0.2f) / W,
+                y0 = -1.f + 2.f * (4 * (q / 16) + 0.2f) / H;
     const float d = 2.f * 3 / W;
     const std::uint32_t b = static_cast<std::uint32_t>(clip.size());
-    for (const glm::vec2 c : { glm::vec2(x0, y0), glm::vec2(x0 + d, y0), glm::vec2(x0 + d, y0 + d), glm::vec2(x0, y0 + d) })
+    for (const glm::vec2 c : { glm::vec2(x0, y0), glm::vec2(x0 + d, y0), glm::vec2(x0 + d, y0 + d),
+           glm::vec2(x0, y0 + d) })
     {
       clip.emplace_back(c, 0.f, 1.f);
     }

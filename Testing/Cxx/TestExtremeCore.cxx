@@ -21,7 +21,8 @@ std::vector<Case> Cases()
   std::vector<Case> cases;
   const double a = 0.5; // light at 0.5 rad from the normal; R at −0.5 rad
   const glm::dvec3 L(std::sin(a), 0, std::cos(a)), R(-std::sin(a), 0, std::cos(a));
-  auto towardsR = [&](double theta) { return 5.0 * glm::dvec3(-std::sin(a + theta), 0, std::cos(a + theta)); };
+  auto towardsR = [&](double theta)
+  { return 5.0 * glm::dvec3(-std::sin(a + theta), 0, std::cos(a + theta)); };
   for (bool vtk : { false, true })
   {
     for (double n : { 0.0, 1e-6, 1.0, 128.0, 1e4, 1e6 })
@@ -75,7 +76,8 @@ std::vector<Case> Cases()
   }
   Case over; // 1/a0 = 1e310 overflows double: the exact intensity is not representable
   over.Name = "attenuation overflow, a0 = 1e-310";
-  over.Positional = true, over.Light = glm::dvec3(0.0, 0.0, 1.0), over.Attenuation = glm::dvec3(1e-310, 0, 0);
+  over.Positional = true, over.Light = glm::dvec3(0.0, 0.0, 1.0),
+  over.Attenuation = glm::dvec3(1e-310, 0, 0);
   cases.push_back(over);
   Case under = over; // d² = 1e400 overflows, so 1/d² underflows to 0
   under.Name = "attenuation underflow, 1/d² at d = 1e200";
@@ -98,6 +100,7 @@ TEST(ExtremeCore, DoubleAgainstLongDoubleWithinConditioningBounds)
     const double bound = static_cast<double>(Bound(c, u));
     const bool overflow = std::isinf(static_cast<double>(ref.x));
     extreme::Check("core, double vs long double", c.Name, std::max(bound, 1e-300), err, finite,
-      overflow ? "exact value overflows double: +∞ is the correctly rounded answer" : "", !overflow);
+      overflow ? "exact value overflows double: +∞ is the correctly rounded answer" : "",
+      !overflow);
   }
 }

@@ -122,9 +122,11 @@ Result RenderAndCompare(const Scene& s)
   settings.ShadingOverride = vtkPhongSoftwareRenderer::PHONG;
   software.Render(renderer, s.W, s.H, settings);
   const phong::raster::Framebuffer& fb = software.GetFramebuffer();
-  const glm::dmat4 vp = ToGlm(camera->GetCompositeProjectionTransformMatrix(double(s.W) / s.H, -1, 1));
+  const glm::dmat4 vp =
+    ToGlm(camera->GetCompositeProjectionTransformMatrix(double(s.W) / s.H, -1, 1));
   const glm::dmat4 inv = glm::inverse(vp);
-  auto toPixel = [&](const dvec3& p) {
+  auto toPixel = [&](const dvec3& p)
+  {
     const dvec4 c = vp * dvec4(p, 1.0);
     return glm::dvec2((c.x / c.w * 0.5 + 0.5) * s.W, (c.y / c.w * 0.5 + 0.5) * s.H);
   };
@@ -135,7 +137,8 @@ Result RenderAndCompare(const Scene& s)
     lo = glm::min(lo, p), hi = glm::max(hi, p);
   }
   Result r;
-  const long long stride = std::max<long long>(1, static_cast<long long>(s.W) * s.H / 200000); // sampled
+  const long long stride =
+    std::max<long long>(1, static_cast<long long>(s.W) * s.H / 200000); // sampled
   for (long long i = 0; i < static_cast<long long>(s.W) * s.H; i += stride)
   {
     const int x = static_cast<int>(i % s.W), y = static_cast<int>(i / s.W);
@@ -150,12 +153,15 @@ Result RenderAndCompare(const Scene& s)
     double extent = 0;
     const dvec3 q = hit - s.Offset;
     const double margin = 1e-3 * t * glm::length(d) + 1e-12; // ≫ 1/64 px here: no edge nearby
-    const bool nearAny = q.x > lo.x - margin && q.y > lo.y - margin && q.x < hi.x + margin && q.y < hi.y + margin;
+    const bool nearAny =
+      q.x > lo.x - margin && q.y > lo.y - margin && q.x < hi.x + margin && q.y < hi.y + margin;
     for (std::size_t k = 0; inDepth && nearAny && k < s.Points.size(); k += 3)
     {
       const dvec3 &v0 = s.Points[k], &v1 = s.Points[k + 1], &v2 = s.Points[k + 2];
-      if (q.x < std::min({ v0.x, v1.x, v2.x }) - margin || q.x > std::max({ v0.x, v1.x, v2.x }) + margin ||
-        q.y < std::min({ v0.y, v1.y, v2.y }) - margin || q.y > std::max({ v0.y, v1.y, v2.y }) + margin)
+      if (q.x < std::min({ v0.x, v1.x, v2.x }) - margin ||
+        q.x > std::max({ v0.x, v1.x, v2.x }) + margin ||
+        q.y < std::min({ v0.y, v1.y, v2.y }) - margin ||
+        q.y > std::max({ v0.y, v1.y, v2.y }) + margin)
       {
         continue;
       }
@@ -163,12 +169,14 @@ Result RenderAndCompare(const Scene& s)
       bool in = true;
       for (int e = 0; e < 3; ++e)
       {
-        const dvec3 &p0 = s.Points[k + (e + 1) % 3], &p1 = s.Points[k + (e + 2) % 3], &pe = s.Points[k + e];
+        const dvec3 &p0 = s.Points[k + (e + 1) % 3], &p1 = s.Points[k + (e + 2) % 3],
+                    &pe = s.Points[k + e];
         const glm::dvec2 edge(p1 - p0), nrm(-edge.y, edge.x);
         lambda[e] = glm::dot(nrm, glm::dvec2(q - p0)) / glm::dot(nrm, glm::dvec2(pe - p0));
         in = in && lambda[e] >= 0;
         // Distance to this edge in pixels (first order), for the snapping band.
-        const dvec3 step = 1e-6 * glm::length(q - p0 + dvec3(1e-300)) * dvec3(glm::normalize(nrm), 0.0);
+        const dvec3 step =
+          1e-6 * glm::length(q - p0 + dvec3(1e-300)) * dvec3(glm::normalize(nrm), 0.0);
         const double perWorld = glm::length(toPixel(hit + step) - toPixel(hit)) / glm::length(step);
         const double dist = std::fabs(glm::dot(glm::normalize(nrm), glm::dvec2(q - p0))) * perWorld;
         ambiguous = ambiguous || !(dist > 1.0 / 64);
@@ -197,14 +205,16 @@ Result RenderAndCompare(const Scene& s)
     // Bound: float shading of the exact point (16·u_f·(1 + |I|)), plus the shading change over
     // the position error: 1/256 px of snapping and the float weights over the triangle's extent.
     const phong::Vec3<double> ref = Shade(s, hit);
-    const double footprint = 1.0 / glm::length(toPixel(hit + dvec3(1e-6 * t * glm::length(d), 0, 0)) - toPixel(hit)) *
-      1e-6 * t * glm::length(d);
+    const double footprint = 1.0 /
+      glm::length(toPixel(hit + dvec3(1e-6 * t * glm::length(d), 0, 0)) - toPixel(hit)) * 1e-6 * t *
+      glm::length(d);
     const double dp = footprint / 128 + 64 * uf * (extent + glm::length(hit - eye));
     double slope = 0;
     for (const dvec3& axis : { dvec3(1, 0, 0), dvec3(0, 1, 0), dvec3(-1, 0, 0), dvec3(0, -1, 0) })
     {
       const phong::Vec3<double> moved = Shade(s, hit + 2 * dp * axis); // both sides, ≥ first order
-      slope = std::max({ slope, std::fabs(moved.x - ref.x), std::fabs(moved.y - ref.y), std::fabs(moved.z - ref.z) });
+      slope = std::max({ slope, std::fabs(moved.x - ref.x), std::fabs(moved.y - ref.y),
+        std::fabs(moved.z - ref.z) });
     }
     const double scale = std::max(1.0, ref.x);
     const double bound = (2 * slope + 64 * uf * (1 + ref.x)) / scale;
@@ -225,8 +235,8 @@ Result RenderAndCompare(const Scene& s)
 /// A square of two triangles, side 2·half, centred at the origin of the plane.
 std::vector<dvec3> Square(double half)
 {
-  return { { -half, -half, 0 }, { half, -half, 0 }, { half, half, 0 }, { -half, -half, 0 }, { half, half, 0 },
-    { -half, half, 0 } };
+  return { { -half, -half, 0 }, { half, -half, 0 }, { half, half, 0 }, { -half, -half, 0 },
+    { half, half, 0 }, { -half, half, 0 } };
 }
 } // namespace
 
@@ -251,16 +261,19 @@ TEST(ExtremePass, FloatRendererAgainstTheDoubleCore)
   scenes.push_back(far);
   Scene sliver = base; // aspect 1e9
   sliver.Name = "sliver triangles, aspect 1e9";
-  sliver.Points = { { -1, 0, 0 }, { 1, 0, 0 }, { 0, 2e-9, 0 }, { -1, 0.3, 0 }, { 1, 0.3, 0 }, { 1, 0.3 + 2e-9, 0 } };
+  sliver.Points = { { -1, 0, 0 }, { 1, 0, 0 }, { 0, 2e-9, 0 }, { -1, 0.3, 0 }, { 1, 0.3, 0 },
+    { 1, 0.3 + 2e-9, 0 } };
   scenes.push_back(sliver);
   Scene million = base; // 1M triangles in about one pixel (a fan of tiny slivers)
   million.Name = "1M triangles in one pixel";
   million.Points.clear();
   for (int k = 0; k < 1000000; ++k)
   {
-    const double a0 = 2 * 3.14159265358979 * k / 1e6, a1 = 2 * 3.14159265358979 * (k + 1) / 1e6, rad = 0.004;
+    const double a0 = 2 * 3.14159265358979 * k / 1e6, a1 = 2 * 3.14159265358979 * (k + 1) / 1e6,
+                 rad = 0.004;
     million.Points.insert(million.Points.end(),
-      { { 0, 0, 0 }, { rad * std::cos(a0), rad * std::sin(a0), 0 }, { rad * std::cos(a1), rad * std::sin(a1), 0 } });
+      { { 0, 0, 0 }, { rad * std::cos(a0), rad * std::sin(a0), 0 },
+        { rad * std::cos(a1), rad * std::sin(a1), 0 } });
   }
   scenes.push_back(million);
   Scene tiny = base;
@@ -281,13 +294,16 @@ TEST(ExtremePass, FloatRendererAgainstTheDoubleCore)
   for (const Scene& s : scenes)
   {
     const Result r = RenderAndCompare(s);
-    std::printf("[%s] pass-only %lld, covered %lld, mismatches %lld, over bound %lld, bound %.3g, measured %.3g\n", s.Name.c_str(),
-      r.PassOnly, r.Covered, r.Mismatches, r.OverBound, r.Bound, r.Measured);
-    const std::string note = std::to_string(r.Covered) + " px compared, " + std::to_string(r.Mismatches) +
-      " coverage mismatches" + (s.Open ? " — **open finding**, not yet fixed" : "");
+    std::printf("[%s] pass-only %lld, covered %lld, mismatches %lld, over bound %lld, bound %.3g, "
+                "measured %.3g\n",
+      s.Name.c_str(), r.PassOnly, r.Covered, r.Mismatches, r.OverBound, r.Bound, r.Measured);
+    const std::string note = std::to_string(r.Covered) + " px compared, " +
+      std::to_string(r.Mismatches) + " coverage mismatches" +
+      (s.Open ? " — **open finding**, not yet fixed" : "");
     if (s.Open)
     {
-      extreme::Rows().push_back({ "pass (float) vs core (double)", s.Name, r.Bound, r.Measured, r.Finite, note });
+      extreme::Rows().push_back(
+        { "pass (float) vs core (double)", s.Name, r.Bound, r.Measured, r.Finite, note });
       continue;
     }
     extreme::Check("pass (float) vs core (double)", s.Name, r.Bound, r.Measured, r.Finite, note);

@@ -105,7 +105,8 @@ TEST(OpenMeshNormals, NonManifoldFacesAreKeptAndCounted)
   EXPECT_EQ(normals->GetNumberOfNonManifoldFaces(), 1);
   vtkPolyData* out = normals->GetOutput();
   EXPECT_EQ(out->GetNumberOfPolys(), 3);
-  EXPECT_LT(AngleBetween(Tuple(out->GetPointData()->GetNormals(), 0), glm::normalize(V(0, -1, 2))), 1e-14);
+  EXPECT_LT(
+    AngleBetween(Tuple(out->GetPointData()->GetNormals(), 0), glm::normalize(V(0, -1, 2))), 1e-14);
 }
 
 TEST(PhongIntensity, CubeFlatIsExact)
@@ -227,7 +228,8 @@ TEST(PhongIntensity, GouraudSphereAgainstAnalyticNormals)
   for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
   {
     const V p = Tuple(out->GetPoints()->GetData(), i);
-    worst = std::max(worst, std::fabs(I->GetComponent(i, 0) - phong::shade(m, scene, p, glm::normalize(p)).x));
+    worst = std::max(
+      worst, std::fabs(I->GetComponent(i, 0) - phong::shade(m, scene, p, glm::normalize(p)).x));
   }
   // Normal error <= 0.045 deg = 7.9e-4 rad (above); dI/dangle <= kd + 2*ks*n = 10.7 per radian
   // bounds the intensity error by 8.4e-3; measured well below.
@@ -256,7 +258,8 @@ TEST(PhongIntensity, StripsPolygonsVertsAndLines)
   vtkIdType hex[6];
   for (int k = 0; k < 6; ++k)
   {
-    hex[k] = pts->InsertNextPoint(3 + std::cos(k * vtkMath::Pi() / 3), std::sin(k * vtkMath::Pi() / 3), 0);
+    hex[k] =
+      pts->InsertNextPoint(3 + std::cos(k * vtkMath::Pi() / 3), std::sin(k * vtkMath::Pi() / 3), 0);
   }
   polys->InsertNextCell(6, hex);
   mixed->SetVerts(verts);
@@ -302,4 +305,3 @@ TEST(PhongIntensity, StripsPolygonsVertsAndLines)
     EXPECT_GE(t, outTag->GetComponent(c - 1, 0));
   }
 }
-

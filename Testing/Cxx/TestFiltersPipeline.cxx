@@ -54,7 +54,8 @@ TEST(PhongIntensity, BadInputIsAnErrorNotACrash)
 {
   // Our messages go to the observers; the executive's "returned failure" lines printed on the
   // console are expected (GlobalWarningDisplayOff would silence the events themselves).
-  auto run = [](vtkPolyData* input, auto configure) {
+  auto run = [](vtkPolyData* input, auto configure)
+  {
     vtkNew<vtkPhongIntensityFilter> f;
     Messages m(f);
     configure(f.Get());
@@ -91,12 +92,14 @@ TEST(PhongIntensity, BadInputIsAnErrorNotACrash)
   Messages m4 = run(empty, none);
   EXPECT_EQ(m4.errors, 0);
 
-  Messages m5 = run(Sphere(8, 4), [](vtkPhongIntensityFilter* f) {
-    vtkNew<vtkLight> bad;
-    bad->PositionalOn();
-    bad->SetAttenuationValues(0, 0, 0);
-    f->AddLight(bad);
-  });
+  Messages m5 = run(Sphere(8, 4),
+    [](vtkPhongIntensityFilter* f)
+    {
+      vtkNew<vtkLight> bad;
+      bad->PositionalOn();
+      bad->SetAttenuationValues(0, 0, 0);
+      f->AddLight(bad);
+    });
   EXPECT_EQ(m5.errors, 1);
   EXPECT_NE(m5.last.find("attenuation"), std::string::npos) << m5.last;
 
@@ -124,13 +127,15 @@ TEST(PhongIntensity, RelightReusesNormalsAndTopology)
   f->AddLight(light);
   f->Update();
   EXPECT_EQ(f->GetNumberOfNormalComputations(), 1);
-  const double before = f->GetOutput()->GetPointData()->GetArray("PhongIntensity")->GetComponent(0, 0);
+  const double before =
+    f->GetOutput()->GetPointData()->GetArray("PhongIntensity")->GetComponent(0, 0);
   f->SetAmbient(0.4);
   f->Update();
   light->SetIntensity(0.5); // modifying an added light re-executes through GetMTime
   f->Update();
   EXPECT_EQ(f->GetNumberOfNormalComputations(), 1);
-  const double after = f->GetOutput()->GetPointData()->GetArray("PhongIntensity")->GetComponent(0, 0);
+  const double after =
+    f->GetOutput()->GetPointData()->GetArray("PhongIntensity")->GetComponent(0, 0);
   // Point 0 is the north pole: N = L = V, so I = ka + Ip*(kd + ks).
   EXPECT_NEAR(before, 0.1 + 0.7 + 0.2, 1e-12);
   EXPECT_NEAR(after, 0.4 + 0.5 * (0.7 + 0.2), 1e-12);
@@ -149,7 +154,8 @@ TEST(PhongIntensity, CameraLightAndHeadlightResolveLikeTheRenderer)
   camera->SetPosition(2, -3, 4);
   camera->SetFocalPoint(0.1, 0.2, 0);
   camera->SetViewUp(0, 0, 1);
-  auto run = [&](vtkLight* light) {
+  auto run = [&](vtkLight* light)
+  {
     vtkNew<vtkPhongIntensityFilter> f;
     f->SetInputData(sphere);
     f->SetCamera(camera);
@@ -205,9 +211,10 @@ TEST(PhongIntensity, ReportsProgressAndPrintsEveryParameter)
   std::vector<double> progress;
   vtkNew<vtkCallbackCommand> cb;
   cb->SetClientData(&progress);
-  cb->SetCallback([](vtkObject* o, unsigned long, void* p, void*) {
-    static_cast<std::vector<double>*>(p)->push_back(static_cast<vtkAlgorithm*>(o)->GetProgress());
-  });
+  cb->SetCallback(
+    [](vtkObject* o, unsigned long, void* p, void*) {
+      static_cast<std::vector<double>*>(p)->push_back(static_cast<vtkAlgorithm*>(o)->GetProgress());
+    });
   f->AddObserver(vtkCommand::ProgressEvent, cb);
   f->Update();
   ASSERT_GE(progress.size(), 10u);
@@ -216,9 +223,9 @@ TEST(PhongIntensity, ReportsProgressAndPrintsEveryParameter)
   std::ostringstream os;
   f->SetSpecularPower(17);
   f->Print(os);
-  for (const char* expected : { "ShadingMode: Gouraud", "SpecularPower: 17", "AmbientLightColor: (1, 1, 1)",
-         "SpecularModel: Phong", "VTKCompatible: Off", "VertexNormalWeighting: Unweighted",
-         "NumberOfNormalComputations: 1" })
+  for (const char* expected : { "ShadingMode: Gouraud", "SpecularPower: 17",
+         "AmbientLightColor: (1, 1, 1)", "SpecularModel: Phong", "VTKCompatible: Off",
+         "VertexNormalWeighting: Unweighted", "NumberOfNormalComputations: 1" })
   {
     EXPECT_NE(os.str().find(expected), std::string::npos) << expected;
   }
@@ -231,8 +238,8 @@ TEST(PhongIntensity, AbortReachesTheInnerNormalsAndLeavesNoOutput)
 {
   struct Abort
   {
-    double Above = 0.0;        ///< abort on the first progress past this
-    std::vector<double> Seen;  ///< (VTK >= 9.3's executive reports 1.0 even after an abort)
+    double Above = 0.0;       ///< abort on the first progress past this
+    std::vector<double> Seen; ///< (VTK >= 9.3's executive reports 1.0 even after an abort)
     bool Between(double lo, double hi) const
     {
       return std::any_of(Seen.begin(), Seen.end(), [&](double p) { return p > lo && p < hi; });
@@ -240,15 +247,17 @@ TEST(PhongIntensity, AbortReachesTheInnerNormalsAndLeavesNoOutput)
   } abort;
   vtkNew<vtkCallbackCommand> cb;
   cb->SetClientData(&abort);
-  cb->SetCallback([](vtkObject* o, unsigned long, void* p, void*) {
-    auto* a = static_cast<Abort*>(p);
-    auto* f = static_cast<vtkAlgorithm*>(o);
-    a->Seen.push_back(f->GetProgress());
-    if (f->GetProgress() > a->Above)
+  cb->SetCallback(
+    [](vtkObject* o, unsigned long, void* p, void*)
     {
-      f->SetAbortExecute(1);
-    }
-  });
+      auto* a = static_cast<Abort*>(p);
+      auto* f = static_cast<vtkAlgorithm*>(o);
+      a->Seen.push_back(f->GetProgress());
+      if (f->GetProgress() > a->Above)
+      {
+        f->SetAbortExecute(1);
+      }
+    });
   vtkNew<vtkPhongIntensityFilter> f;
   Messages messages(f);
   f->SetInputData(Sphere(400, 400)); // > 100000 shaded points: the sliced kernel path
@@ -332,14 +341,16 @@ TEST(PhongIntensity, IndexedLightsAndViewerMatchObjectAPI)
   const double before = a->GetComponent(0, 0);
   byIndex->SetLightIntensity(0, 0.1);
   byIndex->Update();
-  EXPECT_NE(byIndex->GetOutput()->GetCellData()->GetArray("PhongIntensity")->GetComponent(0, 0), before);
+  EXPECT_NE(
+    byIndex->GetOutput()->GetCellData()->GetArray("PhongIntensity")->GetComponent(0, 0), before);
 }
 
 TEST(PhongIntensity, GhostCellsGiveBoundaryPointsTheirSerialValues)
 {
   // One "piece" (cells with x < 0) plus a ring of ghost cells, as an MPI pipeline delivers it.
   vtkSmartPointer<vtkPolyData> full = Sphere(32, 16);
-  auto shade = [](vtkPolyData* in) {
+  auto shade = [](vtkPolyData* in)
+  {
     vtkNew<vtkPhongIntensityFilter> f;
     f->SetInputData(in);
     f->SetShadingModeToGouraud();
@@ -350,7 +361,8 @@ TEST(PhongIntensity, GhostCellsGiveBoundaryPointsTheirSerialValues)
     return vtkSmartPointer<vtkPolyData>(out);
   };
   vtkSmartPointer<vtkPolyData> reference = shade(full);
-  auto piece = [&](bool withGhosts) {
+  auto piece = [&](bool withGhosts)
+  {
     std::vector<char> owned(full->GetNumberOfCells()), ghost(full->GetNumberOfCells(), 0);
     std::vector<char> ownedPoint(full->GetNumberOfPoints(), 0);
     for (vtkIdType c = 0; c < full->GetNumberOfCells(); ++c)
@@ -394,7 +406,8 @@ TEST(PhongIntensity, GhostCellsGiveBoundaryPointsTheirSerialValues)
     p->GetCellData()->AddArray(ghosts);
     return shade(p);
   };
-  auto worstAtOwnedPoints = [&](vtkPolyData* out) {
+  auto worstAtOwnedPoints = [&](vtkPolyData* out)
+  {
     std::vector<char> used(out->GetNumberOfPoints(), 0);
     for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
     {

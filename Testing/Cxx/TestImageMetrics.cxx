@@ -125,9 +125,10 @@ TEST(ImageMetricsPixels, InteriorExcludesATwoPixelBandAroundAHole)
   const auto inHole = [](int i, int j) { return i >= 8 && i <= 11 && j >= 8 && j <= 11; };
   const auto inBand = [](int i, int j) { return i >= 6 && i <= 13 && j >= 6 && j <= 13; };
   const auto covered = [&](int i, int j) { return !inHole(i, j); };
-  const Image truth = MakeGrey(20, 20, [](int, int) { return 0.2; }, covered);
-  const Image method =
-    MakeGrey(20, 20, [&](int i, int j) { return inBand(i, j) ? 0.7 : 0.3; }, covered);
+  const Image truth = MakeGrey(
+    20, 20, [](int, int) { return 0.2; }, covered);
+  const Image method = MakeGrey(
+    20, 20, [&](int i, int j) { return inBand(i, j) ? 0.7 : 0.3; }, covered);
   const ErrorFigures f = Compare(method, truth);
   EXPECT_EQ(f.ComparedPixels, 400 - 16);
   EXPECT_EQ(f.InteriorPixels, 400 - 64);
@@ -203,9 +204,10 @@ TEST(ImageMetricsHighlight, ScaledAndShiftedLobe)
   { return std::exp(-((i - ci) * (i - ci) + (j - cj) * (j - cj)) / (2 * sigma2)); };
   const glm::dvec3 tint(0.9, 0.6, 0.3);
   const auto truthCov = [](int i, int j) { return !(i == 39 && j == 0); };
-  const Image truth = MakeImage(40, 40, [&](int i, int j) { return tint * gauss(i, j, 15, 18); },
-    truthCov);
-  const Image method = MakeImage(40, 40, [&](int i, int j)
+  const Image truth = MakeImage(
+    40, 40, [&](int i, int j) { return tint * gauss(i, j, 15, 18); }, truthCov);
+  const Image method = MakeImage(40, 40,
+    [&](int i, int j)
     { return i == 35 && j == 35 ? glm::dvec3(1.0) : 0.6 * tint * gauss(i, j, 18, 22); });
   TruthInfo info;
   for (int j = 0; j < 40; ++j)
@@ -236,9 +238,12 @@ TEST(ImageMetricsHighlight, OnlyTheStrongestLobeCounts)
   // Two highlights: the strongest at (10, 10), a second (0.8 of it, still above half) at (30, 30)
   // where the method is brighter. The lobe is the strongest one's region, so the ratio compares
   // peaks of the same highlight and the shift stays 0 instead of jumping ~28 px.
-  const auto lobe = [](int i, int j, int c) { return std::exp(-((i - c) * (i - c) + (j - c) * (j - c)) / 18.0); };
-  const Image truth = MakeGrey(40, 40, [&](int i, int j) { return 0.5 * lobe(i, j, 10) + 0.4 * lobe(i, j, 30); });
-  const Image method = MakeGrey(40, 40, [&](int i, int j) { return 0.45 * lobe(i, j, 10) + 0.9 * lobe(i, j, 30); });
+  const auto lobe = [](int i, int j, int c)
+  { return std::exp(-((i - c) * (i - c) + (j - c) * (j - c)) / 18.0); };
+  const Image truth =
+    MakeGrey(40, 40, [&](int i, int j) { return 0.5 * lobe(i, j, 10) + 0.4 * lobe(i, j, 30); });
+  const Image method =
+    MakeGrey(40, 40, [&](int i, int j) { return 0.45 * lobe(i, j, 10) + 0.9 * lobe(i, j, 30); });
   TruthInfo info;
   for (int j = 0; j < 40; ++j)
   {
@@ -377,8 +382,9 @@ TEST(ImageMetricsEdges, HandComputedVerticalEdge)
   //   left:  slope (0.2 − 0.1)/2 = 0.05, value at the edge 0.2 + 1.5·0.05 = 0.275
   //   right: slope (0.9 − 0.5)/2 = 0.2,  value at the edge 0.5 − 1.5·0.2  = 0.2
   // step 0.2 − 0.275 = −0.075, kink 0.2 − 0.05 = 0.15. The truth, a ramp along x, has neither.
-  const auto column = [](int i, int)
-  { return i == 6 ? 0.1 : i == 8 ? 0.2 : i == 11 ? 0.5 : i == 13 ? 0.9 : 0.3; };
+  const auto column = [](int i, int) {
+    return i == 6 ? 0.1 : i == 8 ? 0.2 : i == 11 ? 0.5 : i == 13 ? 0.9 : 0.3;
+  };
   const Image method = MakeGrey(20, 20, column);
   const Image truth = MakeGrey(20, 20, [](int i, int) { return 0.1 + 0.04 * i; });
   const ShowsTriangle shows = [](int t, int i, int)
@@ -407,7 +413,8 @@ TEST(ImageMetricsEdges, HandComputedVerticalEdge)
 TEST(ImageMetricsEdges, RejectedByShowsGivesNoSamples)
 {
   const Image t = MakeGrey(kSize, kSize, TruthRamp, SquareCovered);
-  const Image m = MakeGrey(kSize, kSize, [](int, int) { return 0.4; }, SquareCovered);
+  const Image m = MakeGrey(
+    kSize, kSize, [](int, int) { return 0.4; }, SquareCovered);
   const ErrorFigures none = compare(m, t, {}, SquareEdges(), [](int, int, int) { return false; });
   EXPECT_EQ(none.EdgeSamples, 0);
   EXPECT_TRUE(std::isnan(none.EdgeJump));
@@ -470,8 +477,8 @@ TEST(ImageMetricsEdges, EdgesOutsideTheImageOrDegenerateAreSkipped)
   const Image im = MakeGrey(8, 8, [](int i, int) { return 0.1 * i; });
   const ShowsTriangle shows = [](int t, int i, int) { return t == 0 ? i + 0.5 < 4 : i + 0.5 > 4; };
   const double nan = std::nan("");
-  const std::vector<ScreenEdge> edges{ { { 4, 1 }, { 4, 7 }, 0, 1 }, // the control
-    { { 0.2, -50 }, { 0.2, 50 }, 0, 1 },                            // one side off the image
+  const std::vector<ScreenEdge> edges{ { { 4, 1 }, { 4, 7 }, 0, 1 },       // the control
+    { { 0.2, -50 }, { 0.2, 50 }, 0, 1 },                                   // one side off the image
     { { -1e300, 3 }, { 1e300, 3 }, 0, 1 }, { { nan, 1 }, { 2, 2 }, 0, 1 }, // huge, NaN
     { { 3, 3 }, { 3, 3 }, 0, 1 }, { { 1, 1 }, { 6, 6 }, 2, 2 } };          // no length, one id
   const ErrorFigures f = compare(im, im, {}, edges, shows);
@@ -545,7 +552,8 @@ TEST(ImageMetricsInput, EmptyInputGivesZerosAndNaNs)
   EXPECT_TRUE(errorMap(empty, empty).empty());
 
   // Nothing covered: no error, no highlight (the specular is on background), no edges.
-  const Image blank = MakeGrey(6, 6, [](int, int) { return 0.5; }, [](int, int) { return false; });
+  const Image blank = MakeGrey(
+    6, 6, [](int, int) { return 0.5; }, [](int, int) { return false; });
   TruthInfo info;
   info.Specular.assign(36, 1.0);
   const ErrorFigures f = compare(blank, blank, info, edges, [](int, int, int) { return true; });

@@ -46,8 +46,8 @@ std::vector<V> Normals(std::size_t n, unsigned seed)
     v.push_back(V(u(rng), u(rng), u(rng)) * std::pow(10.f, scale(rng)));
   }
   const float nan = std::nanf(""), big = std::numeric_limits<float>::max();
-  const V special[] = { V(0.f), V(-0.f, 0.f, -0.f), V(1e-30f, 0.f, 0.f), V(big, big, 0.f), V(nan, 0.f, 1.f),
-    V(0.f, 0.f, 1.f), V(0.f, 0.f, -1.f) };
+  const V special[] = { V(0.f), V(-0.f, 0.f, -0.f), V(1e-30f, 0.f, 0.f), V(big, big, 0.f),
+    V(nan, 0.f, 1.f), V(0.f, 0.f, 1.f), V(0.f, 0.f, -1.f) };
   for (std::size_t k = 0; k < sizeof(special) / sizeof(special[0]); ++k)
   {
     v[k * 13 + 2] = special[k];
@@ -65,7 +65,8 @@ TEST(Lanes, SafeNormalizeMatchesFloatBitForBit)
     for (int k = 0; k < 4; ++k)
     {
       const V s = phong::safeNormalize(n[i + k]);
-      ASSERT_TRUE(SameBits(r.x[k], s.x) && SameBits(r.y[k], s.y) && SameBits(r.z[k], s.z)) << "normal " << i + k;
+      ASSERT_TRUE(SameBits(r.x[k], s.x) && SameBits(r.y[k], s.y) && SameBits(r.z[k], s.z))
+        << "normal " << i + k;
     }
   }
 }

@@ -46,7 +46,8 @@ Soup bumpySphere(int nTheta, int nPhi, unsigned seed)
       const double phi = pi * (i + 0.5 * jitter(rng)) / nPhi;
       const double th = 2 * pi * (j + jitter(rng)) / nTheta;
       const double r = 1 + 0.1 * jitter(rng);
-      s.point(r * std::sin(phi) * std::cos(th), r * std::sin(phi) * std::sin(th), r * std::cos(phi));
+      s.point(
+        r * std::sin(phi) * std::cos(th), r * std::sin(phi) * std::sin(th), r * std::cos(phi));
     }
   }
   const long long south = s.point(0, 0, -1);
@@ -101,8 +102,8 @@ TEST(MeshNormals, NewellNormalsAndAreas)
   Soup s = cube();
   phong::FaceGeometry g;
   phong::computeFaceGeometry(s.view(), true, g);
-  const double expected[6][3] = { { 0, 0, -1 }, { 0, 0, 1 }, { 0, -1, 0 }, { 0, 1, 0 }, { -1, 0, 0 },
-    { 1, 0, 0 } };
+  const double expected[6][3] = { { 0, 0, -1 }, { 0, 0, 1 }, { 0, -1, 0 }, { 0, 1, 0 },
+    { -1, 0, 0 }, { 1, 0, 0 } };
   for (int f = 0; f < 6; ++f)
   {
     for (int c = 0; c < 3; ++c)
@@ -180,7 +181,8 @@ TEST(MeshNormals, MatchOpenMeshOwnVertexNormals)
   }
   for (size_t f = 0; f + 1 < s.off.size(); ++f)
   {
-    om.add_face(OpenMesh::VertexHandle(int(s.conn[s.off[f]])), OpenMesh::VertexHandle(int(s.conn[s.off[f] + 1])),
+    om.add_face(OpenMesh::VertexHandle(int(s.conn[s.off[f]])),
+      OpenMesh::VertexHandle(int(s.conn[s.off[f] + 1])),
       OpenMesh::VertexHandle(int(s.conn[s.off[f] + 2])));
   }
   om.request_face_normals();
@@ -278,7 +280,8 @@ TEST(MeshNormals, NonManifoldFinKeepsAllFaces)
 TEST(MeshNormals, SameBitsForOneAndTwoThreads)
 {
   Soup s = bumpySphere(300, 150, 11);
-  auto run = [&](int threads) {
+  auto run = [&](int threads)
+  {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     phong::FaceGeometry g;
     phong::computeFaceGeometry(s.view(), true, g);

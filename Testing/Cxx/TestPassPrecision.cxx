@@ -38,7 +38,8 @@ const int W = 240, H = 180;
 /// origin and the actors carry the offset (the model-matrix path).
 void AddScene(vtkRenderer* r, const double offset[3], double scale, bool actorOffset)
 {
-  auto at = [&](double x, double y, double z, double* out) {
+  auto at = [&](double x, double y, double z, double* out)
+  {
     const double p[3] = { x, y, z };
     for (int k = 0; k < 3; ++k)
     {
@@ -125,8 +126,8 @@ Image Render(const double offset[3], double scale, bool actorOffset, bool vtkCom
 
 struct Difference
 {
-  double MaxColor = 0;   ///< over pixels both images cover
-  int Mismatches = 0;    ///< pixels covered in one image only
+  double MaxColor = 0; ///< over pixels both images cover
+  int Mismatches = 0;  ///< pixels covered in one image only
   int Covered = 0;
 };
 
@@ -141,7 +142,8 @@ Difference Compare(const Image& a, const Image& b)
     for (int k = 0; k < 3 && ca && cb; ++k)
     {
       const double e = std::fabs(double(a.Color[3 * i + k]) - double(b.Color[3 * i + k]));
-      d.MaxColor = std::isfinite(e) ? std::max(d.MaxColor, e) : std::numeric_limits<double>::infinity();
+      d.MaxColor =
+        std::isfinite(e) ? std::max(d.MaxColor, e) : std::numeric_limits<double>::infinity();
     }
   }
   return d;
@@ -173,8 +175,10 @@ TEST(PassPrecision, FarFromTheOriginAndScaledImagesEqualTheOriginImage)
     {
       const Image image = Render(c.Offset, c.Scale, c.ActorOffset, vtkCompatible);
       const Difference d = Compare(image, reference);
-      std::printf("[%s, %s] covered %d, coverage mismatches %d, max colour difference %.3g (x255 = %.3f)\n",
-        c.Name, vtkCompatible ? "VTK" : "textbook", d.Covered, d.Mismatches, d.MaxColor, 255 * d.MaxColor);
+      std::printf(
+        "[%s, %s] covered %d, coverage mismatches %d, max colour difference %.3g (x255 = %.3f)\n",
+        c.Name, vtkCompatible ? "VTK" : "textbook", d.Covered, d.Mismatches, d.MaxColor,
+        255 * d.MaxColor);
       EXPECT_GT(d.Covered, W * H / 6) << c.Name;
       EXPECT_LE(d.MaxColor, 1.0 / 255) << c.Name;
       EXPECT_LE(d.Mismatches, 0) << c.Name;
@@ -184,7 +188,8 @@ TEST(PassPrecision, FarFromTheOriginAndScaledImagesEqualTheOriginImage)
 
 namespace
 {
-/// A lit sphere alone (Gouraud property, point normals, a positional light), as the renderer draws it.
+/// A lit sphere alone (Gouraud property, point normals, a positional light), as the renderer draws
+/// it.
 std::vector<float> RenderSphere(vtkPolyData* pd, const vtkPhongSoftwareRenderer::Settings& settings,
   vtkPhongSoftwareRenderer::Report* report = nullptr)
 {
@@ -256,7 +261,8 @@ TEST(PassPrecision, FacesTouchingANonFinitePointAreSkippedTheRestDrawn)
   holed->RemoveDeletedCells();
   vtkPhongSoftwareRenderer::Settings settings;
   const std::vector<float> expected = RenderSphere(holed, settings);
-  for (double value : { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
+  for (double value :
+    { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
   {
     vtkSmartPointer<vtkPolyData> sphere = Sphere();
     vtkNew<vtkPoints> points;
@@ -299,11 +305,13 @@ TEST(PassPrecision, ThePassWarnsOnceWithTheNumberOfSkippedFaces)
   } seen;
   vtkNew<vtkCallbackCommand> cb;
   cb->SetClientData(&seen);
-  cb->SetCallback([](vtkObject*, unsigned long, void* client, void* text) {
-    auto* s = static_cast<Seen*>(client);
-    ++s->Warnings;
-    s->Text = static_cast<const char*>(text);
-  });
+  cb->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* text)
+    {
+      auto* s = static_cast<Seen*>(client);
+      ++s->Warnings;
+      s->Text = static_cast<const char*>(text);
+    });
   pass->AddObserver(vtkCommand::WarningEvent, cb);
   vtkNew<vtkRenderWindow> window;
   vtkPhongOffscreenWindows::UseSharedDisplay(window);
@@ -314,7 +322,8 @@ TEST(PassPrecision, ThePassWarnsOnceWithTheNumberOfSkippedFaces)
   window->Render();
   window->Render();
   EXPECT_EQ(seen.Warnings, 1);
-  EXPECT_NE(seen.Text.find("Skipped " + std::to_string(cells->GetNumberOfIds()) + " face"), std::string::npos)
+  EXPECT_NE(seen.Text.find("Skipped " + std::to_string(cells->GetNumberOfIds()) + " face"),
+    std::string::npos)
     << seen.Text;
   EXPECT_EQ(pass->GetNumberOfRenderedProps(), 1);
   EXPECT_GT(pass->GetLastNumberOfTriangles(), 0);

@@ -80,7 +80,8 @@ TEST(PhongLighting, PhongSpecularHandDerived)
   m.Diffuse = 0;
   m.Specular = 1;
   m.SpecularPower = 10;
-  const std::vector<phong::Light<double>> lights{ directional(V(std::sin(rad(30)), 0, std::cos(rad(30)))) };
+  const std::vector<phong::Light<double>> lights{ directional(
+    V(std::sin(rad(30)), 0, std::cos(rad(30)))) };
   auto s = sceneOf(lights);
   s.Eye.Local = false;
   s.Eye.Direction = V(-std::sin(rad(30)), 0, std::cos(rad(30))); // V == R: the highlight
@@ -138,7 +139,8 @@ TEST(PhongLighting, SpotConeEdgeAndExponent)
   l.ConeAngle = 30;
   l.Exponent = 2;
   const std::vector<phong::Light<double>> lights{ l };
-  auto at = [&](double deg) {
+  auto at = [&](double deg)
+  {
     // A point on the plane z=0 seen from the light at `deg` off the axis; N faces the light.
     const V p(std::tan(rad(deg)), 0, 0);
     const V n = glm::normalize(l.Position - p);
@@ -191,8 +193,9 @@ struct RefLight
   long double dir[3], col[3];
 };
 
-void referencePhong(const long double n[3], const long double v[3], const std::vector<RefLight>& lights,
-  long double ka, long double kd, long double ks, long double shin, bool blinn, long double out[3])
+void referencePhong(const long double n[3], const long double v[3],
+  const std::vector<RefLight>& lights, long double ka, long double kd, long double ks,
+  long double shin, bool blinn, long double out[3])
 {
   for (int c = 0; c < 3; ++c)
   {
@@ -256,7 +259,8 @@ TEST(PhongLighting, MatchesLongDoubleReference)
     {
       lights.push_back(directional(V(g(rng), g(rng), g(rng)), V(u(rng), u(rng), u(rng))));
       const auto& L = lights.back();
-      ref.push_back({ { L.Direction.x, L.Direction.y, L.Direction.z }, { L.Color.x, L.Color.y, L.Color.z } });
+      ref.push_back(
+        { { L.Direction.x, L.Direction.y, L.Direction.z }, { L.Color.x, L.Color.y, L.Color.z } });
     }
     phong::Material<double> m;
     m.Ambient = u(rng);
@@ -294,10 +298,11 @@ TEST(PhongLighting, VTKHeadlightShortcut)
   s.VTKHeadlightOnly = true;
   s.Eye.Direction = V(0, 0, 1);
   const V n(std::sin(rad(60)), 0, std::cos(rad(60))); // N·z = 0.5
-  expectNear(phong::shadeVTK(m, s, V(5, 5, 5), n), V(0.1, 0, 0) + V(0.5 * 0.5 + 0.25 * 0.125), 1e-15);
+  expectNear(
+    phong::shadeVTK(m, s, V(5, 5, 5), n), V(0.1, 0, 0) + V(0.5 * 0.5 + 0.25 * 0.125), 1e-15);
   // Facing away: VTK's floor of 1e-6 on the diffuse factor.
-  expectNear(phong::shadeVTK(m, s, V(0), V(0, 0, -1)),
-    V(0.1, 0, 0) + V(0.5e-6 + 0.25 * 1e-18), 1e-20);
+  expectNear(
+    phong::shadeVTK(m, s, V(0), V(0, 0, -1)), V(0.1, 0, 0) + V(0.5e-6 + 0.25 * 1e-18), 1e-20);
 }
 
 TEST(PhongLighting, VTKMultiLightFloorsAndSign)
@@ -395,5 +400,6 @@ TEST(PhongLighting, WholeExponentsMatchStdPow)
   EXPECT_LT(worst, 1e-13);
   EXPECT_EQ(phong::powNonNegative(0.0, 0.0), 1.0);
   EXPECT_NEAR(phong::powNonNegative(0.5, 2.5), std::pow(0.5, 2.5), 1e-16); // non-integer: std::pow
-  EXPECT_NEAR(phong::powNonNegative(0.7f, 30.f), std::pow(0.7f, 30.f), 2e-6f * std::pow(0.7f, 30.f));
+  EXPECT_NEAR(
+    phong::powNonNegative(0.7f, 30.f), std::pow(0.7f, 30.f), 2e-6f * std::pow(0.7f, 30.f));
 }

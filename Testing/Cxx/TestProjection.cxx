@@ -27,9 +27,9 @@ std::vector<glm::vec3> AwkwardPoints(std::size_t n, unsigned seed)
     p.emplace_back(u(rng), u(rng), u(rng) - 0.5f);
   }
   const float inf = std::numeric_limits<float>::infinity(), nan = std::nanf("");
-  const glm::vec3 special[] = { { 0, 0, 0 }, { 0, 0, 5 }, { 1, 1, -1 }, { -1, 1, -1 }, { 1e6f, 0, -1 },
-    { 0, -1e7f, -0.5f }, { nan, 0, -1 }, { 0, 0, nan }, { inf, 0, -1 }, { 0, -inf, -2 }, { 0, 0, -inf },
-    { 0.5f, 0.5f, -1e-7f }, { -0.f, -0.f, -1 } };
+  const glm::vec3 special[] = { { 0, 0, 0 }, { 0, 0, 5 }, { 1, 1, -1 }, { -1, 1, -1 },
+    { 1e6f, 0, -1 }, { 0, -1e7f, -0.5f }, { nan, 0, -1 }, { 0, 0, nan }, { inf, 0, -1 },
+    { 0, -inf, -2 }, { 0, 0, -inf }, { 0.5f, 0.5f, -1e-7f }, { -0.f, -0.f, -1 } };
   for (std::size_t k = 0; k < sizeof(special) / sizeof(special[0]); ++k)
   {
     p[(k * 97 + 5) % n] = special[k];
@@ -95,7 +95,9 @@ TEST(Projection, ReferenceAgreesWithDoublePrecision)
     const std::uint8_t f = detail::vertexFlags(c, vp);
     if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z) || !std::isfinite(c.w))
     {
-      EXPECT_TRUE(f & Rasterizer::NeedsClip) << "a non-finite vertex is always left to the clipper: " << c.x << " " << c.y << " " << c.z << " " << c.w;
+      EXPECT_TRUE(f & Rasterizer::NeedsClip)
+        << "a non-finite vertex is always left to the clipper: " << c.x << " " << c.y << " " << c.z
+        << " " << c.w;
       continue;
     }
     const double x = c.x, y = c.y, z = c.z, w = c.w;
@@ -107,7 +109,8 @@ TEST(Projection, ReferenceAgreesWithDoublePrecision)
       EXPECT_EQ(s.InvW, 0.f);
       continue;
     }
-    const int outcode = (x < -w) | (x > w) << 1 | (y < -w) << 2 | (y > w) << 3 | (z < -w) << 4 | (z > w) << 5;
+    const int outcode =
+      (x < -w) | (x > w) << 1 | (y < -w) << 2 | (y > w) << 3 | (z < -w) << 4 | (z > w) << 5;
     EXPECT_EQ(f & 0x3F, outcode);
     const bool inBand = z >= -w && std::fabs(x) <= vp.GX * w && std::fabs(y) <= vp.GY * w;
     EXPECT_EQ(bool(f & Rasterizer::NeedsClip), !inBand);

@@ -24,7 +24,10 @@ struct Mesh
     this->P.push_back(p);
   }
   /// Orthographic: clip = NDC = the position.
-  void Ortho(float x, float y, float z = 0.f) { this->Add(glm::vec4(x, y, z, 1.f), glm::vec3(x, y, z)); }
+  void Ortho(float x, float y, float z = 0.f)
+  {
+    this->Add(glm::vec4(x, y, z, 1.f), glm::vec3(x, y, z));
+  }
   std::size_t Size() const { return this->Clip.size(); }
 };
 
@@ -100,7 +103,8 @@ TEST(Rasterizer, JitteredGridIsWatertight)
   // A 37x23 grid over [-0.8,0.8]^2 with jittered interior vertices and both diagonal directions.
   const int W = 400, H = 300, nx = 37, ny = 23;
   std::mt19937 rng(5);
-  std::uniform_real_distribution<float> jitter(-0.2f, 0.2f); // small enough to keep every quad convex
+  std::uniform_real_distribution<float> jitter(
+    -0.2f, 0.2f); // small enough to keep every quad convex
   Mesh v;
   for (int j = 0; j <= ny; ++j)
   {
@@ -165,7 +169,8 @@ TEST(Rasterizer, PerspectiveCorrectOnATiltedPlane)
   const int W = 160, H = 120;
   const glm::mat4 proj = glm::perspective(glm::radians(60.f), float(W) / H, 0.5f, 100.f);
   Mesh v;
-  for (glm::vec3 p : { glm::vec3(-20, -1, -1), glm::vec3(20, -1, -1), glm::vec3(20, -1, -60), glm::vec3(-20, -1, -60) })
+  for (glm::vec3 p : { glm::vec3(-20, -1, -1), glm::vec3(20, -1, -1), glm::vec3(20, -1, -60),
+         glm::vec3(-20, -1, -60) })
   {
     v.Add(proj * glm::vec4(p, 1.f), p);
   }
@@ -266,7 +271,8 @@ TEST(Rasterizer, SameImageForOneAndTwoThreads)
     }
     t.push_back({ { b, b + 1, b + 2 }, i });
   }
-  auto render = [&](int threads) {
+  auto render = [&](int threads)
+  {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     Framebuffer fb;
     fb.resize(333, 222, Planes(false));
@@ -395,7 +401,8 @@ TEST(Rasterizer, ClearResetsWhatEarlierFramesDrew)
   v.Ortho(0.7f, 0.55f, -0.3f);
   v.Ortho(0.6f, 0.8f, -0.3f); // a small one, elsewhere in part
   const std::vector<Triangle> big{ { { 0, 1, 2 }, 0 } }, small{ { { 3, 4, 5 }, 1 } }, none;
-  auto expectSame = [&](const Framebuffer& a, const Framebuffer& b, const char* what) {
+  auto expectSame = [&](const Framebuffer& a, const Framebuffer& b, const char* what)
+  {
     ASSERT_EQ(a.Color, b.Color) << what;
     ASSERT_EQ(a.Depth, b.Depth) << what;
     ASSERT_EQ(a.Face, b.Face) << what;
@@ -406,7 +413,8 @@ TEST(Rasterizer, ClearResetsWhatEarlierFramesDrew)
   Rasterizer r;
   Framebuffer reused;
   reused.resize(W, H, planes);
-  auto frame = [&](Framebuffer& fb, const glm::vec3& background, const std::vector<Triangle>& t) {
+  auto frame = [&](Framebuffer& fb, const glm::vec3& background, const std::vector<Triangle>& t)
+  {
     fb.clear(background);
     if (!t.empty())
     {
@@ -414,7 +422,8 @@ TEST(Rasterizer, ClearResetsWhatEarlierFramesDrew)
     }
     fb.finishClear();
   };
-  auto fresh = [&](const glm::vec3& background, const std::vector<Triangle>& t) {
+  auto fresh = [&](const glm::vec3& background, const std::vector<Triangle>& t)
+  {
     Framebuffer fb;
     fb.resize(W, H, planes);
     frame(fb, background, t);

@@ -1,12 +1,12 @@
 // vtkSoftwarePhongPass against VTK's own OpenGL lighting (strict metric), regression baselines
 // (vtkTesting), HDR and depth outputs, overlays, determinism and unsupported props.
 // Needs an X server: the test command runs CTest under xvfb-run.
+#include "PhongLighting.h"
 #include "vtkPhongImageDifference.h"
 #include "vtkPhongOffscreenWindows.h"
 #include "vtkPhongSoftwareImageFilter.h"
-#include "PhongLighting.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkSoftwarePhongPass.h"
+#include "vtkUnsignedCharArray.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
@@ -78,7 +78,8 @@ void AddSphereAndTorus(vtkRenderer* r, int interpolation)
   torus->SetCenter(0.6, 0, 0);
   const double colors[2][3] = { { 1.0, 0.6, 0.3 }, { 0.4, 0.7, 1.0 } };
   int i = 0;
-  for (vtkPolyDataAlgorithm* src : { static_cast<vtkPolyDataAlgorithm*>(sphere), static_cast<vtkPolyDataAlgorithm*>(torus) })
+  for (vtkPolyDataAlgorithm* src :
+    { static_cast<vtkPolyDataAlgorithm*>(sphere), static_cast<vtkPolyDataAlgorithm*>(torus) })
   {
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputConnection(src->GetOutputPort());
@@ -113,7 +114,7 @@ vtkSmartPointer<vtkImageData> Render(const std::function<void(vtkRenderer*)>& sc
     window->Delete(); // the smart pointer holds it
   }
   vtkPhongOffscreenWindows::UseSharedDisplay(window); // one X connection for the process
-  window->SetMultiSamples(0); // like with like: no MSAA on VTK's side
+  window->SetMultiSamples(0);                         // like with like: no MSAA on VTK's side
   window->SetSize(W, H);
   window->AddRenderer(renderer);
   if (pass)
@@ -144,8 +145,8 @@ Comparison Compare(vtkImageData* ours, vtkImageData* vtk)
   d->SetInputData(1, vtk);
   d->SetBackground(26, 38, 51); // 0.1, 0.15, 0.2 as an 8-bit framebuffer holds it
   d->Update();
-  return { d->GetFractionWithinTolerance(), d->GetMaximumInteriorDifference(), d->GetMaximumDifference(),
-    d->GetNumberOfCoverageMismatches(), d->GetNumberOfCoveredPixels() };
+  return { d->GetFractionWithinTolerance(), d->GetMaximumInteriorDifference(),
+    d->GetMaximumDifference(), d->GetNumberOfCoverageMismatches(), d->GetNumberOfCoveredPixels() };
 }
 
 /// Our VTK-compatible per-pixel Phong against VTK's OpenGL2 (which lights per fragment); with
@@ -175,119 +176,133 @@ TEST_F(RenderTest, SoftwarePassVsVTK_HeadlightOnly)
 
 TEST_F(RenderTest, SoftwarePassVsVTK_LightKit)
 {
-  ExpectMatchesVTK("light kit", [](vtkRenderer* r) {
-    AddSphereAndTorus(r, VTK_PHONG);
-    vtkNew<vtkLightKit> kit;
-    kit->AddLightsToRenderer(r);
-  });
+  ExpectMatchesVTK("light kit",
+    [](vtkRenderer* r)
+    {
+      AddSphereAndTorus(r, VTK_PHONG);
+      vtkNew<vtkLightKit> kit;
+      kit->AddLightsToRenderer(r);
+    });
 }
 
 TEST_F(RenderTest, SoftwarePassVsVTK_PositionalAndSpotLights)
 {
-  ExpectMatchesVTK("positional + spot", [](vtkRenderer* r) {
-    AddSphereAndTorus(r, VTK_GOURAUD); // VTK's "Gouraud" is per fragment too
-    vtkNew<vtkLight> point, spot;
-    point->SetLightTypeToSceneLight();
-    point->PositionalOn();
-    point->SetConeAngle(90);
-    point->SetPosition(-1, 1, 2);
-    point->SetFocalPoint(0, 0, 0);
-    point->SetAttenuationValues(0.5, 0.2, 0.1);
-    point->SetDiffuseColor(1, 0.9, 0.8);
-    spot->SetLightTypeToSceneLight();
-    spot->PositionalOn();
-    spot->SetConeAngle(25);
-    spot->SetExponent(4);
-    spot->SetPosition(1.5, -0.5, 2);
-    spot->SetFocalPoint(0.6, 0, 0);
-    spot->SetDiffuseColor(0.6, 0.8, 1.0);
-    r->AddLight(point);
-    r->AddLight(spot);
-  });
+  ExpectMatchesVTK("positional + spot",
+    [](vtkRenderer* r)
+    {
+      AddSphereAndTorus(r, VTK_GOURAUD); // VTK's "Gouraud" is per fragment too
+      vtkNew<vtkLight> point, spot;
+      point->SetLightTypeToSceneLight();
+      point->PositionalOn();
+      point->SetConeAngle(90);
+      point->SetPosition(-1, 1, 2);
+      point->SetFocalPoint(0, 0, 0);
+      point->SetAttenuationValues(0.5, 0.2, 0.1);
+      point->SetDiffuseColor(1, 0.9, 0.8);
+      spot->SetLightTypeToSceneLight();
+      spot->PositionalOn();
+      spot->SetConeAngle(25);
+      spot->SetExponent(4);
+      spot->SetPosition(1.5, -0.5, 2);
+      spot->SetFocalPoint(0.6, 0, 0);
+      spot->SetDiffuseColor(0.6, 0.8, 1.0);
+      r->AddLight(point);
+      r->AddLight(spot);
+    });
 }
 
 TEST_F(RenderTest, SoftwarePassVsVTK_DefaultPropertiesAndSpotLight)
 {
   // Nothing set on the pass or the properties (Interpolation Gouraud): VTK's picture.
-  ExpectMatchesVTK("defaults + spot", [](vtkRenderer* r) {
-    vtkNew<vtkProperty> defaults;
-    AddSphereAndTorus(r, defaults->GetInterpolation());
-    vtkNew<vtkLight> spot;
-    spot->SetLightTypeToSceneLight();
-    spot->PositionalOn();
-    spot->SetConeAngle(25);
-    spot->SetExponent(4);
-    spot->SetPosition(1.5, -0.5, 2);
-    spot->SetFocalPoint(0.6, 0, 0);
-    r->AddLight(spot);
-  }, vtkSoftwarePhongPass::FROM_PROPERTY);
+  ExpectMatchesVTK(
+    "defaults + spot",
+    [](vtkRenderer* r)
+    {
+      vtkNew<vtkProperty> defaults;
+      AddSphereAndTorus(r, defaults->GetInterpolation());
+      vtkNew<vtkLight> spot;
+      spot->SetLightTypeToSceneLight();
+      spot->PositionalOn();
+      spot->SetConeAngle(25);
+      spot->SetExponent(4);
+      spot->SetPosition(1.5, -0.5, 2);
+      spot->SetFocalPoint(0.6, 0, 0);
+      r->AddLight(spot);
+    },
+    vtkSoftwarePhongPass::FROM_PROPERTY);
 }
 
 TEST_F(RenderTest, SoftwarePassVsVTK_ScalarColoursAndBackFaces)
 {
-  ExpectMatchesVTK("scalars + back faces", [](vtkRenderer* r) {
-    vtkNew<vtkSphereSource> half; // an open hemisphere shows its inside
-    half->SetThetaResolution(48);
-    half->SetPhiResolution(24);
-    half->SetEndPhi(100);
-    vtkNew<vtkElevationFilter> elevation;
-    elevation->SetInputConnection(half->GetOutputPort());
-    elevation->SetLowPoint(0, 0, -0.5);
-    elevation->SetHighPoint(0, 0, 0.5);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(elevation->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetSpecular(0.3);
-    actor->GetProperty()->SetSpecularPower(20);
-    actor->GetProperty()->SetInterpolationToPhong();
-    actor->RotateX(-120);
-    r->AddActor(actor);
-  });
+  ExpectMatchesVTK("scalars + back faces",
+    [](vtkRenderer* r)
+    {
+      vtkNew<vtkSphereSource> half; // an open hemisphere shows its inside
+      half->SetThetaResolution(48);
+      half->SetPhiResolution(24);
+      half->SetEndPhi(100);
+      vtkNew<vtkElevationFilter> elevation;
+      elevation->SetInputConnection(half->GetOutputPort());
+      elevation->SetLowPoint(0, 0, -0.5);
+      elevation->SetHighPoint(0, 0, 0.5);
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(elevation->GetOutputPort());
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetSpecular(0.3);
+      actor->GetProperty()->SetSpecularPower(20);
+      actor->GetProperty()->SetInterpolationToPhong();
+      actor->RotateX(-120);
+      r->AddActor(actor);
+    });
 }
 
 TEST_F(RenderTest, SoftwarePassVsVTK_ViewportUnlitAndBackfaceProperty)
 {
-  ExpectMatchesVTK("viewport, unlit, back-face property", [](vtkRenderer* r) {
-    r->SetViewport(0.2, 0.0, 1.0, 0.9);
-    vtkNew<vtkSphereSource> full;
-    full->SetCenter(-0.7, 0, 0);
-    full->SetRadius(0.45);
-    vtkNew<vtkPolyDataMapper> unlitMapper;
-    unlitMapper->SetInputConnection(full->GetOutputPort());
-    vtkNew<vtkActor> unlit;
-    unlit->SetMapper(unlitMapper);
-    unlit->GetProperty()->LightingOff();
-    unlit->GetProperty()->SetColor(0.9, 0.4, 0.2);
-    vtkNew<vtkSphereSource> half;
-    half->SetCenter(0.5, 0, 0);
-    half->SetRadius(0.5);
-    half->SetThetaResolution(48);
-    half->SetPhiResolution(24);
-    half->SetEndPhi(110);
-    vtkNew<vtkPolyDataMapper> halfMapper;
-    halfMapper->SetInputConnection(half->GetOutputPort());
-    vtkNew<vtkActor> cup;
-    cup->SetMapper(halfMapper);
-    cup->GetProperty()->SetInterpolationToPhong();
-    cup->GetProperty()->SetSpecular(0.3);
-    vtkNew<vtkProperty> inside;
-    inside->SetColor(0.2, 0.9, 0.3);
-    inside->SetSpecular(0.0);
-    cup->SetBackfaceProperty(inside);
-    cup->SetOrigin(0.5, 0, 0);
-    cup->RotateX(-110);
-    r->AddActor(unlit);
-    r->AddActor(cup);
-  });
+  ExpectMatchesVTK("viewport, unlit, back-face property",
+    [](vtkRenderer* r)
+    {
+      r->SetViewport(0.2, 0.0, 1.0, 0.9);
+      vtkNew<vtkSphereSource> full;
+      full->SetCenter(-0.7, 0, 0);
+      full->SetRadius(0.45);
+      vtkNew<vtkPolyDataMapper> unlitMapper;
+      unlitMapper->SetInputConnection(full->GetOutputPort());
+      vtkNew<vtkActor> unlit;
+      unlit->SetMapper(unlitMapper);
+      unlit->GetProperty()->LightingOff();
+      unlit->GetProperty()->SetColor(0.9, 0.4, 0.2);
+      vtkNew<vtkSphereSource> half;
+      half->SetCenter(0.5, 0, 0);
+      half->SetRadius(0.5);
+      half->SetThetaResolution(48);
+      half->SetPhiResolution(24);
+      half->SetEndPhi(110);
+      vtkNew<vtkPolyDataMapper> halfMapper;
+      halfMapper->SetInputConnection(half->GetOutputPort());
+      vtkNew<vtkActor> cup;
+      cup->SetMapper(halfMapper);
+      cup->GetProperty()->SetInterpolationToPhong();
+      cup->GetProperty()->SetSpecular(0.3);
+      vtkNew<vtkProperty> inside;
+      inside->SetColor(0.2, 0.9, 0.3);
+      inside->SetSpecular(0.0);
+      cup->SetBackfaceProperty(inside);
+      cup->SetOrigin(0.5, 0, 0);
+      cup->RotateX(-110);
+      r->AddActor(unlit);
+      r->AddActor(cup);
+    });
 }
 
 TEST_F(RenderTest, SoftwarePassVsVTK_ParallelProjection)
 {
-  ExpectMatchesVTK("parallel projection", [](vtkRenderer* r) {
-    AddSphereAndTorus(r, VTK_PHONG);
-    r->GetActiveCamera()->ParallelProjectionOn();
-  });
+  ExpectMatchesVTK("parallel projection",
+    [](vtkRenderer* r)
+    {
+      AddSphereAndTorus(r, VTK_PHONG);
+      r->GetActiveCamera()->ParallelProjectionOn();
+    });
 }
 
 namespace
@@ -308,8 +323,8 @@ void ExpectBaseline(const std::string& name, const std::function<void(vtkRendere
   testing->AddArgument("-V");
   testing->AddArgument(baseline.c_str());
   testing->SetRenderWindow(window);
-  EXPECT_EQ(testing->RegressionTest(0.05), vtkTesting::PASSED) << name << " (new image in "
-                                                             << PHONGSHADING_TEMP_DIR << ")";
+  EXPECT_EQ(testing->RegressionTest(0.05), vtkTesting::PASSED)
+    << name << " (new image in " << PHONGSHADING_TEMP_DIR << ")";
   vtkNew<vtkPNGReader> reader;
   reader->SetFileName(baseline.c_str());
   reader->Update();
@@ -331,33 +346,42 @@ TEST_F(RenderTest, SoftwarePassBaselines_FlatGouraudPhongTwoLights)
   {
     vtkNew<vtkSoftwarePhongPass> pass;
     pass->SetVTKCompatible(false); // the textbook equation
-    ExpectBaseline(names[mode], [&](vtkRenderer* r) {
-      AddSphereAndTorus(r, mode);
-      r->AutomaticLightCreationOff();
-      vtkNew<vtkLight> key, fill;
-      key->SetPosition(-1, 2, 3);
-      key->SetDiffuseColor(1, 0.95, 0.85);
-      fill->SetPosition(2, -1, 1);
-      fill->SetIntensity(0.4);
-      r->AddLight(key);
-      r->AddLight(fill);
-    }, pass);
+    ExpectBaseline(
+      names[mode],
+      [&](vtkRenderer* r)
+      {
+        AddSphereAndTorus(r, mode);
+        r->AutomaticLightCreationOff();
+        vtkNew<vtkLight> key, fill;
+        key->SetPosition(-1, 2, 3);
+        key->SetDiffuseColor(1, 0.95, 0.85);
+        fill->SetPosition(2, -1, 1);
+        fill->SetIntensity(0.4);
+        r->AddLight(key);
+        r->AddLight(fill);
+      },
+      pass);
   }
 }
 
 TEST_F(RenderTest, SoftwarePassBaselines_ParallelProjection)
 {
   vtkNew<vtkSoftwarePhongPass> pass;
-  ExpectBaseline("SoftwarePass_Parallel", [](vtkRenderer* r) {
-    AddSphereAndTorus(r, VTK_PHONG);
-    r->GetActiveCamera()->ParallelProjectionOn();
-    r->GetActiveCamera()->Elevation(35);
-  }, pass);
+  ExpectBaseline(
+    "SoftwarePass_Parallel",
+    [](vtkRenderer* r)
+    {
+      AddSphereAndTorus(r, VTK_PHONG);
+      r->GetActiveCamera()->ParallelProjectionOn();
+      r->GetActiveCamera()->Elevation(35);
+    },
+    pass);
 }
 
 TEST_F(RenderTest, SoftwarePass_HDRDepthOverlayAndDeterminism)
 {
-  auto scene = [](vtkRenderer* r) {
+  auto scene = [](vtkRenderer* r)
+  {
     AddSphereAndTorus(r, VTK_PHONG);
     r->AutomaticLightCreationOff();
     vtkNew<vtkLight> bright; // intensity 3: the HDR image goes above 1
@@ -408,12 +432,14 @@ TEST_F(RenderTest, SoftwarePass_HDRDepthOverlayAndDeterminism)
   vtkDataArray* px = image->GetPointData()->GetScalars();
   for (vtkIdType i = 0; i < px->GetNumberOfTuples(); ++i)
   {
-    magenta += px->GetComponent(i, 0) > 200 && px->GetComponent(i, 1) < 60 && px->GetComponent(i, 2) > 200;
+    magenta +=
+      px->GetComponent(i, 0) > 200 && px->GetComponent(i, 1) < 60 && px->GetComponent(i, 2) > 200;
   }
   EXPECT_GT(magenta, 50);
 
   // One and two threads: the same bits.
-  auto hdrWith = [&](int threads) {
+  auto hdrWith = [&](int threads)
+  {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     vtkNew<vtkSoftwarePhongPass> p;
     Render(scene, p);
@@ -423,7 +449,8 @@ TEST_F(RenderTest, SoftwarePass_HDRDepthOverlayAndDeterminism)
   };
   auto a = hdrWith(1), b = hdrWith(2);
   ASSERT_EQ(a->GetNumberOfValues(), b->GetNumberOfValues());
-  EXPECT_TRUE(std::equal(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues(), b->GetPointer(0)));
+  EXPECT_TRUE(
+    std::equal(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues(), b->GetPointer(0)));
 }
 
 TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
@@ -434,7 +461,8 @@ TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
   cb->SetClientData(&warnings);
   cb->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
   pass->AddObserver(vtkCommand::WarningEvent, cb);
-  auto scene = [](vtkRenderer* r) {
+  auto scene = [](vtkRenderer* r)
+  {
     AddSphereAndTorus(r, VTK_PHONG);
     vtkNew<vtkSphereSource> s;
     s->Update();
@@ -499,7 +527,8 @@ TEST(SoftwareImageFilter, RendersWithoutAWindow)
 
 TEST_F(RenderTest, SoftwarePass_SkippingHiddenBackFacesChangesNothingVisible)
 {
-  auto closedSphere = [](vtkRenderer* r) {
+  auto closedSphere = [](vtkRenderer* r)
+  {
     vtkNew<vtkSphereSource> sphere; // closed and outward: its back faces are never visible
     sphere->SetThetaResolution(64);
     sphere->SetPhiResolution(32);
@@ -511,15 +540,19 @@ TEST_F(RenderTest, SoftwarePass_SkippingHiddenBackFacesChangesNothingVisible)
     actor->GetProperty()->SetSpecular(0.4);
     r->AddActor(actor);
   };
-  auto render = [&](bool skip, double dolly) {
+  auto render = [&](bool skip, double dolly)
+  {
     vtkNew<vtkSoftwarePhongPass> pass;
     pass->SetSkipHiddenBackFaces(skip);
-    return Render([&](vtkRenderer* r) {
-      closedSphere(r);
-      r->ResetCamera();
-      r->GetActiveCamera()->Dolly(dolly);
-      r->ResetCameraClippingRange();
-    }, pass);
+    return Render(
+      [&](vtkRenderer* r)
+      {
+        closedSphere(r);
+        r->ResetCamera();
+        r->GetActiveCamera()->Dolly(dolly);
+        r->ResetCameraClippingRange();
+      },
+      pass);
   };
   // Outside: the same image (up to depth ties on a handful of silhouette pixels).
   vtkNew<vtkPhongImageDifference> d;
@@ -528,12 +561,15 @@ TEST_F(RenderTest, SoftwarePass_SkippingHiddenBackFacesChangesNothingVisible)
   d->SetBackground(26, 38, 51);
   d->Update();
   EXPECT_GT(d->GetNumberOfCoveredPixels(), W * H / 10);
-  EXPECT_LE(d->GetNumberOfCoveredPixels() - static_cast<vtkIdType>(d->GetFractionWithinTolerance() * d->GetNumberOfCoveredPixels() + 0.5), 5);
+  EXPECT_LE(d->GetNumberOfCoveredPixels() -
+      static_cast<vtkIdType>(d->GetFractionWithinTolerance() * d->GetNumberOfCoveredPixels() + 0.5),
+    5);
   EXPECT_EQ(d->GetNumberOfCoverageMismatches(), 0);
   // Inside the sphere only back faces are visible: they must still be drawn.
   vtkSmartPointer<vtkImageData> inside = render(true, 40.0);
   vtkDataArray* px = inside->GetPointData()->GetScalars();
-  const double centre[3] = { px->GetComponent((H / 2) * W + W / 2, 0), px->GetComponent((H / 2) * W + W / 2, 1),
-    px->GetComponent((H / 2) * W + W / 2, 2) };
-  EXPECT_FALSE(centre[0] == 26 && centre[1] == 38 && centre[2] == 51) << "inside view shows the background";
+  const double centre[3] = { px->GetComponent((H / 2) * W + W / 2, 0),
+    px->GetComponent((H / 2) * W + W / 2, 1), px->GetComponent((H / 2) * W + W / 2, 2) };
+  EXPECT_FALSE(centre[0] == 26 && centre[1] == 38 && centre[2] == 51)
+    << "inside view shows the background";
 }

@@ -65,7 +65,8 @@ TEST(TinyTriangles, MatchABruteForceReference)
   Options o;
   o.CountHits = true;
   Rasterizer r;
-  const Statistics stats = r.draw(fb, clip, triangles, raster_reference::PositionShader{ &position }, o);
+  const Statistics stats =
+    r.draw(fb, clip, triangles, raster_reference::PositionShader{ &position }, o);
   EXPECT_EQ(stats.TrianglesIn, tris.size());
 
   std::size_t covered = 0, checked = 0;

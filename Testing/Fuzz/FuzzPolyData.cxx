@@ -23,8 +23,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <vector>
 
 namespace
@@ -49,7 +49,8 @@ double Coordinate(FuzzedDataProvider& in)
     case 6:
       return in.ConsumeFloatingPoint<double>();
     default:
-      return (static_cast<int>(code) - 128) / 16.0; // small exact values: coincident points, flat fans
+      return (static_cast<int>(code) - 128) /
+        16.0; // small exact values: coincident points, flat fans
   }
 }
 
@@ -118,7 +119,8 @@ bool NoNaN(vtkDataSetAttributes* attributes, const char*& bad)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  static const bool quiet = [] {
+  static const bool quiet = []
+  {
     vtkObject::GlobalWarningDisplayOff(); // errors are expected; only crashes and NaN count
     return true;
   }();
@@ -198,7 +200,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const char* bad = nullptr;
     if (ok && out && (!NoNaN(out->GetPointData(), bad) || !NoNaN(out->GetCellData(), bad)))
     {
-      std::fprintf(stderr, "FuzzPolyData: the filter succeeded with a NaN in %s (run %d)\n", bad, run);
+      std::fprintf(
+        stderr, "FuzzPolyData: the filter succeeded with a NaN in %s (run %d)\n", bad, run);
       if (std::getenv("FUZZ_VERBOSE")) // the scene, for the report
       {
         phong->Print(std::cerr);
@@ -207,7 +210,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         {
           double x[3];
           pd->GetPoint(i, x);
-          std::fprintf(stderr, "point %lld: %.17g %.17g %.17g\n", static_cast<long long>(i), x[0], x[1], x[2]);
+          std::fprintf(
+            stderr, "point %lld: %.17g %.17g %.17g\n", static_cast<long long>(i), x[0], x[1], x[2]);
         }
       }
       std::abort();

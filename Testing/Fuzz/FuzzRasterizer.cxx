@@ -23,7 +23,8 @@ namespace
 {
 [[noreturn]] void Mismatch(const char* what, int x, int y, double got, double want)
 {
-  std::fprintf(stderr, "FuzzRasterizer mismatch: %s at pixel %d,%d: rasteriser %.9g, reference %.9g\n", what, x, y,
+  std::fprintf(stderr,
+    "FuzzRasterizer mismatch: %s at pixel %d,%d: rasteriser %.9g, reference %.9g\n", what, x, y,
     got, want);
   std::abort();
 }
@@ -50,8 +51,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const long long extent = 1LL << in.ConsumeIntegralInRange<int>(0, 15);
     for (int k = 1; k < 3; ++k)
     {
-      t.X[k] = std::clamp(t.X[0] + in.ConsumeIntegralInRange<long long>(-extent, extent), -2LL * W * Sub, 3LL * W * Sub);
-      t.Y[k] = std::clamp(t.Y[0] + in.ConsumeIntegralInRange<long long>(-extent, extent), -2LL * H * Sub, 3LL * H * Sub);
+      t.X[k] = std::clamp(t.X[0] + in.ConsumeIntegralInRange<long long>(-extent, extent),
+        -2LL * W * Sub, 3LL * W * Sub);
+      t.Y[k] = std::clamp(t.Y[0] + in.ConsumeIntegralInRange<long long>(-extent, extent),
+        -2LL * H * Sub, 3LL * H * Sub);
     }
     const unsigned snap = in.ConsumeIntegral<std::uint8_t>();
     for (int k = 0; k < 3; ++k)
@@ -69,7 +72,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     t.Z = 0.01f + float(in.ConsumeIntegralInRange<int>(0, 127) * 64 + static_cast<int>(i)) / 8300.f;
     tris.push_back(t);
   }
-  const std::size_t split = tris.empty() ? 0 : in.ConsumeIntegralInRange<std::size_t>(0, tris.size());
+  const std::size_t split =
+    tris.empty() ? 0 : in.ConsumeIntegralInRange<std::size_t>(0, tris.size());
 
   // Kept across inputs, as a renderer keeps them across frames: resize, lazy clear and the
   // rasteriser's buffers are exercised too.
@@ -85,7 +89,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Two draws (depth testing spans them), face ids continuing across.
   for (int part = 0; part < 2; ++part)
   {
-    const std::vector<Tri> sub(tris.begin() + (part ? split : 0), part ? tris.end() : tris.begin() + split);
+    const std::vector<Tri> sub(
+      tris.begin() + (part ? split : 0), part ? tris.end() : tris.begin() + split);
     raster_reference::Draw draw = raster_reference::MakeDraw(sub, W, H, w);
     for (phong::raster::Triangle& t : draw.Triangles)
     {
@@ -100,7 +105,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   fb.finishClear();
 
-  const std::vector<raster_reference::Pixel> image = raster_reference::ReferenceImage(tris, W, H, cull);
+  const std::vector<raster_reference::Pixel> image =
+    raster_reference::ReferenceImage(tris, W, H, cull);
   // Spot checks of the one-pass image against the per-pixel reference the test uses.
   for (int k = 0; k < 4; ++k)
   {

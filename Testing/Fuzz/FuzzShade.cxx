@@ -38,10 +38,11 @@ glm::dvec3 Vector(FuzzedDataProvider& in)
   switch (in.ConsumeIntegralInRange<int>(0, 2))
   {
     case 0:
-      return glm::dvec3(in.ConsumeIntegralInRange<int>(-4, 4), in.ConsumeIntegralInRange<int>(-4, 4),
-        in.ConsumeIntegralInRange<int>(-4, 4));
+      return glm::dvec3(in.ConsumeIntegralInRange<int>(-4, 4),
+        in.ConsumeIntegralInRange<int>(-4, 4), in.ConsumeIntegralInRange<int>(-4, 4));
     case 1:
-      return glm::dvec3(in.ConsumeFloatingPointInRange<double>(-1, 1), in.ConsumeFloatingPointInRange<double>(-1, 1),
+      return glm::dvec3(in.ConsumeFloatingPointInRange<double>(-1, 1),
+        in.ConsumeFloatingPointInRange<double>(-1, 1),
         in.ConsumeFloatingPointInRange<double>(-1, 1));
     default:
       return glm::dvec3(Magnitude(in), Magnitude(in), Magnitude(in));
@@ -50,7 +51,8 @@ glm::dvec3 Vector(FuzzedDataProvider& in)
 
 double Coefficient(FuzzedDataProvider& in)
 {
-  return in.ConsumeBool() ? in.ConsumeFloatingPointInRange<double>(0.0, 1.0) : std::fabs(Magnitude(in));
+  return in.ConsumeBool() ? in.ConsumeFloatingPointInRange<double>(0.0, 1.0)
+                          : std::fabs(Magnitude(in));
 }
 } // namespace
 
@@ -79,14 +81,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // The filters pass unit normals (or zero). Longer ones make the lobe's cosine exceed 1 (up to
   // |R| = 2|N|² + 1 for Phong), and cos^n overflows double as an intermediate while ks·cos^n may
   // still be finite: an overflow, not a rounding question. Kept below 1e250.
-  if (length > 0 && (in.ConsumeBool() || (length > 1 && c.Shininess * std::log10(2 * length * length + 1) > 250)))
+  if (length > 0 &&
+    (in.ConsumeBool() || (length > 1 && c.Shininess * std::log10(2 * length * length + 1) > 250)))
   {
     c.N = glm::normalize(c.N);
   }
 
   const phong::Vec3<double> d = extreme::Evaluate<double>(c);
   const phong::Vec3<extreme::LD> ref = extreme::Evaluate<extreme::LD>(c);
-  const double rounded = static_cast<double>(std::max({ std::fabs(ref.x), std::fabs(ref.y), std::fabs(ref.z) }));
+  const double rounded =
+    static_cast<double>(std::max({ std::fabs(ref.x), std::fabs(ref.y), std::fabs(ref.z) }));
   if (std::isinf(rounded))
   {
     return 0; // the exact value overflows double: nothing finite to compare (the suite's row)
@@ -104,12 +108,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     std::fprintf(stderr,
       "FuzzShade mismatch: vtk=%d blinn=%d ka=%.17g kd=%.17g ks=%.17g n=%.17g positional=%d\n"
-      "  light=(%.17g,%.17g,%.17g) att=(%.17g,%.17g,%.17g)\n  eye=(%.17g,%.17g,%.17g) p=(%.17g,%.17g,%.17g) "
+      "  light=(%.17g,%.17g,%.17g) att=(%.17g,%.17g,%.17g)\n  eye=(%.17g,%.17g,%.17g) "
+      "p=(%.17g,%.17g,%.17g) "
       "n=(%.17g,%.17g,%.17g)\n  double=(%.17g,%.17g,%.17g) long double=(%.20Lg,%.20Lg,%.20Lg)\n"
       "  error %.3g, bound %.3g, finite %d\n",
       c.VTK, c.Blinn, c.Ka, c.Kd, c.Ks, c.Shininess, c.Positional, c.Light.x, c.Light.y, c.Light.z,
-      c.Attenuation.x, c.Attenuation.y, c.Attenuation.z, c.Eye.x, c.Eye.y, c.Eye.z, c.P.x, c.P.y, c.P.z, c.N.x,
-      c.N.y, c.N.z, d.x, d.y, d.z, ref.x, ref.y, ref.z, err, bound, finite);
+      c.Attenuation.x, c.Attenuation.y, c.Attenuation.z, c.Eye.x, c.Eye.y, c.Eye.z, c.P.x, c.P.y,
+      c.P.z, c.N.x, c.N.y, c.N.z, d.x, d.y, d.z, ref.x, ref.y, ref.z, err, bound, finite);
     std::abort();
   }
   return 0;
