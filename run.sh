@@ -6,6 +6,7 @@
 #   ./run.sh bench                   the benchmark tables (normals; whole-frame rendering)
 #   ./run.sh coverage                the tests in a --coverage build, and gcovr's per-file summary
 #   ./run.sh package                 the Debian package build/phongshading_<version>_amd64.deb
+#   ./run.sh format                  rewrite the sources with clang-format-14 (VTK's style)
 #   ./run.sh build                   configure and build only
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -33,6 +34,19 @@ install_missing() {
 configure_and_build() {
   cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@"
   cmake --build "$build" -j "$jobs"
+}
+
+# The tree follows VTK's .clang-format (clang-format 14, Debian's); an unformatted source fails
+# the test command before anything builds. `./run.sh format` rewrites the files in place.
+format_sources() {
+  local packages=(clang-format-14)
+  install_missing
+  git -C "$here" ls-files -z '*.cxx' '*.h' '*.cpp' '*.hpp' '*.txx' |
+    (cd "$here" && xargs -0 clang-format-14 "$@")
+}
+check_format() {
+  echo "run.sh: clang-format-14 --dry-run --Werror (VTK's .clang-format)"
+  format_sources --dry-run --Werror
 }
 
 # Everything that renders needs an X server; xvfb-run provides one (Mesa llvmpipe draws).
@@ -112,6 +126,7 @@ case "$cmd" in
     ;;
   test)
     install_missing
+    check_format
     configure_and_build
     # The second CMake path first: find_package(VTK) alone, no ParaView (here ParaView's VTK
     # stands in for a standalone VTK >= 9.1); same sources. Built with AddressSanitizer and
@@ -199,6 +214,9 @@ case "$cmd" in
     configure_and_build
     (cd "$build" && cpack -G DEB)
     lintian "$build"/phongshading_*_amd64.deb || true
+    ;;
+  format)
+    format_sources -i
     ;;
   build)
     install_missing
