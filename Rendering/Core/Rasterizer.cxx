@@ -158,6 +158,7 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
           int box[4];
           std::int32_t extent[2];
           if (area == 0 || (area < 0 && options.CullBackFaces) ||
+            (area > 0 && options.CullFrontFaces) ||
             !pixelBox(a, b, d, fb.Width, fb.Height, box, extent))
           {
             return; // covers no sample, or culled
@@ -183,7 +184,7 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
           }
           detail::TriangleLanes lanes;
           detail::setupLanes(v, static_cast<std::uint32_t>(t), fb.Width, fb.Height, this->TilesX,
-            options.CullBackFaces, lanes);
+            options.CullBackFaces, options.CullFrontFaces, lanes);
           const int oneTile = lanes.Small & lanes.Drawn & lanes.OneTile; // the usual case
           for (int todo = (~lanes.Small | lanes.Drawn) & 0xF; todo;
                todo &= todo - 1) // lanes in order

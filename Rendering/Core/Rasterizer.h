@@ -141,7 +141,8 @@ private:
 struct Options
 {
   bool CullBackFaces = false;
-  bool CountHits = false; ///< also count every covered sample (watertightness tests)
+  bool CullFrontFaces = false; ///< vtkProperty::FrontfaceCulling (with both, nothing is drawn)
+  bool CountHits = false;      ///< also count every covered sample (watertightness tests)
   bool DepthTest = true;
   /// Blocks of 2^BlockShift consecutive triangles the caller knows draw nothing (say, a normal
   /// cone facing away from the eye): SkipBlocks[b] != 0 skips triangles

@@ -34,7 +34,7 @@ struct TriangleLanes
 /// Sets up the draw triangles first … first + 3, vertices v[k][0..2], on a width × height
 /// screen of tilesX tiles a row.
 inline void setupLanes(const Rasterizer::Screen* const v[4][3], std::uint32_t first, int width,
-  int height, int tilesX, bool cullBackFaces, TriangleLanes& out)
+  int height, int tilesX, bool cullBackFaces, bool cullFrontFaces, TriangleLanes& out)
 {
   auto bits = [](__m128i mask) { return _mm_movemask_ps(_mm_castsi128_ps(mask)); };
   __m128i x[3], y[3];
@@ -61,6 +61,10 @@ inline void setupLanes(const Rasterizer::Screen* const v[4][3], std::uint32_t fi
   if (cullBackFaces)
   {
     rejected = _mm_or_si128(rejected, back);
+  }
+  if (cullFrontFaces) // area > 0: neither zero nor negative
+  {
+    rejected = _mm_or_si128(rejected, _mm_castps_si128(_mm_cmpgt_ps(area, _mm_setzero_ps())));
   }
   const int ts = Rasterizer::TileShift;
   const __m128i oneTile =
