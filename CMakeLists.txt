@@ -25,7 +25,8 @@ find_package(TBB REQUIRED)
 
 set(phongshading_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms ParallelCore
-  CommonComputationalGeometry FiltersCore FiltersSources FiltersGeneral
+  CommonComputationalGeometry FiltersCore FiltersSources FiltersGeneral FiltersGeometry
+  FiltersModeling
   IOXML IOLegacy IOPLY IOGeometry IOImage
   RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle TestingRendering
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 RenderingAnnotation)

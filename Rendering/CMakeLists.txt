@@ -9,14 +9,18 @@ set(nowrap_classes
 
 # Internal to the CPU renderer: the per-mesh cache and the shading of a draw (not installed).
 set(private_headers
+  vtkPhongActorDraw.h
   vtkPhongAdaptiveBound.h
+  vtkPhongDrawList.h
   vtkPhongMeshCache.h
-  vtkPhongPassShading.h)
+  vtkPhongPassShading.h
+  vtkPhongPrimitiveDraw.h)
 
 vtk_module_add_module(PhongShading::Rendering
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes}
-  SOURCES vtkPhongMeshCache.cxx
+  SOURCES vtkPhongActorDraw.cxx vtkPhongDrawList.cxx vtkPhongMeshCache.cxx
+    vtkPhongPrimitiveDraw.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(PhongShading::Rendering PUBLIC PhongShading::Raster PRIVATE TBB::tbb)
 # Installed next to libphongshadingFilters, which it needs: VTK >= 9.2 gives module libraries the

@@ -2,6 +2,7 @@
 
 #include "vtkPhongFaceSet.h"
 
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -85,15 +86,61 @@ void MeshCache::Build(vtkPolyData* pd)
 {
   *this = MeshCache();
   this->MTime = pd->GetMTime();
+  vtkPoints* points = pd->GetPoints();
+  if (!points || points->GetNumberOfPoints() == 0)
+  {
+    return; // nothing to draw (not an error: an empty actor)
+  }
   std::vector<std::uint8_t> bad;
-  const std::size_t nBad = pd->GetPoints() ? FindNonFinitePoints(pd->GetPoints(), bad) : 0;
+  const std::size_t nBad = FindNonFinitePoints(points, bad);
   vtkSmartPointer<vtkPolyData> input =
     nBad ? WithFinitePoints(pd, bad) : vtkSmartPointer<vtkPolyData>(pd);
   vtkPhongFaceSet faces;
-  if (!faces.Extract(input, this->Error))
+  const bool surface = pd->GetNumberOfPolys() + pd->GetNumberOfStrips() > 0;
+  if (surface && !faces.Extract(input, this->Error))
   {
     return;
   }
+  std::vector<double> copy;
+  const double* xyz = surface ? faces.View().Points : nullptr;
+  if (!surface)
+  {
+    copy.resize(3 * static_cast<std::size_t>(points->GetNumberOfPoints()));
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      input->GetPoint(i, &copy[3 * static_cast<std::size_t>(i)]);
+    }
+    xyz = copy.data();
+  }
+  if (surface)
+  {
+    this->BuildFaces(faces, bad, nBad);
+  }
+  this->BuildPoints(xyz, static_cast<std::size_t>(points->GetNumberOfPoints()), bad, nBad);
+  if (vtkDataArray* n = pd->GetPointData()->GetNormals())
+  {
+    this->Normals.resize(static_cast<std::size_t>(n->GetNumberOfTuples()));
+    for (vtkIdType i = 0; i < n->GetNumberOfTuples(); ++i)
+    {
+      double t[3];
+      n->GetTuple(i, t);
+      this->Normals[i] = glm::vec3(float(t[0]), float(t[1]), float(t[2]));
+    }
+  }
+  this->BuildLines(pd, bad);
+  if (nBad)
+  {
+    this->BadPoints = std::move(bad);
+  }
+  if (this->ClosedOutward)
+  {
+    this->Cones = phong::raster::buildNormalCones(this->Points.data(), this->Shared);
+  }
+}
+
+void MeshCache::BuildFaces(
+  const vtkPhongFaceSet& faces, const std::vector<std::uint8_t>& bad, std::size_t nBad)
+{
   const phong::PolygonMeshView& v = faces.View();
   phong::computeFaceGeometry(v, true, this->Faces);
   this->FaceOffsets.assign(v.Offsets, v.Offsets + v.NumberOfFaces + 1);
@@ -118,15 +165,26 @@ void MeshCache::Build(vtkPolyData* pd)
   }
   // With faces left out the surface is open: its back faces may show.
   this->ClosedOutward = this->NumberOfSkippedFaces == 0 && phong::isClosedAndOutward(v);
+  this->Shared.resize(this->FaceOf.size());
+  for (std::size_t t = 0; t < this->FaceOf.size(); ++t)
+  {
+    const std::uint32_t* c = &this->Corners[3 * t];
+    this->Shared[t] = { { c[0], c[1], c[2] }, this->FaceOf[t] };
+  }
+}
+
+void MeshCache::BuildPoints(
+  const double* xyz, std::size_t n, const std::vector<std::uint8_t>& bad, std::size_t nBad)
+{
   double* bounds = this->Bounds;
   bounds[0] = bounds[2] = bounds[4] = VTK_DOUBLE_MAX;
   bounds[1] = bounds[3] = bounds[5] = -VTK_DOUBLE_MAX;
-  for (std::size_t i = 0; i < v.NumberOfPoints; ++i)
+  for (std::size_t i = 0; i < n; ++i)
   {
     for (int k = 0; k < 3 && !(nBad && bad[i]); ++k)
     {
-      bounds[2 * k] = std::min(bounds[2 * k], v.Points[3 * i + k]);
-      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], v.Points[3 * i + k]);
+      bounds[2 * k] = std::min(bounds[2 * k], xyz[3 * i + k]);
+      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], xyz[3 * i + k]);
     }
   }
   if (bounds[0] > bounds[1])
@@ -136,33 +194,100 @@ void MeshCache::Build(vtkPolyData* pd)
   // The middle of the bounds (not the mean): exact for a translated copy of the same mesh.
   this->Centre =
     glm::dvec3(bounds[0] + bounds[1], bounds[2] + bounds[3], bounds[4] + bounds[5]) * 0.5;
-  this->Shared.resize(this->FaceOf.size());
-  for (std::size_t t = 0; t < this->FaceOf.size(); ++t)
-  {
-    const std::uint32_t* c = &this->Corners[3 * t];
-    this->Shared[t] = { { c[0], c[1], c[2] }, this->FaceOf[t] };
-  }
   // Floats once per geometry change, relative to the centre: the per-frame loops read raw arrays.
-  this->Points.resize(v.NumberOfPoints);
-  for (std::size_t i = 0; i < v.NumberOfPoints; ++i)
+  this->Points.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
   {
-    const glm::dvec3 p(v.Points[3 * i], v.Points[3 * i + 1], v.Points[3 * i + 2]);
+    const glm::dvec3 p(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
     this->Points[i] = (nBad && bad[i]) ? glm::vec3(0.f) : glm::vec3(p - this->Centre);
   }
-  if (vtkDataArray* n = pd->GetPointData()->GetNormals())
+}
+
+/// Vertex and line cells (VTK's cell order: verts, lines, polys, strips): polyvertices split
+/// into points, polylines into segments; those touching a bad id or point are left out.
+void MeshCache::BuildLines(vtkPolyData* pd, const std::vector<std::uint8_t>& bad)
+{
+  const vtkIdType np = pd->GetNumberOfPoints();
+  auto usable = [&](vtkIdType id)
+  { return id >= 0 && id < np && (bad.empty() || !bad[static_cast<std::size_t>(id)]); };
+  vtkIdType cell = 0, npts = 0;
+  const vtkIdType* pts = nullptr;
+  vtkCellArray* verts = pd->GetVerts();
+  for (vtkIdType c = 0; verts && c < verts->GetNumberOfCells(); ++c, ++cell)
   {
-    this->Normals.resize(static_cast<std::size_t>(n->GetNumberOfTuples()));
-    for (vtkIdType i = 0; i < n->GetNumberOfTuples(); ++i)
+    verts->GetCellAtId(c, npts, pts);
+    for (vtkIdType k = 0; k < npts; ++k)
     {
-      double t[3];
-      n->GetTuple(i, t);
-      this->Normals[i] = glm::vec3(float(t[0]), float(t[1]), float(t[2]));
+      if (usable(pts[k]))
+      {
+        this->VertexPoints.push_back(static_cast<std::uint32_t>(pts[k]));
+        this->VertexCell.push_back(cell);
+      }
     }
   }
-  if (this->ClosedOutward)
+  vtkCellArray* lines = pd->GetLines();
+  for (vtkIdType c = 0; lines && c < lines->GetNumberOfCells(); ++c, ++cell)
   {
-    this->Cones = phong::raster::buildNormalCones(this->Points.data(), this->Shared);
+    lines->GetCellAtId(c, npts, pts);
+    for (vtkIdType k = 0; k + 1 < npts; ++k)
+    {
+      if (usable(pts[k]) && usable(pts[k + 1]))
+      {
+        this->Segments.push_back(static_cast<std::uint32_t>(pts[k]));
+        this->Segments.push_back(static_cast<std::uint32_t>(pts[k + 1]));
+        this->SegmentCell.push_back(cell);
+      }
+    }
   }
+}
+
+const std::vector<std::uint32_t>& MeshCache::PolygonEdges() const
+{
+  if (this->Edges.empty() && !this->FaceOf.empty())
+  {
+    // Every drawn face's boundary, as VTK's wireframe draws each polygon's outline.
+    for (std::size_t f = 0; f + 1 < this->FaceOffsets.size(); ++f)
+    {
+      const long long b = this->FaceOffsets[f], e = this->FaceOffsets[f + 1];
+      bool finite = e - b >= 2;
+      for (long long k = b; finite && !this->BadPoints.empty() && k < e; ++k)
+      {
+        finite = !this->BadPoints[static_cast<std::size_t>(this->FacePoints[k])];
+      }
+      if (!finite)
+      {
+        continue; // (a face left out is not outlined either)
+      }
+      for (long long k = b; k < e; ++k)
+      {
+        this->Edges.push_back(static_cast<std::uint32_t>(this->FacePoints[k]));
+        this->Edges.push_back(static_cast<std::uint32_t>(this->FacePoints[k + 1 < e ? k + 1 : b]));
+        this->EdgeFace.push_back(static_cast<std::int32_t>(f));
+      }
+    }
+  }
+  return this->Edges;
+}
+
+const std::vector<std::uint32_t>& MeshCache::PolygonPoints() const
+{
+  if (this->Corners.empty() || !this->UsedPoints.empty())
+  {
+    return this->UsedPoints;
+  }
+  std::vector<std::uint8_t> used(this->Points.size(), 0);
+  for (std::uint32_t p : this->Corners)
+  {
+    used[p] = 1;
+  }
+  for (std::size_t i = 0; i < used.size(); ++i)
+  {
+    if (used[i])
+    {
+      this->UsedPoints.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  return this->UsedPoints;
 }
 
 //------------------------------------------------------------------------------

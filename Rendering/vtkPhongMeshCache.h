@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+class vtkPhongFaceSet;
 class vtkPolyData;
 
 namespace phong
@@ -51,9 +52,29 @@ struct MeshCache
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< of the finite points, object space
   std::size_t NumberOfSkippedFaces = 0;    ///< faces touching a non-finite point: not drawn
   std::string Error;
+  /// Vertex and line cells: points of polyvertices and segments of polylines (2 ids each),
+  /// with their input cell ids; those touching a non-finite point or a bad id are left out.
+  std::vector<std::uint32_t> VertexPoints, Segments;
+  std::vector<vtkIdType> VertexCell, SegmentCell;
+  std::vector<std::uint8_t> BadPoints; ///< 1 per non-finite point (empty when there is none)
 
-  /// Rebuilds everything from `pd`.
+  /// Rebuilds everything from `pd` (a polydata without polygons has no faces, no error).
   void Build(vtkPolyData* pd);
+
+  /// For the wireframe and points representations of the faces (built on first use): each
+  /// drawn face's boundary edges (2 ids each; EdgeFace gives the face), and the points the
+  /// drawn faces use.
+  const std::vector<std::uint32_t>& PolygonEdges() const;
+  const std::vector<std::uint32_t>& PolygonPoints() const;
+  mutable std::vector<std::int32_t> EdgeFace;
+
+private:
+  void BuildFaces(
+    const vtkPhongFaceSet& faces, const std::vector<std::uint8_t>& bad, std::size_t nBad);
+  void BuildPoints(
+    const double* xyz, std::size_t n, const std::vector<std::uint8_t>& bad, std::size_t nBad);
+  void BuildLines(vtkPolyData* pd, const std::vector<std::uint8_t>& bad);
+  mutable std::vector<std::uint32_t> Edges, UsedPoints;
 };
 
 /// Back faces of a closed, outward surface are hidden when the whole surface lies beyond the

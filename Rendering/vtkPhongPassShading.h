@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -105,6 +106,26 @@ struct ActorLighting
   }
 };
 
+/// The mapper's colour texture (InterpolateScalarsBeforeMapping, vtkMapper::MapScalarsToTexture):
+/// one row of the lookup table's colours and one of its NaN colour, sampled as VTK's
+/// vtkOpenGLTexture samples it (RepeatOff, no interpolation): the nearest texel, clamped.
+struct ColorTexture
+{
+  const unsigned char* Texels = nullptr;
+  int Width = 0, Components = 4;
+
+  /// Colour at texture coordinates (st.x, st.y) (st.z unused).
+  Vec3 operator()(const Vec3& st) const
+  {
+    const float s = std::isfinite(st.x) ? std::clamp(st.x, 0.f, 1.f) : 0.f;
+    const int i = std::min(static_cast<int>(s * float(this->Width)), this->Width - 1);
+    const int j = st.y >= 0.5f ? 1 : 0; // row 1: NaN (VTK writes t = 0.49 for numbers, 1 for NaN)
+    const unsigned char* c =
+      this->Texels + static_cast<std::size_t>(this->Components) * std::size_t(j * this->Width + i);
+    return this->Components < 3 ? Vec3(c[0] / 255.f) : Vec3(c[0], c[1], c[2]) / 255.f;
+  }
+};
+
 /// The vertex stage's outputs, one entry per vertex, each filled only when the mode reads it.
 struct VertexOutputs
 {
@@ -133,6 +154,8 @@ struct PassShader
   const Vec3* Normals;    ///< Phong: object-space normals
   glm::mat4 Model;        ///< mesh-centred object space → lighting frame (composed in double)
   glm::mat3 NormalMatrix; ///< its inverse transpose
+  /// Scalar colours by texture: FrontColors hold texture coordinates, looked up per pixel.
+  const ColorTexture* Texture = nullptr;
   /// ADAPTIVE: per face, 1 where Gouraud's interpolated colours are within the tolerance.
   const std::uint8_t* Interpolated = nullptr;
   /// ADAPTIVE: fragments drawn interpolated and per pixel (added once per batch).
@@ -275,6 +298,16 @@ struct PassShader
     }
   }
 
+  Vec3 ScalarColor(const Fragment& f) const
+  {
+    if (!this->Lighting->ScalarColors)
+    {
+      return Vec3(1.f);
+    }
+    const Vec3 c = interpolate(this->Out->FrontColors.data(), f);
+    return this->Texture ? (*this->Texture)(c) : c;
+  }
+
   Vec3 operator()(const Fragment& f) const
   {
     switch (this->Mode)
@@ -290,8 +323,8 @@ struct PassShader
         }
         [[fallthrough]];
       default:
-        return this->Lighting->Shade(this->WorldPoint(f), this->WorldNormal(f), f.Front,
-          this->Lighting->ScalarColors ? interpolate(this->Out->FrontColors.data(), f) : Vec3(1.f));
+        return this->Lighting->Shade(
+          this->WorldPoint(f), this->WorldNormal(f), f.Front, this->ScalarColor(f));
     }
   }
 };

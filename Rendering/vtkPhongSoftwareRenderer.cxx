@@ -1,10 +1,11 @@
 #include "vtkPhongSoftwareRenderer.h"
 
-#include "BackFaceCones.h"
 #include "PhongLighting.h"
-#include "vtkPhongAdaptiveBound.h"
+#include "vtkPhongActorDraw.h"
+#include "vtkPhongDrawList.h"
 #include "vtkPhongMeshCache.h"
 #include "vtkPhongPassShading.h"
+#include "vtkPhongPrimitiveDraw.h"
 #include "vtkPhongScene.h"
 
 #include "vtkActor.h"
@@ -15,16 +16,10 @@
 #include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkProp.h"
-#include "vtkPropCollection.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
-#include "vtkUnsignedCharArray.h"
 
-#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <chrono>
 #include <map>
@@ -48,113 +43,9 @@ glm::dmat4 ToGlm(vtkMatrix4x4* m)
   return g;
 }
 
-glm::dmat4 Translation(const glm::dvec3& t)
-{
-  glm::dmat4 m(1.0);
-  m[3] = glm::dvec4(t, 1.0);
-  return m;
-}
-
 Vec3 ToVec(const double* v)
 {
   return { float(v[0]), float(v[1]), float(v[2]) };
-}
-
-phong::Material<float> MaterialOf(vtkProperty* p)
-{
-  phong::Material<float> m;
-  m.Ambient = float(p->GetAmbient());
-  m.Diffuse = float(p->GetDiffuse());
-  m.Specular = float(p->GetSpecular());
-  m.SpecularPower = float(p->GetSpecularPower());
-  m.AmbientColor = ToVec(p->GetAmbientColor());
-  m.DiffuseColor = ToVec(p->GetDiffuseColor());
-  m.SpecularColor = ToVec(p->GetSpecularColor());
-  return m;
-}
-
-/// What every draw of a frame shares: the camera (world coordinates, double) and the lighting
-/// frame's origin, the eye: lights, viewer and lit points are all relative to it.
-struct Frame
-{
-  glm::dmat4 ViewProjection{ 1.0 };
-  glm::dvec3 Origin{ 0.0 };
-  bool Parallel = false;
-  glm::dvec3 Eye{ 0.0 };       ///< world position of the eye
-  glm::dvec3 Direction{ 0.0 }; ///< of projection: from the eye into the scene
-};
-
-/// One draw's matrices. Composed in double with the mesh centre folded in, then rounded: the
-/// float points are small (relative to the centre), so are the results.
-struct Transforms
-{
-  glm::dmat4 Model{ 1.0 }, MVP{ 1.0 }; ///< object → world and → clip (absolute, double)
-  glm::mat4 ToClip{ 1.f };             ///< centred object → clip
-  glm::mat4 ToLighting{ 1.f };         ///< centred object → lighting frame
-  glm::mat3 Normal{ 1.f };             ///< object → world normals (inverse transpose)
-
-  Transforms(vtkActor* actor, const MeshCache& mesh, const Frame& frame)
-    : Model(ToGlm(actor->GetMatrix()))
-    , MVP(frame.ViewProjection * Model)
-    , ToClip(MVP * Translation(mesh.Centre))
-    , ToLighting(Translation(-frame.Origin) * Model * Translation(mesh.Centre))
-    , Normal(glm::transpose(glm::inverse(glm::dmat3(Model))))
-  {
-  }
-};
-
-/// The mapper's scalar colours (point or cell), RGBA bytes, or none.
-struct ScalarColors
-{
-  const unsigned char* RGBA = nullptr;
-  int Stride = 0, CellFlag = 0;
-
-  ScalarColors(vtkActor* actor, vtkPolyData* pd)
-  {
-    vtkMapper* mapper = actor->GetMapper();
-    vtkUnsignedCharArray* colors = mapper->GetScalarVisibility()
-      ? mapper->MapScalars(pd, actor->GetProperty()->GetOpacity(), this->CellFlag)
-      : nullptr;
-    if (colors && this->CellFlag <= 1) // field-data colouring: not supported, property colours
-    {
-      this->RGBA = colors->GetPointer(0);
-      this->Stride = colors->GetNumberOfComponents();
-    }
-  }
-  Vec3 operator()(vtkIdType i) const
-  {
-    if (!this->RGBA)
-    {
-      return Vec3(1.f);
-    }
-    const unsigned char* c = this->RGBA + this->Stride * i;
-    return Vec3(c[0], c[1], c[2]) / 255.f;
-  }
-};
-
-/// The per-draw buffers, kept between draws (no reallocation per frame).
-struct DrawBuffers
-{
-  VertexOutputs Out;
-  std::vector<Triangle> Triangles;
-  std::vector<Vec3> FaceColors;
-  std::vector<std::uint8_t> SkipBlocks;
-  std::vector<std::uint8_t> Needed; ///< faces (flat) or points (Gouraud) a drawn triangle uses
-  std::vector<std::uint8_t> TriangleOK,
-    FaceOK; ///< ADAPTIVE: within the tolerance (per triangle, per face)
-};
-
-template <typename F>
-void ParallelFor(std::size_t n, F&& f)
-{
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
-    [&](const tbb::blocked_range<std::size_t>& r)
-    {
-      for (std::size_t i = r.begin(); i != r.end(); ++i)
-      {
-        f(i);
-      }
-    });
 }
 } // namespace
 
@@ -165,6 +56,8 @@ struct vtkPhongSoftwareRenderer::Internals
   Rasterizer Raster;
   DrawBuffers Buffers;
   std::map<vtkPolyData*, MeshCache> Meshes;
+  DrawList Draws;
+  std::vector<vtkIdType> PointCells; ///< cell of each segment end, drawn as points
 
   const MeshCache& Mesh(vtkPolyData* pd, double& prepareMs)
   {
@@ -179,328 +72,12 @@ struct vtkPhongSoftwareRenderer::Internals
     return c;
   }
 
-  void DrawActor(vtkActor* actor, vtkPolyData* pd, const Frame& frame,
-    const phong::Scene<float>& scene, bool twoSided, const Settings& settings, Report& report);
+  void DrawActor(const DrawItem& item, const Frame& frame, const phong::Scene<float>& scene,
+    bool twoSided, const Settings& settings, Report& report);
+  void DrawPrimitives(const DrawItem& item, const MeshCache& mesh, const Transforms& transforms,
+    const ActorLighting& lighting, const ScalarColors& colors, const Frame& frame, Report& report);
+  void Rasterize(PrimitiveDraw& draw, const ActorLighting& lighting, Report& report);
 };
-
-namespace
-{
-/// One actor's draw, in the order it happens: Cull(), MarkNeeded(), LightVertices() or
-/// LightFaces() (whichever the mode reads), then the rasteriser with Shader().
-struct ActorDraw
-{
-  DrawBuffers& In;
-  const MeshCache& Mesh;
-  const Transforms& T;
-  const ActorLighting& Lighting;
-  const ScalarColors& Colors;
-  int Mode;
-  bool Shared;          ///< one vertex per point (every attribute per point), else per corner
-  std::size_t Vertices; ///< of the draw
-  Options Raster;
-
-  /// Back faces the surface hides: culled, and blocks of them facing away not even read.
-  void Cull(const Frame& frame, const vtkPhongSoftwareRenderer::Settings& settings)
-  {
-    const bool hidden =
-      settings.SkipHiddenBackFaces && BackFacesHidden(this->Mesh, this->T.Model, this->T.MVP);
-    this->Raster.CullBackFaces = settings.CullBackFaces || hidden;
-    if (!hidden || this->Mesh.Cones.empty()) // (per-corner triangles keep Shared's order)
-    {
-      return;
-    }
-    // In the cones' frame: object space relative to the mesh centre. Exactness at the
-    // silhouette does not matter there (the faces are hidden).
-    const glm::dmat4 toObject = glm::inverse(this->T.Model);
-    const glm::dvec3 eye = frame.Parallel
-      ? glm::normalize(glm::dmat3(toObject) * frame.Direction)
-      : glm::dvec3(toObject * glm::dvec4(frame.Eye, 1.0)) - this->Mesh.Centre;
-    phong::raster::markBackFacingBlocks(this->Mesh.Cones, frame.Parallel, eye, this->In.SkipBlocks);
-    this->Raster.SkipBlocks = this->In.SkipBlocks.data();
-  }
-
-  /// Flat and Gouraud light faces or points before the draw: with blocks skipped, only those a
-  /// triangle outside the skipped blocks uses (a hidden face's colour is never read).
-  void MarkNeeded()
-  {
-    std::vector<std::uint8_t>& needed = this->In.Needed;
-    needed.clear();
-    if (this->Mode == ADAPTIVE && this->Shared)
-    {
-      // Decided already: only the points of triangles drawn with Gouraud's colours are lit.
-      needed.assign(this->Vertices, 0);
-      for (std::size_t t = 0; t < this->Mesh.Shared.size(); ++t)
-      {
-        if (this->In.TriangleOK[t] == 1)
-        {
-          const Triangle& tri = this->Mesh.Shared[t];
-          needed[tri.Index[0]] = needed[tri.Index[1]] = needed[tri.Index[2]] = 1;
-        }
-      }
-      return;
-    }
-    if (!this->Raster.SkipBlocks || !this->Shared || this->Mode == PHONG)
-    {
-      return;
-    }
-    needed.assign(this->Mode == FLAT ? this->Mesh.CellOf.size() : this->Vertices, 0);
-    for (std::size_t t = 0; t < this->Mesh.Shared.size(); ++t)
-    {
-      if (this->Raster.SkipBlocks[t >> Options::BlockShift])
-      {
-        t |= (std::size_t(1) << Options::BlockShift) - 1; // to the block's last triangle
-        continue;
-      }
-      const Triangle& tri = this->Mesh.Shared[t];
-      if (this->Mode == FLAT)
-      {
-        needed[static_cast<std::size_t>(tri.Face)] = 1;
-      }
-      else
-      {
-        needed[tri.Index[0]] = needed[tri.Index[1]] = needed[tri.Index[2]] = 1;
-      }
-    }
-  }
-  bool IsNeeded(std::size_t i) const { return this->In.Needed.empty() || this->In.Needed[i]; }
-
-  bool BackFaces() const { return !this->Raster.CullBackFaces; } // else no back-side lighting
-  bool PerVertexColor() const
-  {
-    return this->Mode == GOURAUD || this->Mode == ADAPTIVE ||
-      (this->Mode == PHONG && this->Lighting.ScalarColors);
-  }
-  bool PerPixel() const { return this->Mode == PHONG || this->Mode == ADAPTIVE; }
-
-  void LightVertices(vtkDataArray* pointNormals);
-  void LightFaces();
-  void Decide(double tolerance, vtkPhongSoftwareRenderer::Report& report);
-  PassShader Shader() const;
-};
-
-/// Vertex i of the draw at input point `point`, with object-space normal `n` and colour.
-void MakeVertex(
-  const ActorDraw& d, std::size_t i, std::size_t point, const Vec3& n, const Vec3& color)
-{
-  VertexOutputs& out = d.In.Out;
-  const glm::vec4 p(d.Mesh.Points[point], 1.f);
-  if (!d.Shared)
-  {
-    out.Clip[i] = d.T.ToClip * p;
-  }
-  if (d.Mode != GOURAUD && d.Mode != ADAPTIVE)
-  {
-    if (d.PerVertexColor())
-    {
-      out.FrontColors[i] = color; // the scalar colour, lit per pixel
-    }
-    return; // flat and Phong light per face or per pixel
-  }
-  const Vec3 world = d.Lighting.ReadsPosition() ? Vec3(d.T.ToLighting * p) : Vec3(0.f);
-  const Vec3 normal = phong::safeNormalize(d.T.Normal * n);
-  out.FrontColors[i] = d.Lighting.Shade(world, normal, true, color);
-  out.BackColors[i] = d.BackFaces() ? d.Lighting.Shade(world, normal, false, color) : Vec3(0.f);
-}
-
-/// The vertex stage: only what the mode reads. Clip positions per corner (shared vertices:
-/// the rasteriser transforms the points), object-space points and normals per corner for
-/// Phong without shared vertices, colours for Gouraud and for Phong's scalar colours.
-void ActorDraw::LightVertices(vtkDataArray* pointNormals)
-{
-  const std::size_t nTriangles = this->Mesh.FaceOf.size();
-  const bool perPixel = this->PerPixel();
-  VertexOutputs& out = this->In.Out;
-  out.Clip.resize(this->Shared ? 0 : this->Vertices);
-  out.CornerPoints.resize(perPixel && !this->Shared ? this->Vertices : 0);
-  out.CornerNormals.resize(perPixel && !this->Shared ? this->Vertices : 0);
-  out.FrontColors.resize(this->PerVertexColor() ? this->Vertices : 0);
-  out.BackColors.resize(this->Mode == GOURAUD || this->Mode == ADAPTIVE ? this->Vertices : 0);
-  this->In.Triangles.resize(this->Shared ? 0 : nTriangles);
-  const Vec3* P = this->Mesh.Points.data();
-  const Vec3* N = this->Mesh.Normals.data();
-  if (this->Shared && this->PerVertexColor()) // colours per point (lit for Gouraud); nothing else
-  {
-    ParallelFor(this->Vertices,
-      [&](std::size_t i)
-      {
-        if (this->IsNeeded(i))
-        {
-          MakeVertex(*this, i, i,
-            this->Mode == GOURAUD || this->Mode == ADAPTIVE ? N[i] : Vec3(0.f),
-            this->Colors(static_cast<vtkIdType>(i)));
-        }
-      });
-    return;
-  }
-  if (this->Shared)
-  {
-    return;
-  }
-  ParallelFor(nTriangles,
-    [&](std::size_t t)
-    {
-      const std::int32_t face = this->Mesh.FaceOf[t];
-      Triangle& tri = this->In.Triangles[t];
-      tri.Face = face;
-      const double* fn = &this->Mesh.Faces.Normals[3 * static_cast<std::size_t>(face)];
-      for (int k = 0; k < 3; ++k)
-      {
-        const std::size_t point = this->Mesh.Corners[3 * t + k];
-        const Vec3 n = pointNormals ? N[point] : Vec3(float(fn[0]), float(fn[1]), float(fn[2]));
-        const Vec3 color = this->Colors(
-          this->Colors.CellFlag == 1 ? this->Mesh.CellOf[face] : static_cast<vtkIdType>(point));
-        tri.Index[k] = static_cast<std::uint32_t>(3 * t + k);
-        MakeVertex(*this, 3 * t + k, point, n, color);
-        if (perPixel)
-        {
-          out.CornerPoints[3 * t + k] = P[point];
-          out.CornerNormals[3 * t + k] = n;
-        }
-      }
-    });
-}
-
-/// Flat: one evaluation per face at its centroid (relative to the mesh centre, in double
-/// before float); the back side's only when back faces can be seen.
-void ActorDraw::LightFaces()
-{
-  const std::size_t nFaces = this->Mesh.CellOf.size();
-  std::vector<Vec3>& faceColors = this->In.FaceColors;
-  faceColors.resize(2 * nFaces);
-  const bool position = this->Lighting.ReadsPosition();
-  ParallelFor(nFaces,
-    [&](std::size_t f)
-    {
-      if (!this->IsNeeded(f))
-      {
-        return;
-      }
-      const double* c = &this->Mesh.Faces.Centroids[3 * f];
-      const double* n = &this->Mesh.Faces.Normals[3 * f];
-      const glm::vec3 centred(glm::dvec3(c[0], c[1], c[2]) - this->Mesh.Centre);
-      const Vec3 p = position ? Vec3(this->T.ToLighting * glm::vec4(centred, 1.f)) : Vec3(0.f);
-      const Vec3 normal =
-        phong::safeNormalize(this->T.Normal * Vec3(float(n[0]), float(n[1]), float(n[2])));
-      Vec3 color = this->Colors.CellFlag == 1 ? this->Colors(this->Mesh.CellOf[f])
-                                              : Vec3(this->Colors.RGBA ? 0.f : 1.f);
-      if (this->Colors.CellFlag != 1 && this->Colors.RGBA)
-      {
-        // Point colours: their mean over the face (one colour per face, like its lighting).
-        const long long b = this->Mesh.FaceOffsets[f], e = this->Mesh.FaceOffsets[f + 1];
-        for (long long k = b; k < e; ++k)
-        {
-          color += this->Colors(this->Mesh.FacePoints[k]) / float(e - b);
-        }
-      }
-      faceColors[2 * f] = this->Lighting.Shade(p, normal, true, color);
-      faceColors[2 * f + 1] =
-        this->BackFaces() ? this->Lighting.Shade(p, normal, false, color) : Vec3(0.f);
-    });
-}
-
-/// ADAPTIVE: which faces Gouraud's colours may draw. A triangle qualifies when the bound of
-/// vtkPhongAdaptiveBound.h for each side that can be seen is within the tolerance; a face when
-/// all its triangles do. Triangles of skipped blocks are not examined (never drawn).
-void ActorDraw::Decide(double tolerance, vtkPhongSoftwareRenderer::Report& report)
-{
-  const std::vector<Triangle>& triangles = this->Shared ? this->Mesh.Shared : this->In.Triangles;
-  const std::size_t nt = triangles.size();
-  std::vector<std::uint8_t>& ok = this->In.TriangleOK;
-  ok.assign(nt, 0);
-  const Vec3* P = this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data();
-  const Vec3* N = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
-  const glm::dmat4 toLighting(this->T.ToLighting);
-  const glm::dmat3 normalMatrix(this->T.Normal);
-  adaptive::Evaluator bound{ this->Lighting.Scene, this->Lighting.VTKCompatible, tolerance };
-  const bool back = this->BackFaces();
-  const bool lit = this->Lighting.Lighting;
-  ParallelFor(nt,
-    [&](std::size_t t)
-    {
-      if (this->Raster.SkipBlocks && this->Raster.SkipBlocks[t >> Options::BlockShift])
-      {
-        ok[t] = 2; // not drawn
-        return;
-      }
-      if (!lit)
-      {
-        ok[t] = 1; // the unlit colour is constant
-        return;
-      }
-      const Triangle& tri = triangles[t];
-      glm::dvec3 p[3], m[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        p[k] = glm::dvec3(toLighting * glm::dvec4(glm::dvec3(P[tri.Index[k]]), 1.0));
-        m[k] = normalMatrix * glm::dvec3(N[tri.Index[k]]);
-      }
-      adaptive::Patch patch;
-      if (!adaptive::makePatch(p, m, patch))
-      {
-        return;
-      }
-      double error = bound(this->Lighting.Front, patch);
-      if (back && error <= tolerance)
-      {
-        if (this->Lighting.TwoSided)
-        {
-          patch.N = patch.N.flipped();
-        }
-        error = std::max(error, bound(this->Lighting.Back, patch));
-      }
-      ok[t] = error <= tolerance ? 1 : 0;
-    });
-  std::vector<std::uint8_t>& face = this->In.FaceOK;
-  face.assign(this->Mesh.CellOf.size(), 1);
-  for (std::size_t t = 0; t < nt; ++t)
-  {
-    if (ok[t] == 2)
-    {
-      continue;
-    }
-    if (ok[t] == 1)
-    {
-      ++report.AdaptiveGouraudTriangles;
-    }
-    else
-    {
-      ++report.AdaptivePhongTriangles;
-      face[static_cast<std::size_t>(triangles[t].Face)] = 0;
-    }
-  }
-}
-
-PassShader ActorDraw::Shader() const
-{
-  PassShader shader{ this->Mode, &this->Lighting, this->In.FaceColors.data(), &this->In.Out,
-    nullptr, nullptr, this->T.ToLighting, this->T.Normal };
-  if (this->PerPixel())
-  {
-    shader.Interpolated = this->In.FaceOK.data();
-    shader.Points = this->Lighting.ReadsPosition()
-      ? (this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data())
-      : nullptr;
-    shader.Normals = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
-  }
-  return shader;
-}
-
-/// The shading an actor gets. VTK's OpenGL2 lights "Gouraud" properties per fragment: with
-/// VTKCompatible (and no override) they are drawn per pixel, as VTK draws them.
-int ShadingOf(vtkProperty* property, const vtkPhongSoftwareRenderer::Settings& settings)
-{
-  if (settings.ShadingOverride >= 0)
-  {
-    return std::min(settings.ShadingOverride, static_cast<int>(ADAPTIVE));
-  }
-  const int mode = property->GetInterpolation();
-  if (mode == VTK_GOURAUD && settings.VTKCompatible)
-  {
-    return PHONG;
-  }
-  return std::min(mode, static_cast<int>(PHONG)); // PBR and beyond: per pixel
-}
-} // namespace
 
 vtkPhongSoftwareRenderer::vtkPhongSoftwareRenderer()
   : I(new Internals)
@@ -515,55 +92,63 @@ const phong::raster::Framebuffer& vtkPhongSoftwareRenderer::GetFramebuffer() con
 }
 
 //------------------------------------------------------------------------------
-void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData* pd,
-  const Frame& frame, const phong::Scene<float>& scene, bool twoSided, const Settings& settings,
-  Report& report)
+void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const Frame& frame,
+  const phong::Scene<float>& scene, bool twoSided, const Settings& settings, Report& report)
 {
+  vtkPolyData* pd = item.Data;
   const auto t0 = Clock::now();
   const MeshCache& mesh = this->Mesh(pd, report.PrepareMs);
   report.SkippedFaces += mesh.NumberOfSkippedFaces;
-  if (!mesh.Error.empty() || (mesh.Corners.empty() && mesh.NumberOfSkippedFaces == 0))
+  if (!mesh.Error.empty())
   {
-    ++report.SkippedProps;
-    if (report.SkipReason.empty())
-    {
-      report.SkipReason = "an actor's polydata cannot be drawn: " + mesh.Error;
-    }
+    report.Skipped.push_back(std::string(item.Actor->GetClassName()) +
+      " (its polydata cannot be drawn: " + mesh.Error + ")");
     return;
   }
-  if (mesh.Corners.empty())
-  {
-    return; // every face touches a non-finite point
-  }
-  vtkProperty* property = actor->GetProperty();
+  vtkProperty* property = item.Property;
   ActorLighting lighting;
   lighting.Front = MaterialOf(property);
-  lighting.Back =
-    actor->GetBackfaceProperty() ? MaterialOf(actor->GetBackfaceProperty()) : lighting.Front;
+  lighting.Back = item.Actor->GetBackfaceProperty() ? MaterialOf(item.Actor->GetBackfaceProperty())
+                                                    : lighting.Front;
   lighting.Scene = &scene;
-  lighting.Lighting = property->GetLighting();
+  // No light switched on: VTK's light complexity 0, the unlit colour (ka·Ca + kd·Cd).
+  lighting.Lighting = property->GetLighting() && scene.NumberOfLights > 0;
   lighting.VTKCompatible = settings.VTKCompatible;
   lighting.TwoSided = twoSided;
-  const ScalarColors colors(actor, pd);
-  lighting.ScalarColors = colors.RGBA != nullptr;
+  ScalarColors colors(item.Mapper, pd, item.Opacity);
+  lighting.ScalarColors = colors.Any();
   lighting.Prepare();
-
+  const Transforms transforms(item.Model, mesh, frame);
+  // VTK's order: vertex cells, line cells, then the faces (as surface, lines or points).
+  this->DrawPrimitives(item, mesh, transforms, lighting, colors, frame, report);
+  if (mesh.Corners.empty() || property->GetRepresentation() != VTK_SURFACE)
+  {
+    report.SetupMs += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    ++report.RenderedActors;
+    return; // no faces (or every face touches a non-finite point), or drawn as lines/points
+  }
   int mode = ShadingOf(property, settings);
-  if (mode == ADAPTIVE && (colors.RGBA || !(settings.AdaptiveTolerance > 0)))
+  if (mode == ADAPTIVE && (colors.Any() || !(settings.AdaptiveTolerance > 0)))
   {
     // Scalar colours (Phong interpolates them and lights per pixel) and a zero tolerance:
     // per pixel everywhere, PHONG's image bit for bit.
     mode = PHONG;
     report.AdaptivePhongTriangles += mesh.FaceOf.size();
   }
-  vtkDataArray* pointNormals = mode != FLAT ? pd->GetPointData()->GetNormals() : nullptr;
+  // VTK's flat shading interpolates point colours per fragment (only the normal is the
+  // face's): per pixel with face normals, as Phong without point normals draws.
+  const bool flatNormalsOnly =
+    mode == FLAT && settings.VTKCompatible && colors.Any() && colors.CellFlag == 0;
+  mode = flatNormalsOnly ? PHONG : mode;
+  vtkDataArray* pointNormals =
+    mode != FLAT && !flatNormalsOnly ? pd->GetPointData()->GetNormals() : nullptr;
   // Shared vertices when every attribute is per point (flat shading reads none: its colours are
   // per face); else one vertex per triangle corner.
-  const bool shared = mode == FLAT || (pointNormals && (!colors.RGBA || colors.CellFlag == 0));
-  const Transforms transforms(actor, mesh, frame);
+  const bool shared = mode == FLAT || (pointNormals && (!colors.Any() || colors.CellFlag == 0));
+  colors.PerPixel = mode == PHONG; // texture colours: looked up per pixel, else per vertex
   ActorDraw draw{ this->Buffers, mesh, transforms, lighting, colors, mode, shared,
     shared ? mesh.Points.size() : 3 * mesh.FaceOf.size(), Options() };
-  draw.Cull(frame, settings);
+  draw.Cull(frame, settings, property);
   if (mode == ADAPTIVE)
   {
     // Decide only where it can pay: many triangles per pixel → per pixel, no decision.
@@ -610,6 +195,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
     ? Vertices::FromPoints(mesh.Points.data(), draw.Vertices, transforms.ToClip)
     : Vertices::FromClip(this->Buffers.Out.Clip);
   PassShader shader = draw.Shader();
+  shader.Texture = colors.TexCoords && colors.PerPixel ? &colors.Texture : nullptr;
   std::atomic<std::size_t> gouraudPixels{ 0 }, phongPixels{ 0 };
   if (mode == ADAPTIVE)
   {
@@ -632,6 +218,106 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(vtkActor* actor, vtkPolyData
 }
 
 //------------------------------------------------------------------------------
+/// Vertex and line cells, and the faces in the wireframe and points representations, lit as
+/// vtkOpenGLPolyDataMapper::GetNeedToRebuildShaders decides ("needLighting").
+void vtkPhongSoftwareRenderer::Internals::DrawPrimitives(const DrawItem& item,
+  const MeshCache& mesh, const Transforms& transforms, const ActorLighting& lighting,
+  const ScalarColors& colors, const Frame& frame, Report& report)
+{
+  vtkProperty* property = item.Property;
+  vtkMapper* mapper = item.Mapper;
+  const int representation = property->GetRepresentation();
+  const bool normals = !mesh.Normals.empty() && property->GetInterpolation() != VTK_FLAT;
+  // VTK offsets lines and points towards the eye when it resolves coincident topology by
+  // polygon offset, or draws the surface with edges (constant term only: units / 65000).
+  const bool offset = vtkMapper::GetResolveCoincidentTopology() == VTK_RESOLVE_POLYGON_OFFSET;
+  double factor = 0, lineUnits = 0, pointUnits = 0;
+  mapper->GetCoincidentTopologyLineOffsetParameters(factor, lineUnits);
+  mapper->GetCoincidentTopologyPointOffsetParameter(pointUnits);
+  auto run = [&](PrimitiveDraw::Kind kind, const std::vector<std::uint32_t>& ids,
+               const vtkIdType* cells, const std::int32_t* faces, bool faceEdges)
+  {
+    if (ids.empty())
+    {
+      return;
+    }
+    const bool points = kind == PrimitiveDraw::POINTS;
+    PrimitiveDraw draw{ mesh, transforms, colors, this->Buffers };
+    draw.What = kind;
+    draw.Ids = ids.data();
+    draw.Count = points ? ids.size() : ids.size() / 2;
+    draw.CellIds = cells;
+    draw.FaceIds = faces;
+    draw.Size = float(points ? property->GetPointSize() : property->GetLineWidth());
+    draw.DepthOffset = offset ? float((points ? pointUnits : lineUnits) / 65000.0) : 0.f;
+    draw.Width = this->FB.Width;
+    draw.Height = this->FB.Height;
+    draw.ViewRotation = frame.ViewRotation;
+    // Lit: faces drawn as lines always, the rest only with normals (and not flat).
+    const bool lit = normals || (faceEdges && !points);
+    draw.Normals = !lit ? PrimitiveDraw::NO_NORMALS
+      : normals         ? PrimitiveDraw::POINT_NORMALS
+                        : PrimitiveDraw::VIEW_FACING;
+    ActorLighting own = lighting;
+    own.Lighting = lighting.Lighting && lit;
+    own.Prepare();
+    draw.Build();
+    this->Rasterize(draw, own, report);
+    (points ? report.Points : report.Segments) += draw.Count;
+  };
+  const bool asPoints = representation == VTK_POINTS;
+  run(PrimitiveDraw::POINTS, mesh.VertexPoints, mesh.VertexCell.data(), nullptr, false);
+  if (asPoints)
+  {
+    // Each end of each segment (cell colours: the segment's cell), as GL_POINTS draws them.
+    this->PointCells.resize(mesh.Segments.size());
+    for (std::size_t k = 0; k < mesh.Segments.size(); ++k)
+    {
+      this->PointCells[k] = mesh.SegmentCell[k / 2];
+    }
+    run(PrimitiveDraw::POINTS, mesh.Segments, this->PointCells.data(), nullptr, false);
+  }
+  else
+  {
+    run(PrimitiveDraw::SEGMENTS, mesh.Segments, mesh.SegmentCell.data(), nullptr, false);
+  }
+  if (mesh.Corners.empty() || representation == VTK_SURFACE)
+  {
+    return;
+  }
+  if (asPoints)
+  {
+    const std::vector<std::uint32_t>& used = mesh.PolygonPoints();
+    // (cell colours of points shared by faces: VTK's last face wins; here the first's)
+    run(PrimitiveDraw::POINTS, used, nullptr, nullptr, true);
+  }
+  else
+  {
+    const std::vector<std::uint32_t>& edges = mesh.PolygonEdges();
+    run(PrimitiveDraw::SEGMENTS, edges, nullptr, mesh.EdgeFace.data(), true);
+  }
+}
+
+void vtkPhongSoftwareRenderer::Internals::Rasterize(
+  PrimitiveDraw& draw, const ActorLighting& lighting, Report& report)
+{
+  if (this->Buffers.Triangles.empty())
+  {
+    return;
+  }
+  const auto t0 = Clock::now();
+  const VertexOutputs& out = this->Buffers.Out;
+  PassShader shader{ PHONG, &lighting, nullptr, &out,
+    lighting.ReadsPosition() ? out.CornerPoints.data() : nullptr, out.CornerNormals.data(),
+    draw.T.ToLighting, draw.T.Normal };
+  shader.Texture = draw.Colors.TexCoords ? &draw.Colors.Texture : nullptr;
+  const Statistics stats = this->Raster.draw(
+    this->FB, Vertices::FromClip(out.Clip), this->Buffers.Triangles, shader, Options());
+  report.Fragments += stats.Fragments;
+  report.RasterMs += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+//------------------------------------------------------------------------------
 vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   vtkRenderer* renderer, int width, int height, const Settings& settings)
 {
@@ -651,6 +337,7 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   frame.Origin = frame.Eye;
   const double* dop = camera->GetDirectionOfProjection();
   frame.Direction = glm::dvec3(dop[0], dop[1], dop[2]);
+  frame.ViewRotation = glm::dmat3(ToGlm(camera->GetViewTransformMatrix()));
 
   // Lights once per frame, as vtkRenderer places them, relative to the frame's origin (in
   // double, before float): a light 1e9 away or a scene 1e8 from the world origin keep float's
@@ -692,44 +379,16 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   scene.VTKHeadlightOnly =
     settings.VTKCompatible && vtkPhongScene::IsHeadlightOnly(on.data(), int(on.size()));
 
-  vtkPropCollection* props = renderer->GetViewProps();
-  vtkCollectionSimpleIterator pit;
-  props->InitTraversal(pit);
-  while (vtkProp* prop = props->GetNextProp(pit))
+  in.Draws.Gather(renderer);
+  report.Skipped = in.Draws.Skipped();
+  for (const DrawItem& item : in.Draws.Items())
   {
-    if (!prop->GetVisibility())
-    {
-      continue;
-    }
-    auto* actor = vtkActor::SafeDownCast(prop);
-    vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
-    if (!actor || !mapper)
-    {
-      if (prop->IsA("vtkProp3D"))
-      {
-        ++report.SkippedProps;
-        if (report.SkipReason.empty())
-        {
-          report.SkipReason =
-            std::string("a ") + prop->GetClassName() + " is not a vtkActor with a mapper";
-        }
-      }
-      continue; // 2D props are the overlay pass's
-    }
-    mapper->Update();
-    auto* pd = vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0));
-    if (!pd || !pd->GetPoints())
-    {
-      ++report.SkippedProps;
-      if (report.SkipReason.empty())
-      {
-        vtkDataObject* input = mapper->GetInputDataObject(0, 0);
-        report.SkipReason = std::string("a ") + (input ? input->GetClassName() : "missing") +
-          " mapper input is not vtkPolyData (composite data is not supported)";
-      }
-      continue;
-    }
-    in.DrawActor(actor, pd, frame, scene, renderer->GetTwoSidedLighting() != 0, settings, report);
+    in.DrawActor(item, frame, scene, renderer->GetTwoSidedLighting() != 0, settings, report);
+  }
+  report.SkippedProps = static_cast<int>(report.Skipped.size());
+  for (const std::string& why : report.Skipped)
+  {
+    report.SkipReason += (report.SkipReason.empty() ? "" : "; ") + why;
   }
   in.FB.finishClear(); // when nothing was drawn, the first draw having done it otherwise
   return report;

@@ -38,6 +38,7 @@
 
 #include <memory> // for std::unique_ptr
 #include <string> // for messages
+#include <vector> // for Report::Skipped
 
 class vtkRenderer;
 
@@ -78,9 +79,11 @@ public:
   struct Report
   {
     int RenderedActors = 0;
-    int SkippedProps = 0;
-    std::string SkipReason; ///< why the first skipped prop was skipped
+    int SkippedProps = 0;             ///< Skipped.size()
+    std::vector<std::string> Skipped; ///< each prop (or block) not drawn, and why
+    std::string SkipReason;           ///< Skipped, joined by "; "
     std::size_t Triangles = 0, Fragments = 0;
+    std::size_t Segments = 0, Points = 0; ///< lines and points drawn (as two triangles each)
     std::size_t SkippedFaces = 0; ///< faces touching a non-finite point: left out, the rest drawn
     double SetupMs = 0;           ///< vertex stage (transform + per-vertex/face lighting)
     double RasterMs = 0;          ///< set-up, binning, rasterisation and per-pixel shading

@@ -55,7 +55,7 @@ struct vtkSoftwarePhongPass::vtkInternals
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   vtkNew<vtkTextureObject> ColorTexture, DepthTexture;
   vtkNew<vtkImageData> HDR, Depth;
-  bool Warned = false;
+  std::string WarnedSkips;            ///< the list the last skipped-props warning gave
   std::size_t WarnedSkippedFaces = 0; ///< the count the last warning gave
 
   /// The full-screen quad: colour from one texture, gl_FragDepth from the other.
@@ -167,12 +167,15 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   this->LastNumberOfAdaptivePhongPixels = static_cast<vtkIdType>(report.AdaptivePhongPixels);
   this->LastAdaptiveDecisionTime = report.AdaptiveDecisionMs;
   in.Delegate->SetRenderedProps(report.RenderedActors);
-  if (report.SkippedProps && !in.Warned)
+  if (report.SkippedProps && report.SkipReason != in.WarnedSkips)
   {
+    // One warning naming every prop left out and why; again only when that list changes
+    // (an interactive render would otherwise repeat it every frame).
     vtkWarningMacro(
-      "Skipped " << report.SkippedProps << " prop(s): " << report.SkipReason << ". (Warned once.)");
-    in.Warned = true;
+      "Skipped " << report.SkippedProps
+                 << " prop(s), drawn by neither the pass nor VTK: " << report.SkipReason << ".");
   }
+  in.WarnedSkips = report.SkipReason;
   if (report.SkippedFaces != in.WarnedSkippedFaces && report.SkippedFaces)
   {
     vtkWarningMacro(

@@ -1,0 +1,378 @@
+#include "vtkPhongActorDraw.h"
+
+#include "vtkPhongAdaptiveBound.h"
+
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMapper.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+
+namespace phong
+{
+namespace pass
+{
+namespace
+{
+glm::dmat4 Translation(const glm::dvec3& t)
+{
+  glm::dmat4 m(1.0);
+  m[3] = glm::dvec4(t, 1.0);
+  return m;
+}
+
+Vec3 ToVec(const double* v)
+{
+  return { float(v[0]), float(v[1]), float(v[2]) };
+}
+} // namespace
+
+Transforms::Transforms(const glm::dmat4& model, const MeshCache& mesh, const Frame& frame)
+  : Model(model)
+  , MVP(frame.ViewProjection * Model)
+  , ToClip(MVP * Translation(mesh.Centre))
+  , ToLighting(Translation(-frame.Origin) * Model * Translation(mesh.Centre))
+  , Normal(glm::transpose(glm::inverse(glm::dmat3(Model))))
+{
+}
+
+ScalarColors::ScalarColors(vtkMapper* mapper, vtkPolyData* pd, double opacity)
+{
+  vtkUnsignedCharArray* colors =
+    mapper->GetScalarVisibility() ? mapper->MapScalars(pd, opacity, this->CellFlag) : nullptr;
+  vtkImageData* texture = mapper->GetScalarVisibility() ? mapper->GetColorTextureMap() : nullptr;
+  vtkFloatArray* coords = mapper->GetColorCoordinates();
+  if (!colors && texture && coords && coords->GetNumberOfTuples() >= pd->GetNumberOfPoints())
+  {
+    // MapScalars made texture coordinates instead (point scalars, interpolated before mapping).
+    vtkDataArray* texels = texture->GetPointData()->GetScalars();
+    auto* bytes = vtkUnsignedCharArray::SafeDownCast(texels);
+    if (bytes && texture->GetDimensions()[1] == 2)
+    {
+      this->TexCoords = coords->GetPointer(0);
+      this->Texture.Texels = bytes->GetPointer(0);
+      this->Texture.Width = texture->GetDimensions()[0];
+      this->Texture.Components = bytes->GetNumberOfComponents();
+      this->CellFlag = 0;
+    }
+    return;
+  }
+  if (!colors || colors->GetNumberOfTuples() == 0)
+  {
+    return;
+  }
+  this->RGBA = colors->GetPointer(0);
+  this->Stride = colors->GetNumberOfComponents();
+  if (this->CellFlag == 2) // field data: one tuple for everything, else a colour per cell
+  {
+    this->FieldTuple = mapper->GetFieldDataTupleId();
+    this->CellFlag = 1;
+  }
+}
+
+void ActorDraw::Cull(
+  const Frame& frame, const vtkPhongSoftwareRenderer::Settings& settings, vtkProperty* property)
+{
+  const bool hidden =
+    settings.SkipHiddenBackFaces && BackFacesHidden(this->Mesh, this->T.Model, this->T.MVP);
+  this->Raster.CullBackFaces = settings.CullBackFaces || hidden || property->GetBackfaceCulling();
+  this->Raster.CullFrontFaces = property->GetFrontfaceCulling() != 0;
+  if (!hidden || this->Mesh.Cones.empty()) // (per-corner triangles keep Shared's order)
+  {
+    return;
+  }
+  // In the cones' frame: object space relative to the mesh centre. Exactness at the
+  // silhouette does not matter there (the faces are hidden).
+  const glm::dmat4 toObject = glm::inverse(this->T.Model);
+  const glm::dvec3 eye = frame.Parallel
+    ? glm::normalize(glm::dmat3(toObject) * frame.Direction)
+    : glm::dvec3(toObject * glm::dvec4(frame.Eye, 1.0)) - this->Mesh.Centre;
+  phong::raster::markBackFacingBlocks(this->Mesh.Cones, frame.Parallel, eye, this->In.SkipBlocks);
+  this->Raster.SkipBlocks = this->In.SkipBlocks.data();
+}
+
+void ActorDraw::MarkNeeded()
+{
+  std::vector<std::uint8_t>& needed = this->In.Needed;
+  needed.clear();
+  if (this->Mode == ADAPTIVE && this->Shared)
+  {
+    // Decided already: only the points of triangles drawn with Gouraud's colours are lit.
+    needed.assign(this->Vertices, 0);
+    for (std::size_t t = 0; t < this->Mesh.Shared.size(); ++t)
+    {
+      if (this->In.TriangleOK[t] == 1)
+      {
+        const Triangle& tri = this->Mesh.Shared[t];
+        needed[tri.Index[0]] = needed[tri.Index[1]] = needed[tri.Index[2]] = 1;
+      }
+    }
+    return;
+  }
+  if (!this->Raster.SkipBlocks || !this->Shared || this->Mode == PHONG)
+  {
+    return;
+  }
+  needed.assign(this->Mode == FLAT ? this->Mesh.CellOf.size() : this->Vertices, 0);
+  for (std::size_t t = 0; t < this->Mesh.Shared.size(); ++t)
+  {
+    if (this->Raster.SkipBlocks[t >> Options::BlockShift])
+    {
+      t |= (std::size_t(1) << Options::BlockShift) - 1; // to the block's last triangle
+      continue;
+    }
+    const Triangle& tri = this->Mesh.Shared[t];
+    if (this->Mode == FLAT)
+    {
+      needed[static_cast<std::size_t>(tri.Face)] = 1;
+    }
+    else
+    {
+      needed[tri.Index[0]] = needed[tri.Index[1]] = needed[tri.Index[2]] = 1;
+    }
+  }
+}
+
+/// Vertex i of the draw at input point `point`, with object-space normal `n` and colour.
+static void MakeVertex(
+  const ActorDraw& d, std::size_t i, std::size_t point, const Vec3& n, const Vec3& color)
+{
+  VertexOutputs& out = d.In.Out;
+  const glm::vec4 p(d.Mesh.Points[point], 1.f);
+  if (!d.Shared)
+  {
+    out.Clip[i] = d.T.ToClip * p;
+  }
+  if (d.Mode != GOURAUD && d.Mode != ADAPTIVE)
+  {
+    if (d.PerVertexColor())
+    {
+      out.FrontColors[i] = color; // the scalar colour, lit per pixel
+    }
+    return; // flat and Phong light per face or per pixel
+  }
+  const Vec3 world = d.Lighting.ReadsPosition() ? Vec3(d.T.ToLighting * p) : Vec3(0.f);
+  const Vec3 normal = phong::safeNormalize(d.T.Normal * n);
+  out.FrontColors[i] = d.Lighting.Shade(world, normal, true, color);
+  out.BackColors[i] = d.BackFaces() ? d.Lighting.Shade(world, normal, false, color) : Vec3(0.f);
+}
+
+/// The vertex stage: only what the mode reads. Clip positions per corner (shared vertices:
+/// the rasteriser transforms the points), object-space points and normals per corner for
+/// Phong without shared vertices, colours for Gouraud and for Phong's scalar colours.
+void ActorDraw::LightVertices(vtkDataArray* pointNormals)
+{
+  const std::size_t nTriangles = this->Mesh.FaceOf.size();
+  const bool perPixel = this->PerPixel();
+  VertexOutputs& out = this->In.Out;
+  out.Clip.resize(this->Shared ? 0 : this->Vertices);
+  out.CornerPoints.resize(perPixel && !this->Shared ? this->Vertices : 0);
+  out.CornerNormals.resize(perPixel && !this->Shared ? this->Vertices : 0);
+  out.FrontColors.resize(this->PerVertexColor() ? this->Vertices : 0);
+  out.BackColors.resize(this->Mode == GOURAUD || this->Mode == ADAPTIVE ? this->Vertices : 0);
+  this->In.Triangles.resize(this->Shared ? 0 : nTriangles);
+  const Vec3* P = this->Mesh.Points.data();
+  const Vec3* N = this->Mesh.Normals.data();
+  if (this->Shared && this->PerVertexColor()) // colours per point (lit for Gouraud); nothing else
+  {
+    ParallelFor(this->Vertices,
+      [&](std::size_t i)
+      {
+        if (this->IsNeeded(i))
+        {
+          MakeVertex(*this, i, i,
+            this->Mode == GOURAUD || this->Mode == ADAPTIVE ? N[i] : Vec3(0.f),
+            this->Colors(static_cast<vtkIdType>(i)));
+        }
+      });
+    return;
+  }
+  if (this->Shared)
+  {
+    return;
+  }
+  ParallelFor(nTriangles,
+    [&](std::size_t t)
+    {
+      const std::int32_t face = this->Mesh.FaceOf[t];
+      Triangle& tri = this->In.Triangles[t];
+      tri.Face = face;
+      const double* fn = &this->Mesh.Faces.Normals[3 * static_cast<std::size_t>(face)];
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::size_t point = this->Mesh.Corners[3 * t + k];
+        const Vec3 n = pointNormals ? N[point] : Vec3(float(fn[0]), float(fn[1]), float(fn[2]));
+        const Vec3 color = this->Colors(
+          this->Colors.CellFlag == 1 ? this->Mesh.CellOf[face] : static_cast<vtkIdType>(point));
+        tri.Index[k] = static_cast<std::uint32_t>(3 * t + k);
+        MakeVertex(*this, 3 * t + k, point, n, color);
+        if (perPixel)
+        {
+          out.CornerPoints[3 * t + k] = P[point];
+          out.CornerNormals[3 * t + k] = n;
+        }
+      }
+    });
+}
+
+/// Flat: one evaluation per face at its centroid (relative to the mesh centre, in double
+/// before float); the back side's only when back faces can be seen.
+void ActorDraw::LightFaces()
+{
+  const std::size_t nFaces = this->Mesh.CellOf.size();
+  std::vector<Vec3>& faceColors = this->In.FaceColors;
+  faceColors.resize(2 * nFaces);
+  const bool position = this->Lighting.ReadsPosition();
+  ParallelFor(nFaces,
+    [&](std::size_t f)
+    {
+      if (!this->IsNeeded(f))
+      {
+        return;
+      }
+      const double* c = &this->Mesh.Faces.Centroids[3 * f];
+      const double* n = &this->Mesh.Faces.Normals[3 * f];
+      const glm::vec3 centred(glm::dvec3(c[0], c[1], c[2]) - this->Mesh.Centre);
+      const Vec3 p = position ? Vec3(this->T.ToLighting * glm::vec4(centred, 1.f)) : Vec3(0.f);
+      const Vec3 normal =
+        phong::safeNormalize(this->T.Normal * Vec3(float(n[0]), float(n[1]), float(n[2])));
+      Vec3 color = this->Colors.CellFlag == 1 ? this->Colors(this->Mesh.CellOf[f])
+                                              : Vec3(this->Colors.Any() ? 0.f : 1.f);
+      if (this->Colors.CellFlag != 1 && this->Colors.Any())
+      {
+        // Point colours: their mean over the face (one colour per face, like its lighting).
+        const long long b = this->Mesh.FaceOffsets[f], e = this->Mesh.FaceOffsets[f + 1];
+        for (long long k = b; k < e; ++k)
+        {
+          color += this->Colors(this->Mesh.FacePoints[k]) / float(e - b);
+        }
+      }
+      faceColors[2 * f] = this->Lighting.Shade(p, normal, true, color);
+      faceColors[2 * f + 1] =
+        this->BackFaces() ? this->Lighting.Shade(p, normal, false, color) : Vec3(0.f);
+    });
+}
+
+/// ADAPTIVE: which faces Gouraud's colours may draw. A triangle qualifies when the bound of
+/// vtkPhongAdaptiveBound.h for each side that can be seen is within the tolerance; a face when
+/// all its triangles do. Triangles of skipped blocks are not examined (never drawn).
+void ActorDraw::Decide(double tolerance, vtkPhongSoftwareRenderer::Report& report)
+{
+  const std::vector<Triangle>& triangles = this->Shared ? this->Mesh.Shared : this->In.Triangles;
+  const std::size_t nt = triangles.size();
+  std::vector<std::uint8_t>& ok = this->In.TriangleOK;
+  ok.assign(nt, 0);
+  const Vec3* P = this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data();
+  const Vec3* N = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
+  const glm::dmat4 toLighting(this->T.ToLighting);
+  const glm::dmat3 normalMatrix(this->T.Normal);
+  adaptive::Evaluator bound{ this->Lighting.Scene, this->Lighting.VTKCompatible, tolerance };
+  const bool back = this->BackFaces();
+  const bool lit = this->Lighting.Lighting;
+  ParallelFor(nt,
+    [&](std::size_t t)
+    {
+      if (this->Raster.SkipBlocks && this->Raster.SkipBlocks[t >> Options::BlockShift])
+      {
+        ok[t] = 2; // not drawn
+        return;
+      }
+      if (!lit)
+      {
+        ok[t] = 1; // the unlit colour is constant
+        return;
+      }
+      const Triangle& tri = triangles[t];
+      glm::dvec3 p[3], m[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = glm::dvec3(toLighting * glm::dvec4(glm::dvec3(P[tri.Index[k]]), 1.0));
+        m[k] = normalMatrix * glm::dvec3(N[tri.Index[k]]);
+      }
+      adaptive::Patch patch;
+      if (!adaptive::makePatch(p, m, patch))
+      {
+        return;
+      }
+      double error = bound(this->Lighting.Front, patch);
+      if (back && error <= tolerance)
+      {
+        if (this->Lighting.TwoSided)
+        {
+          patch.N = patch.N.flipped();
+        }
+        error = std::max(error, bound(this->Lighting.Back, patch));
+      }
+      ok[t] = error <= tolerance ? 1 : 0;
+    });
+  std::vector<std::uint8_t>& face = this->In.FaceOK;
+  face.assign(this->Mesh.CellOf.size(), 1);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    if (ok[t] == 2)
+    {
+      continue;
+    }
+    if (ok[t] == 1)
+    {
+      ++report.AdaptiveGouraudTriangles;
+    }
+    else
+    {
+      ++report.AdaptivePhongTriangles;
+      face[static_cast<std::size_t>(triangles[t].Face)] = 0;
+    }
+  }
+}
+
+PassShader ActorDraw::Shader() const
+{
+  PassShader shader{ this->Mode, &this->Lighting, this->In.FaceColors.data(), &this->In.Out,
+    nullptr, nullptr, this->T.ToLighting, this->T.Normal };
+  if (this->PerPixel())
+  {
+    shader.Interpolated = this->In.FaceOK.data();
+    shader.Points = this->Lighting.ReadsPosition()
+      ? (this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data())
+      : nullptr;
+    shader.Normals = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
+  }
+  return shader;
+}
+
+/// The shading an actor gets. VTK's OpenGL2 lights "Gouraud" properties per fragment: with
+/// VTKCompatible (and no override) they are drawn per pixel, as VTK draws them.
+int ShadingOf(vtkProperty* property, const vtkPhongSoftwareRenderer::Settings& settings)
+{
+  if (settings.ShadingOverride >= 0)
+  {
+    return std::min(settings.ShadingOverride, static_cast<int>(ADAPTIVE));
+  }
+  const int mode = property->GetInterpolation();
+  if (mode == VTK_GOURAUD && settings.VTKCompatible)
+  {
+    return PHONG;
+  }
+  return std::min(mode, static_cast<int>(PHONG)); // PBR and beyond: per pixel
+}
+
+phong::Material<float> MaterialOf(vtkProperty* p)
+{
+  phong::Material<float> m;
+  m.Ambient = float(p->GetAmbient());
+  m.Diffuse = float(p->GetDiffuse());
+  m.Specular = float(p->GetSpecular());
+  m.SpecularPower = float(p->GetSpecularPower());
+  m.AmbientColor = ToVec(p->GetAmbientColor());
+  m.DiffuseColor = ToVec(p->GetDiffuseColor());
+  m.SpecularColor = ToVec(p->GetSpecularColor());
+  return m;
+}
+
+} // namespace pass
+} // namespace phong

@@ -1,0 +1,231 @@
+#include "vtkPhongDrawList.h"
+
+#include "vtkActor.h"
+#include "vtkAssemblyNode.h"
+#include "vtkAssemblyPath.h"
+#include "vtkCompositeDataDisplayAttributes.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkCompositePolyDataMapper2.h"
+#include "vtkDataObjectTree.h"
+#include "vtkDataObjectTreeRange.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkMapper.h"
+#include "vtkMatrix4x4.h"
+#include "vtkPolyData.h"
+#include "vtkProp.h"
+#include "vtkPropCollection.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+
+namespace phong
+{
+namespace pass
+{
+namespace
+{
+glm::dmat4 ToGlm(vtkMatrix4x4* m)
+{
+  glm::dmat4 g;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      g[c][r] = m->GetElement(r, c); // VTK is row-major, GLM column-major
+    }
+  }
+  return g;
+}
+
+/// Why a 3D prop that is not an actor with a mapper is not drawn.
+std::string WhyNot(vtkProp* prop)
+{
+  const std::string name = prop->GetClassName();
+  if (prop->IsA("vtkVolume"))
+  {
+    return name + " (volume rendering is left to VTK)";
+  }
+  if (prop->IsA("vtkImageSlice") || prop->IsA("vtkImageActor"))
+  {
+    return name + " (image slices are left to VTK)";
+  }
+  if (prop->IsA("vtkActor"))
+  {
+    return name + " (an actor without a mapper)";
+  }
+  return name + " (not a vtkActor: left to VTK)";
+}
+} // namespace
+
+DrawList::DrawList() = default;
+DrawList::~DrawList() = default;
+
+void DrawList::Gather(vtkRenderer* renderer)
+{
+  this->Draws.clear();
+  this->Skips.clear();
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator pit;
+  props->InitTraversal(pit);
+  while (vtkProp* prop = props->GetNextProp(pit))
+  {
+    if (!prop->GetVisibility())
+    {
+      continue;
+    }
+    // VTK's paths: a plain prop is its own path; assemblies give one path per part, with the
+    // part's matrix composed with its parents' (as vtkAssembly pokes it before rendering).
+    prop->InitPathTraversal();
+    while (vtkAssemblyPath* path = prop->GetNextPath())
+    {
+      vtkAssemblyNode* node = path->GetLastNode();
+      vtkProp* part = node ? node->GetViewProp() : nullptr;
+      if (part && part->GetVisibility())
+      {
+        this->AddPath(part, node->GetMatrix());
+      }
+    }
+  }
+}
+
+void DrawList::AddPath(vtkProp* prop, vtkMatrix4x4* matrix)
+{
+  auto* actor = vtkActor::SafeDownCast(prop);
+  if (!actor || !actor->GetMapper())
+  {
+    if (prop->IsA("vtkProp3D"))
+    {
+      this->Skips.push_back(WhyNot(prop));
+    }
+    return; // 2D props (text, scalar bars, 2D actors) are the overlay pass's
+  }
+  this->AddActor(actor, ToGlm(matrix ? matrix : actor->GetMatrix()));
+}
+
+void DrawList::AddActor(vtkActor* actor, const glm::dmat4& model)
+{
+  vtkMapper* mapper = actor->GetMapper();
+  mapper->Update();
+  vtkDataObject* input = mapper->GetInputDataObject(0, 0);
+  if (vtkCompositeDataSet::SafeDownCast(input))
+  {
+    BlockState root;
+    root.Opacity = actor->GetProperty()->GetOpacity();
+    this->AddBlock(actor, model, input, root);
+    return;
+  }
+  auto* data = vtkDataSet::SafeDownCast(input);
+  auto* pd = vtkPolyData::SafeDownCast(input);
+  if (data && !pd)
+  {
+    pd = this->Surface(data); // vtkDataSetMapper draws the surface of its dataset
+  }
+  if (!pd)
+  {
+    this->Skips.push_back(std::string(actor->GetClassName()) + " with " +
+      (input ? input->GetClassName() : "no") + " input (not a dataset)");
+    return;
+  }
+  DrawItem item;
+  item.Actor = actor;
+  item.Mapper = mapper;
+  item.Data = pd;
+  item.Property = actor->GetProperty();
+  item.Model = model;
+  item.Opacity = item.Property->GetOpacity();
+  this->Draws.push_back(item);
+}
+
+/// vtkCompositePolyDataMapper2::BuildRenderValues: overrides inherited down the tree.
+void DrawList::AddBlock(
+  vtkActor* actor, const glm::dmat4& model, vtkDataObject* block, BlockState state)
+{
+  auto* composite = vtkCompositePolyDataMapper2::SafeDownCast(actor->GetMapper());
+  vtkCompositeDataDisplayAttributes* cda =
+    composite ? composite->GetCompositeDataDisplayAttributes() : nullptr;
+  if (cda && cda->HasBlockVisibility(block))
+  {
+    state.Visible = cda->GetBlockVisibility(block);
+  }
+  if (cda && cda->HasBlockOpacity(block))
+  {
+    state.Opacity = cda->GetBlockOpacity(block);
+  }
+  if (cda && cda->HasBlockColor(block))
+  {
+    state.HasColor = true;
+    cda->GetBlockColor(block, state.Color);
+  }
+  if (auto* tree = vtkDataObjectTree::SafeDownCast(block))
+  {
+    for (vtkDataObject* child : vtk::Range(tree, vtk::DataObjectTreeOptions::None))
+    {
+      if (child)
+      {
+        this->AddBlock(actor, model, child, state);
+      }
+    }
+    return;
+  }
+  auto* pd = vtkPolyData::SafeDownCast(block);
+  if (!pd || !state.Visible)
+  {
+    if (!pd && block && state.Visible)
+    {
+      // vtkCompositePolyDataMapper2 ignores non-polydata leaves; named, not dropped silently.
+      this->Skips.push_back(std::string("a ") + block->GetClassName() +
+        " block (the composite mapper draws polydata leaves only)");
+    }
+    return;
+  }
+  DrawItem item;
+  item.Actor = actor;
+  item.Mapper = actor->GetMapper();
+  item.Data = pd;
+  item.Property = this->BlockProperty(actor, block, state);
+  item.Model = model;
+  item.Opacity = state.Opacity;
+  this->Draws.push_back(item);
+}
+
+/// The actor's property, or (when a block overrides its colour or opacity) a copy of it.
+vtkProperty* DrawList::BlockProperty(vtkActor* actor, vtkDataObject* block, const BlockState& state)
+{
+  vtkProperty* property = actor->GetProperty();
+  if (!state.HasColor && state.Opacity == property->GetOpacity())
+  {
+    return property;
+  }
+  vtkSmartPointer<vtkProperty>& copy = this->BlockProperties[{ actor, block }];
+  if (!copy)
+  {
+    copy = vtkSmartPointer<vtkProperty>::New();
+  }
+  copy->DeepCopy(property);
+  if (state.HasColor)
+  {
+    copy->SetAmbientColor(state.Color[0], state.Color[1], state.Color[2]);
+    copy->SetDiffuseColor(state.Color[0], state.Color[1], state.Color[2]);
+  }
+  copy->SetOpacity(state.Opacity);
+  return copy;
+}
+
+/// vtkDataSetMapper's geometry: vtkDataSetSurfaceFilter's output, rebuilt when the data changes.
+vtkPolyData* DrawList::Surface(vtkDataSet* data)
+{
+  SurfaceCache& cache = this->Surfaces[data];
+  if (!cache.Filter)
+  {
+    cache.Filter = vtkSmartPointer<vtkDataSetSurfaceFilter>::New();
+  }
+  if (cache.MTime != data->GetMTime() || cache.Filter->GetInput() != data)
+  {
+    cache.Filter->SetInputData(data);
+    cache.Filter->Update();
+    cache.MTime = data->GetMTime();
+  }
+  return cache.Filter->GetOutput();
+}
+
+} // namespace pass
+} // namespace phong

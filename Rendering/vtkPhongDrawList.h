@@ -1,0 +1,103 @@
+/**
+ * \file vtkPhongDrawList.h
+ * \brief What the software pass draws in one frame: the renderer's props walked as VTK walks
+ *        them, down to one (actor, polydata, matrix, property) per draw, and what it skips.
+ *
+ * Private to PhongShading::Rendering (not installed). The walk is VTK's own: every visible
+ * prop's assembly paths (vtkAssembly and vtkPropAssembly parts with their composed matrices,
+ * vtkProp::InitPathTraversal, as vtkAssembly::RenderOpaqueGeometry pokes them), then the
+ * mapper's input:
+ * - vtkPolyData: drawn as it is;
+ * - any other vtkDataSet (vtkDataSetMapper): its surface, from vtkDataSetSurfaceFilter as
+ *   vtkDataSetMapper extracts it, kept while the dataset's MTime holds;
+ * - a composite dataset (vtkCompositePolyDataMapper2): each polydata leaf, with the block
+ *   visibility, opacity and colour of vtkCompositeDataDisplayAttributes inherited down the
+ *   tree as vtkCompositePolyDataMapper2::BuildRenderValues does (a colour sets ambient and
+ *   diffuse colours).
+ * Everything else a 3D prop can be (a volume, an image slice, an actor without a mapper) is
+ * named in Skipped(), one line each, for the pass's warning.
+ */
+#ifndef vtkPhongDrawList_h
+#define vtkPhongDrawList_h
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <glm/mat4x4.hpp>
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+class vtkActor;
+class vtkDataObject;
+class vtkDataSet;
+class vtkDataSetSurfaceFilter;
+class vtkMapper;
+class vtkMatrix4x4;
+class vtkPolyData;
+class vtkProp;
+class vtkProperty;
+class vtkRenderer;
+
+namespace phong
+{
+namespace pass
+{
+/// One draw: an actor's polydata with the matrix and property it is drawn with.
+struct DrawItem
+{
+  vtkActor* Actor = nullptr;
+  vtkMapper* Mapper = nullptr; ///< maps the scalars (the actor's mapper)
+  vtkPolyData* Data = nullptr;
+  vtkProperty* Property = nullptr; ///< the actor's, or a block's copy with its colour/opacity
+  glm::dmat4 Model{ 1.0 };         ///< object → world (the path's composed matrix)
+  double Opacity = 1.0;            ///< property opacity × block opacity
+};
+
+class DrawList
+{
+public:
+  DrawList();
+  ~DrawList();
+  DrawList(const DrawList&) = delete;
+  DrawList& operator=(const DrawList&) = delete;
+
+  /// Walks `renderer`'s visible props (updating their mappers) into Items() and Skipped().
+  void Gather(vtkRenderer* renderer);
+
+  const std::vector<DrawItem>& Items() const { return this->Draws; }
+  /// One line per prop (or block) not drawn: "vtkVolume (volumes are left to VTK)".
+  const std::vector<std::string>& Skipped() const { return this->Skips; }
+
+private:
+  void AddPath(vtkProp* prop, vtkMatrix4x4* matrix);
+  void AddActor(vtkActor* actor, const glm::dmat4& model);
+  vtkPolyData* Surface(vtkDataSet* data);
+  /// What a composite block inherits from its parents (vtkCompositeDataDisplayAttributes).
+  struct BlockState
+  {
+    bool Visible = true;
+    double Opacity = 1.0;
+    bool HasColor = false;
+    double Color[3] = { 1, 1, 1 };
+  };
+  void AddBlock(vtkActor* actor, const glm::dmat4& model, vtkDataObject* block, BlockState state);
+  vtkProperty* BlockProperty(vtkActor* actor, vtkDataObject* block, const BlockState& state);
+
+  struct SurfaceCache
+  {
+    vtkMTimeType MTime = 0;
+    vtkSmartPointer<vtkDataSetSurfaceFilter> Filter;
+  };
+  std::vector<DrawItem> Draws;
+  std::vector<std::string> Skips;
+  std::map<vtkDataSet*, SurfaceCache> Surfaces;
+  std::map<std::pair<vtkActor*, vtkDataObject*>, vtkSmartPointer<vtkProperty>> BlockProperties;
+};
+
+} // namespace pass
+} // namespace phong
+
+#endif
