@@ -26,6 +26,16 @@ vtk_module_autoinit(TARGETS TestSoftwarePass MODULES VTK::RenderingOpenGL2 VTK::
   VTK::InteractionStyle)
 gtest_discover_tests(TestSoftwarePass TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
 
+# What the pass draws besides surfaces (assemblies, datasets, composite data, scalar colouring,
+# culling, no lights, lines and points), each scene against VTK's own image.
+add_executable(TestPassDraws Cxx/TestPassDraws.cxx)
+target_link_libraries(TestPassDraws PRIVATE PhongShading::Rendering VTK::RenderingOpenGL2
+  VTK::FiltersSources VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::IOImage
+  VTK::RenderingFreeType VTK::InteractionStyle GTest::gtest_main)
+vtk_module_autoinit(TARGETS TestPassDraws MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
+  VTK::InteractionStyle)
+gtest_discover_tests(TestPassDraws TEST_PREFIX "pass.draws." DISCOVERY_TIMEOUT 60)
+
 # The pass far from the origin and at extreme scales, VTK's per-fragment "Gouraud", non-finite
 # points (the renderer on a window-less vtkRenderer; the pass's warning when there is X).
 add_executable(TestPassPrecision Cxx/TestPassPrecision.cxx)

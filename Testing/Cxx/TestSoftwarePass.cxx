@@ -11,13 +11,13 @@
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
-#include "vtkCompositePolyDataMapper.h"
 #include "vtkElevationFilter.h"
 #include "vtkFloatArray.h"
+#include "vtkImageActor.h"
 #include "vtkImageData.h"
+#include "vtkImageMapper3D.h"
 #include "vtkLight.h"
 #include "vtkLightKit.h"
-#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPointData.h"
@@ -40,27 +40,14 @@
 #include <functional>
 #include <string>
 
+#include "PassTestUtil.h"
+
 #ifndef PHONGSHADING_BASELINE_DIR
 #error "PHONGSHADING_BASELINE_DIR must name Data/Baseline"
 #endif
 
 namespace
 {
-const int W = 320, H = 240;
-
-/// Every test here opens an X window (VTK's X11 build): skip, saying why, when there is none.
-class RenderTest : public ::testing::Test
-{
-protected:
-  void SetUp() override
-  {
-    if (!std::getenv("DISPLAY"))
-    {
-      GTEST_SKIP() << "needs an X server: run under xvfb-run -a (run.sh test does)";
-    }
-  }
-};
-
 /// Sphere (left) and torus (right), both with point normals from their sources.
 void AddSphereAndTorus(vtkRenderer* r, int interpolation)
 {
@@ -101,72 +88,6 @@ void AddSphereAndTorus(vtkRenderer* r, int interpolation)
   }
 }
 
-/// Renders a scene in a fresh window, with VTK's lighting or with the pass.
-vtkSmartPointer<vtkImageData> Render(const std::function<void(vtkRenderer*)>& scene,
-  vtkSoftwarePhongPass* pass, vtkRenderWindow* keep = nullptr)
-{
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.1, 0.15, 0.2);
-  scene(renderer);
-  vtkSmartPointer<vtkRenderWindow> window = keep ? keep : vtkRenderWindow::New();
-  if (!keep)
-  {
-    window->Delete(); // the smart pointer holds it
-  }
-  vtkPhongOffscreenWindows::UseSharedDisplay(window); // one X connection for the process
-  window->SetMultiSamples(0);                         // like with like: no MSAA on VTK's side
-  window->SetSize(W, H);
-  window->AddRenderer(renderer);
-  if (pass)
-  {
-    renderer->SetPass(pass);
-  }
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Zoom(1.3);
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->Update();
-  vtkSmartPointer<vtkImageData> image = grab->GetOutput();
-  return image;
-}
-
-struct Comparison
-{
-  double Within = 0;
-  int Interior = 0, Max = 0;
-  vtkIdType Mismatches = 0, Covered = 0;
-};
-
-Comparison Compare(vtkImageData* ours, vtkImageData* vtk)
-{
-  vtkNew<vtkPhongImageDifference> d;
-  d->SetInputData(0, ours);
-  d->SetInputData(1, vtk);
-  d->SetBackground(26, 38, 51); // 0.1, 0.15, 0.2 as an 8-bit framebuffer holds it
-  d->Update();
-  return { d->GetFractionWithinTolerance(), d->GetMaximumInteriorDifference(),
-    d->GetMaximumDifference(), d->GetNumberOfCoverageMismatches(), d->GetNumberOfCoveredPixels() };
-}
-
-/// Our VTK-compatible per-pixel Phong against VTK's OpenGL2 (which lights per fragment); with
-/// FROM_PROPERTY, the pass's defaults as they are.
-void ExpectMatchesVTK(const char* name, const std::function<void(vtkRenderer*)>& scene,
-  int shading = vtkSoftwarePhongPass::PHONG)
-{
-  vtkSmartPointer<vtkImageData> vtk = Render(scene, nullptr);
-  vtkNew<vtkSoftwarePhongPass> pass;
-  pass->SetShadingOverride(shading);
-  vtkSmartPointer<vtkImageData> ours = Render(scene, pass);
-  const Comparison c = Compare(ours, vtk);
-  std::printf("[%s] covered %lld, within 2/255: %.4f%%, max interior diff %d/255, max diff %d/255, "
-              "coverage mismatches %lld\n",
-    name, static_cast<long long>(c.Covered), 100 * c.Within, c.Interior, c.Max,
-    static_cast<long long>(c.Mismatches));
-  EXPECT_GT(c.Covered, W * H / 10);
-  EXPECT_GE(c.Within, 0.99) << name;
-  EXPECT_LE(c.Interior, 8) << name;
-}
 } // namespace
 
 TEST_F(RenderTest, SoftwarePassVsVTK_HeadlightOnly)
@@ -464,19 +385,16 @@ TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
   auto scene = [](vtkRenderer* r)
   {
     AddSphereAndTorus(r, VTK_PHONG);
-    vtkNew<vtkSphereSource> s;
-    s->Update();
-    vtkNew<vtkMultiBlockDataSet> blocks;
-    blocks->SetBlock(0, s->GetOutput());
-    vtkNew<vtkCompositePolyDataMapper> mapper;
-    mapper->SetInputDataObject(blocks);
-    vtkNew<vtkActor> composite;
-    composite->SetMapper(mapper);
-    r->AddActor(composite);
+    vtkNew<vtkImageData> image; // an image slice: left to VTK, named in the warning
+    image->SetDimensions(4, 4, 1);
+    image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    vtkNew<vtkImageActor> slice;
+    slice->GetMapper()->SetInputData(image);
+    r->AddActor(slice);
   };
   vtkNew<vtkRenderWindow> window;
   Render(scene, pass, window);
-  window->Render();
+  window->Render(); // the same list again: not repeated
   EXPECT_EQ(warnings, 1);
   EXPECT_EQ(pass->GetNumberOfRenderedProps(), 2);
 }

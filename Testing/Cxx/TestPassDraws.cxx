@@ -1,0 +1,274 @@
+// The pass draws what VTK draws: assemblies, vtkDataSetMapper and composite data, scalar
+// colouring through the mapper (field data by name, colour transfer functions, out-of-range
+// colours, colours interpolated before mapping), culling flags, no lights, lines and points.
+// Each scene is rendered by VTK's OpenGL2 and by the pass and compared with the strict metric.
+// Needs an X server: the test command runs CTest under xvfb-run.
+#include "PassTestUtil.h"
+
+#include "vtkActor.h"
+#include "vtkAssembly.h"
+#include "vtkCompositeDataDisplayAttributes.h"
+#include "vtkCompositePolyDataMapper2.h"
+#include "vtkConeSource.h"
+#include "vtkDataSetMapper.h"
+#include "vtkDelaunay3D.h"
+#include "vtkElevationFilter.h"
+#include "vtkLineSource.h"
+#include "vtkLookupTable.h"
+#include "vtkMath.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkOutlineFilter.h"
+#include "vtkPointData.h"
+#include "vtkPointSource.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPropAssembly.h"
+#include "vtkProperty.h"
+#include "vtkSphereSource.h"
+
+namespace
+{
+vtkSmartPointer<vtkActor> SphereActor(double x, double y, double radius = 0.4)
+{
+  vtkNew<vtkSphereSource> s;
+  s->SetCenter(x, y, 0);
+  s->SetRadius(radius);
+  s->SetThetaResolution(32);
+  s->SetPhiResolution(16);
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputConnection(s->GetOutputPort());
+  auto a = vtkSmartPointer<vtkActor>::New();
+  a->SetMapper(m);
+  a->GetProperty()->SetInterpolationToPhong();
+  return a;
+}
+
+/// Elevation scalars along x, as a point array named "height" that is not the active scalars.
+vtkSmartPointer<vtkPolyData> SphereWithField(double radius)
+{
+  vtkNew<vtkSphereSource> s;
+  s->SetRadius(radius);
+  s->SetThetaResolution(40);
+  s->SetPhiResolution(20);
+  vtkNew<vtkElevationFilter> e;
+  e->SetInputConnection(s->GetOutputPort());
+  e->SetLowPoint(-radius, 0, 0);
+  e->SetHighPoint(radius, 0, 0);
+  e->Update();
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->DeepCopy(e->GetOutput());
+  pd->GetPointData()->GetScalars()->SetName("height");
+  pd->GetPointData()->SetActiveScalars(nullptr);
+  return pd;
+}
+} // namespace
+
+TEST_F(RenderTest, PassDraws_AssemblyAndPropAssembly)
+{
+  ExpectMatchesVTK("assemblies",
+    [](vtkRenderer* r)
+    {
+      vtkNew<vtkAssembly> assembly; // parts with their own and the assembly's matrices
+      vtkSmartPointer<vtkActor> a = SphereActor(-0.6, 0);
+      vtkSmartPointer<vtkActor> b = SphereActor(0.2, 0, 0.3);
+      b->SetScale(1.0, 1.6, 1.0);
+      assembly->AddPart(a);
+      assembly->AddPart(b);
+      assembly->RotateZ(20);
+      assembly->SetPosition(-0.2, 0.1, 0);
+      r->AddActor(assembly);
+      vtkNew<vtkPropAssembly> group; // not drawn at all before
+      group->AddPart(SphereActor(0.9, -0.3, 0.35));
+      r->AddViewProp(group);
+    });
+}
+
+TEST_F(RenderTest, PassDraws_DataSetMapperOnAnUnstructuredGrid)
+{
+  ExpectMatchesVTK(
+    "unstructured grid",
+    [](vtkRenderer* r)
+    {
+      vtkNew<vtkSphereSource> s;
+      s->SetThetaResolution(24);
+      s->SetPhiResolution(12);
+      vtkNew<vtkDelaunay3D> tets; // tetrahedra: vtkDataSetMapper draws their outer surface
+      tets->SetInputConnection(s->GetOutputPort());
+      vtkNew<vtkElevationFilter> e;
+      e->SetInputConnection(tets->GetOutputPort());
+      e->SetLowPoint(0, -0.5, 0);
+      e->SetHighPoint(0, 0.5, 0);
+      vtkNew<vtkDataSetMapper> m;
+      m->SetInputConnection(e->GetOutputPort());
+      vtkNew<vtkActor> a;
+      a->SetMapper(m);
+      a->GetProperty()->SetInterpolationToFlat();
+      a->RotateX(30);
+      r->AddActor(a);
+    },
+    vtkSoftwarePhongPass::FROM_PROPERTY);
+}
+
+TEST_F(RenderTest, PassDraws_CompositeBlocksWithVisibilityAndColour)
+{
+  ExpectMatchesVTK("composite blocks",
+    [](vtkRenderer* r)
+    {
+      vtkNew<vtkMultiBlockDataSet> blocks;
+      vtkNew<vtkMultiBlockDataSet> inner;
+      for (int i = 0; i < 3; ++i)
+      {
+        vtkNew<vtkSphereSource> s;
+        s->SetCenter(-0.8 + 0.8 * i, 0, 0);
+        s->SetRadius(0.35);
+        s->Update();
+        (i == 0 ? blocks.GetPointer() : inner.GetPointer())->SetBlock(i, s->GetOutput());
+      }
+      blocks->SetBlock(1, inner);
+      vtkNew<vtkCompositePolyDataMapper2> m;
+      m->SetInputDataObject(blocks);
+      vtkNew<vtkCompositeDataDisplayAttributes> cda;
+      m->SetCompositeDataDisplayAttributes(cda);
+      const double red[3] = { 0.9, 0.3, 0.2 };
+      cda->SetBlockColor(inner, red); // inherited by both inner spheres
+      cda->SetBlockVisibility(inner->GetBlock(1), false);
+      vtkNew<vtkActor> a;
+      a->SetMapper(m);
+      a->GetProperty()->SetInterpolationToPhong();
+      r->AddActor(a);
+    });
+}
+
+TEST_F(RenderTest, PassDraws_PointFieldDataByNameThroughALookupTable)
+{
+  for (int interpolateBeforeMapping : { 0, 1 })
+  {
+    ExpectMatchesVTK(
+      interpolateBeforeMapping ? "field data, texture" : "field data, vertex colours",
+      [interpolateBeforeMapping](vtkRenderer* r)
+      {
+        vtkNew<vtkPolyDataMapper> m;
+        m->SetInputData(SphereWithField(0.8));
+        m->SetScalarModeToUsePointFieldData();
+        m->SelectColorArray("height");
+        m->SetScalarRange(0.2, 0.8); // out of range at both ends
+        m->SetInterpolateScalarsBeforeMapping(interpolateBeforeMapping);
+        vtkNew<vtkLookupTable> lut;
+        lut->SetNumberOfTableValues(8); // coarse: texture and vertex colours differ visibly
+        lut->SetHueRange(0.66, 0.0);
+        lut->SetBelowRangeColor(0, 0, 0, 1);
+        lut->SetAboveRangeColor(1, 1, 1, 1);
+        lut->UseBelowRangeColorOn();
+        lut->UseAboveRangeColorOn();
+        lut->Build();
+        m->SetLookupTable(lut);
+        vtkNew<vtkActor> a;
+        a->SetMapper(m);
+        a->GetProperty()->SetInterpolationToPhong();
+        r->AddActor(a);
+      });
+  }
+}
+
+TEST_F(RenderTest, PassDraws_BackAndFrontFaceCulling)
+{
+  ExpectMatchesVTK("culling",
+    [](vtkRenderer* r)
+    {
+      for (int i = 0; i < 2; ++i)
+      {
+        vtkNew<vtkSphereSource> s; // open hemispheres: both sides would show
+        s->SetCenter(-0.5 + 1.0 * i, 0, 0);
+        s->SetRadius(0.45);
+        s->SetEndPhi(100);
+        s->SetThetaResolution(32);
+        vtkNew<vtkPolyDataMapper> m;
+        m->SetInputConnection(s->GetOutputPort());
+        vtkNew<vtkActor> a;
+        a->SetMapper(m);
+        a->RotateX(-60);
+        a->GetProperty()->SetInterpolationToPhong();
+        a->GetProperty()->SetBackfaceCulling(i == 0);
+        a->GetProperty()->SetFrontfaceCulling(i == 1);
+        r->AddActor(a);
+      }
+    });
+}
+
+TEST_F(RenderTest, PassDraws_NoLightsGivesUnlitColours)
+{
+  ExpectMatchesVTK("no lights",
+    [](vtkRenderer* r)
+    {
+      r->AutomaticLightCreationOff();
+      vtkSmartPointer<vtkActor> a = SphereActor(0, 0, 0.7);
+      a->GetProperty()->SetColor(0.8, 0.5, 0.2);
+      a->GetProperty()->SetAmbient(0.3);
+      r->AddActor(a);
+    });
+}
+
+TEST_F(RenderTest, PassDraws_LinesAndPoints)
+{
+  for (double width : { 1.0, 3.0 })
+  {
+    ExpectMatchesVTK(
+      width == 1 ? "lines and points, width 1" : "lines and points, width 3",
+      [width](vtkRenderer* r)
+      {
+        vtkNew<vtkSphereSource> s;
+        s->SetRadius(0.6);
+        vtkNew<vtkOutlineFilter> outline; // line cells
+        outline->SetInputConnection(s->GetOutputPort());
+        vtkNew<vtkPolyDataMapper> om;
+        om->SetInputConnection(outline->GetOutputPort());
+        vtkNew<vtkActor> box;
+        box->SetMapper(om);
+        box->GetProperty()->SetColor(1, 0.8, 0.2);
+        box->GetProperty()->SetLineWidth(width);
+        box->RotateY(25);
+        box->RotateX(15);
+        r->AddActor(box);
+        vtkNew<vtkLineSource> line; // a polyline with point scalars
+        line->SetPoint1(-0.9, -0.7, 0.1);
+        line->SetPoint2(0.8, 0.75, -0.2);
+        line->SetResolution(7);
+        vtkNew<vtkElevationFilter> e;
+        e->SetInputConnection(line->GetOutputPort());
+        vtkNew<vtkPolyDataMapper> lm;
+        lm->SetInputConnection(e->GetOutputPort());
+        vtkNew<vtkActor> polyline;
+        polyline->SetMapper(lm);
+        polyline->GetProperty()->SetLineWidth(width);
+        r->AddActor(polyline);
+        vtkMath::RandomSeed(7); // the same random points in both renders
+        vtkNew<vtkPointSource> cloud; // vertex cells
+        cloud->SetNumberOfPoints(60);
+        cloud->SetRadius(0.5);
+        vtkNew<vtkPolyDataMapper> pm;
+        pm->SetInputConnection(cloud->GetOutputPort());
+        vtkNew<vtkActor> points;
+        points->SetMapper(pm);
+        points->GetProperty()->SetPointSize(width + 1);
+        points->GetProperty()->SetColor(0.3, 1, 0.4);
+        r->AddActor(points);
+      },
+      vtkSoftwarePhongPass::PHONG, 0.01);
+  }
+}
+
+TEST_F(RenderTest, PassDraws_WireframeAndPointsRepresentations)
+{
+  ExpectMatchesVTK(
+    "wireframe and points",
+    [](vtkRenderer* r)
+    {
+      vtkSmartPointer<vtkActor> wire = SphereActor(-0.5, 0, 0.45);
+      wire->GetProperty()->SetRepresentationToWireframe();
+      r->AddActor(wire);
+      vtkSmartPointer<vtkActor> dots = SphereActor(0.5, 0, 0.45);
+      dots->GetProperty()->SetRepresentationToPoints();
+      dots->GetProperty()->SetPointSize(3);
+      r->AddActor(dots);
+    },
+    vtkSoftwarePhongPass::PHONG, 0.01);
+}
