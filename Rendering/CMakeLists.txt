@@ -14,13 +14,14 @@ set(private_headers
   vtkPhongDrawList.h
   vtkPhongMeshCache.h
   vtkPhongPassShading.h
-  vtkPhongPrimitiveDraw.h)
+  vtkPhongPrimitiveDraw.h
+  vtkPhongTranslucency.h)
 
 vtk_module_add_module(PhongShading::Rendering
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes}
   SOURCES vtkPhongActorDraw.cxx vtkPhongDrawList.cxx vtkPhongMeshCache.cxx
-    vtkPhongPrimitiveDraw.cxx
+    vtkPhongPrimitiveDraw.cxx vtkPhongTranslucency.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(PhongShading::Rendering PUBLIC PhongShading::Raster PRIVATE TBB::tbb)
 # Installed next to libphongshadingFilters, which it needs: VTK >= 9.2 gives module libraries the

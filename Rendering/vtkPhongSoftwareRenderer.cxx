@@ -7,6 +7,7 @@
 #include "vtkPhongPassShading.h"
 #include "vtkPhongPrimitiveDraw.h"
 #include "vtkPhongScene.h"
+#include "vtkPhongTranslucency.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -57,6 +58,17 @@ struct vtkPhongSoftwareRenderer::Internals
   DrawBuffers Buffers;
   std::map<vtkPolyData*, MeshCache> Meshes;
   DrawList Draws;
+  TranslucentLayers Layers;
+  Framebuffer* Target = &FB;   ///< what the draws write: FB, or a translucent layer
+  const float* Peel = nullptr; ///< the layer's peel depth (translucent draws)
+  Options RasterOptions() const
+  {
+    Options o;
+    o.PeelDepth = this->Peel;
+    return o;
+  }
+  void DrawTranslucent(const std::vector<const DrawItem*>& items, const Frame& frame,
+    const phong::Scene<float>& scene, bool twoSided, Settings settings, Report& report);
   std::vector<vtkIdType> PointCells; ///< cell of each segment end, drawn as points
 
   const MeshCache& Mesh(vtkPolyData* pd, double& prepareMs)
@@ -147,7 +159,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   const bool shared = mode == FLAT || (pointNormals && (!colors.Any() || colors.CellFlag == 0));
   colors.PerPixel = mode == PHONG; // texture colours: looked up per pixel, else per vertex
   ActorDraw draw{ this->Buffers, mesh, transforms, lighting, colors, mode, shared,
-    shared ? mesh.Points.size() : 3 * mesh.FaceOf.size(), Options() };
+    shared ? mesh.Points.size() : 3 * mesh.FaceOf.size(), this->RasterOptions() };
   draw.Cull(frame, settings, property);
   if (mode == ADAPTIVE)
   {
@@ -162,8 +174,8 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
           std::size_t(1) << Options::BlockShift, nt - (b << Options::BlockShift));
       }
     }
-    if (double(drawn) >
-      settings.AdaptiveMaxTrianglesPerPixel * double(this->FB.Width) * double(this->FB.Height))
+    if (double(drawn) > settings.AdaptiveMaxTrianglesPerPixel * double(this->Target->Width) *
+        double(this->Target->Height))
     {
       mode = draw.Mode = PHONG;
       report.AdaptivePhongTriangles += drawn;
@@ -203,7 +215,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
     shader.PhongPixels = &phongPixels;
   }
   const Statistics stats = this->Raster.draw(
-    this->FB, vertices, shared ? mesh.Shared : this->Buffers.Triangles, shader, draw.Raster);
+    *this->Target, vertices, shared ? mesh.Shared : this->Buffers.Triangles, shader, draw.Raster);
   report.AdaptiveGouraudPixels += gouraudPixels.load();
   report.AdaptivePhongPixels += phongPixels.load();
   if (mode == PHONG && settings.ShadingOverride == ADAPTIVE)
@@ -250,8 +262,8 @@ void vtkPhongSoftwareRenderer::Internals::DrawPrimitives(const DrawItem& item,
     draw.FaceIds = faces;
     draw.Size = float(points ? property->GetPointSize() : property->GetLineWidth());
     draw.DepthOffset = offset ? float((points ? pointUnits : lineUnits) / 65000.0) : 0.f;
-    draw.Width = this->FB.Width;
-    draw.Height = this->FB.Height;
+    draw.Width = this->Target->Width;
+    draw.Height = this->Target->Height;
     draw.ViewRotation = frame.ViewRotation;
     // Lit: faces drawn as lines always, the rest only with normals (and not flat).
     const bool lit = normals || (faceEdges && !points);
@@ -311,10 +323,54 @@ void vtkPhongSoftwareRenderer::Internals::Rasterize(
     lighting.ReadsPosition() ? out.CornerPoints.data() : nullptr, out.CornerNormals.data(),
     draw.T.ToLighting, draw.T.Normal };
   shader.Texture = draw.Colors.TexCoords ? &draw.Colors.Texture : nullptr;
-  const Statistics stats = this->Raster.draw(
-    this->FB, Vertices::FromClip(out.Clip), this->Buffers.Triangles, shader, Options());
+  const Statistics stats = this->Raster.draw(*this->Target, Vertices::FromClip(out.Clip),
+    this->Buffers.Triangles, shader, this->RasterOptions());
   report.Fragments += stats.Fragments;
   report.RasterMs += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+//------------------------------------------------------------------------------
+/// Each translucent draw peeled layer by layer into the order-independent sums, then blended
+/// over the opaque image (vtkPhongTranslucency.h). Back faces show through: none is skipped.
+void vtkPhongSoftwareRenderer::Internals::DrawTranslucent(const std::vector<const DrawItem*>& items,
+  const Frame& frame, const phong::Scene<float>& scene, bool twoSided, Settings settings,
+  Report& report)
+{
+  if (items.empty())
+  {
+    return;
+  }
+  constexpr int maxLayers = 64;
+  settings.SkipHiddenBackFaces = false;
+  this->FB.finishClear(); // the opaque image and depth, complete
+  this->Layers.Begin(this->FB);
+  for (const DrawItem* item : items)
+  {
+    this->Layers.BeginDraw();
+    int layer = 0;
+    for (; layer < maxLayers; ++layer)
+    {
+      this->Target = &this->Layers.Layer();
+      this->Peel = this->Layers.Peel();
+      const int rendered = report.RenderedActors;
+      this->DrawActor(*item, frame, scene, twoSided, settings, report);
+      report.RenderedActors = rendered;
+      if (!this->Layers.Accumulate(float(std::max(item->Opacity, 0.0))))
+      {
+        break;
+      }
+      ++report.TranslucentLayers;
+    }
+    ++report.RenderedActors;
+    if (layer == maxLayers)
+    {
+      report.Skipped.push_back(std::string(item->Actor->GetClassName()) +
+        " (translucent with more than 64 depth layers: the layers beyond are left out)");
+    }
+  }
+  this->Target = &this->FB;
+  this->Peel = nullptr;
+  this->Layers.Composite(this->FB);
 }
 
 //------------------------------------------------------------------------------
@@ -381,10 +437,19 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
 
   in.Draws.Gather(renderer);
   report.Skipped = in.Draws.Skipped();
+  // VTK's order: the opaque draws, then the translucent ones over them.
+  std::vector<const DrawItem*> translucent;
+  const bool twoSided = renderer->GetTwoSidedLighting() != 0;
   for (const DrawItem& item : in.Draws.Items())
   {
-    in.DrawActor(item, frame, scene, renderer->GetTwoSidedLighting() != 0, settings, report);
+    if (item.Opacity < 1.0)
+    {
+      translucent.push_back(&item);
+      continue;
+    }
+    in.DrawActor(item, frame, scene, twoSided, settings, report);
   }
+  in.DrawTranslucent(translucent, frame, scene, twoSided, settings, report);
   report.SkippedProps = static_cast<int>(report.Skipped.size());
   for (const std::string& why : report.Skipped)
   {

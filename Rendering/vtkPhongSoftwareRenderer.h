@@ -28,7 +28,8 @@
  * draws as it does at the origin. Faces touching a non-finite point are left out
  * (Report::SkippedFaces), the rest of the actor is drawn.
  * With the renderer's TwoSidedLighting (VTK's default) back faces are lit with the flipped
- * normal. Opacity is ignored (everything is drawn opaque); gradient backgrounds are drawn flat.
+ * normal. Translucent draws (opacity < 1) are composited as VTK's default order-independent
+ * pass does (vtkPhongTranslucency.h); gradient backgrounds are drawn flat.
  */
 #ifndef vtkPhongSoftwareRenderer_h
 #define vtkPhongSoftwareRenderer_h
@@ -84,6 +85,7 @@ public:
     std::string SkipReason;           ///< Skipped, joined by "; "
     std::size_t Triangles = 0, Fragments = 0;
     std::size_t Segments = 0, Points = 0; ///< lines and points drawn (as two triangles each)
+    int TranslucentLayers = 0;            ///< depth layers peeled, over all translucent draws
     std::size_t SkippedFaces = 0; ///< faces touching a non-finite point: left out, the rest drawn
     double SetupMs = 0;           ///< vertex stage (transform + per-vertex/face lighting)
     double RasterMs = 0;          ///< set-up, binning, rasterisation and per-pixel shading

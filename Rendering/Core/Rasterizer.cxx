@@ -358,6 +358,10 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
     {
       return false; // beyond the far plane, or hidden (LEQUAL passes ties)
     }
+    if (options.PeelDepth && z <= options.PeelDepth[static_cast<std::size_t>(y) * fb.Width + x])
+    {
+      return false; // a layer already peeled
+    }
     depth[i] = z;
     visibleRef[i] = ref;
     lambda0[i] = l0;

@@ -149,6 +149,9 @@ struct Options
   /// [b·2^BlockShift, (b+1)·2^BlockShift) without reading them. Optional.
   const std::uint8_t* SkipBlocks = nullptr;
   static constexpr int BlockShift = 6;
+  /// Depth peeling: a framebuffer-sized depth per pixel; samples at or in front of it are
+  /// rejected, so the draw keeps the nearest fragment behind it. Optional.
+  const float* PeelDepth = nullptr;
 };
 
 /// Counters of the last draw, for tests and benchmarks.

@@ -272,3 +272,20 @@ TEST_F(RenderTest, PassDraws_WireframeAndPointsRepresentations)
     },
     vtkSoftwarePhongPass::PHONG, 0.01);
 }
+
+TEST_F(RenderTest, PassDraws_TranslucencyAsVTKsOrderIndependentPass)
+{
+  ExpectMatchesVTK("translucency",
+    [](vtkRenderer* r)
+    {
+      r->AddActor(SphereActor(0.3, 0, 0.45)); // opaque, partly behind the translucent ones
+      vtkSmartPointer<vtkActor> a = SphereActor(-0.2, 0.1, 0.5);
+      a->GetProperty()->SetOpacity(0.4);
+      a->GetProperty()->SetColor(0.2, 0.6, 1.0);
+      r->AddActor(a);
+      vtkSmartPointer<vtkActor> b = SphereActor(-0.5, -0.2, 0.35);
+      b->GetProperty()->SetOpacity(0.7);
+      b->GetProperty()->SetColor(1.0, 0.5, 0.2);
+      r->AddActor(b);
+    });
+}

@@ -1,0 +1,112 @@
+#include "vtkPhongTranslucency.h"
+
+#include "PhongLighting.h" // phong::toByte
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace phong
+{
+namespace pass
+{
+void TranslucentLayers::Begin(const raster::Framebuffer& opaque)
+{
+  this->Opaque = &opaque;
+  const std::size_t n = static_cast<std::size_t>(opaque.Width) * opaque.Height;
+  this->Scratch.resize(opaque.Width, opaque.Height);
+  this->Sum.assign(3 * n, 0.f);
+  this->Alpha.assign(n, 0.f);
+  this->Transmit.assign(n, 1.f);
+  this->PeelDepth.resize(n);
+  this->MinX = this->MinY = 0;
+  this->MaxX = this->MaxY = -1;
+}
+
+void TranslucentLayers::BeginDraw()
+{
+  std::fill(this->PeelDepth.begin(), this->PeelDepth.end(), -1.f);
+}
+
+raster::Framebuffer& TranslucentLayers::Layer()
+{
+  raster::Framebuffer& s = this->Scratch;
+  std::copy(this->Opaque->Depth.begin(), this->Opaque->Depth.end(), s.Depth.begin());
+  std::fill(s.Color.begin(), s.Color.end(), std::numeric_limits<float>::quiet_NaN());
+  s.MinX = s.MinY = 0;
+  s.MaxX = s.MaxY = -1;
+  return s;
+}
+
+bool TranslucentLayers::Accumulate(float alpha)
+{
+  const raster::Framebuffer& s = this->Scratch;
+  bool any = false;
+  for (int y = std::max(s.MinY, 0); y <= s.MaxY; ++y)
+  {
+    for (int x = std::max(s.MinX, 0); x <= s.MaxX; ++x)
+    {
+      const std::size_t i = static_cast<std::size_t>(y) * s.Width + x;
+      if (std::isnan(s.Color[3 * i]))
+      {
+        continue; // no fragment of this layer here
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Sum[3 * i + k] += alpha * s.Color[3 * i + k];
+      }
+      this->Alpha[i] += alpha;
+      this->Transmit[i] *= 1.f - alpha;
+      this->PeelDepth[i] = s.Depth[i];
+      any = true;
+    }
+  }
+  if (any)
+  {
+    const bool first = this->MinX > this->MaxX;
+    this->MinX = first ? s.MinX : std::min(this->MinX, s.MinX);
+    this->MinY = first ? s.MinY : std::min(this->MinY, s.MinY);
+    this->MaxX = first ? s.MaxX : std::max(this->MaxX, s.MaxX);
+    this->MaxY = first ? s.MaxY : std::max(this->MaxY, s.MaxY);
+  }
+  return any;
+}
+
+void TranslucentLayers::Composite(raster::Framebuffer& fb) const
+{
+  for (int y = std::max(this->MinY, 0); y <= this->MaxY; ++y)
+  {
+    for (int x = std::max(this->MinX, 0); x <= this->MaxX; ++x)
+    {
+      const std::size_t i = static_cast<std::size_t>(y) * fb.Width + x;
+      if (this->Alpha[i] == 0.f)
+      {
+        continue;
+      }
+      const float t = this->Transmit[i], norm = 1.f / std::max(this->Alpha[i], 0.01f);
+      for (int k = 0; k < 3; ++k)
+      {
+        // The opaque colour as the 8-bit framebuffer the final blend reads holds it.
+        const float dst = fb.Bytes.empty() ? std::clamp(fb.Color[3 * i + k], 0.f, 1.f)
+                                           : fb.Bytes[4 * i + k] / 255.f;
+        const float c = this->Sum[3 * i + k] * norm * (1.f - t) + dst * t;
+        fb.Color[3 * i + k] = c;
+        if (!fb.Bytes.empty())
+        {
+          fb.Bytes[4 * i + k] = phong::toByte(c);
+        }
+      }
+    }
+  }
+  if (this->MinX <= this->MaxX) // the touched rectangle grows by the translucent pixels
+  {
+    const bool empty = fb.MinX > fb.MaxX;
+    fb.MinX = empty ? this->MinX : std::min(fb.MinX, this->MinX);
+    fb.MinY = empty ? this->MinY : std::min(fb.MinY, this->MinY);
+    fb.MaxX = empty ? this->MaxX : std::max(fb.MaxX, this->MaxX);
+    fb.MaxY = empty ? this->MaxY : std::max(fb.MaxY, this->MaxY);
+  }
+}
+
+} // namespace pass
+} // namespace phong

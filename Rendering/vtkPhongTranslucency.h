@@ -1,0 +1,53 @@
+/**
+ * \file vtkPhongTranslucency.h
+ * \brief Translucent draws of the software pass, composited as VTK 9.2 composites them by
+ *        default (vtkOrderIndependentTranslucentPass; the renderer's UseDepthPeeling off).
+ *
+ * Private to PhongShading::Rendering (not installed). VTK draws translucent geometry after
+ * the opaque, depth-tested against it without writing depth, and sums every fragment i in
+ * front of the opaque surface, whatever its order (RGBA16F and R16F targets):
+ *   C = Σ αᵢ·cᵢ / max(Σ αᵢ, 0.01),  T = Π (1 − αᵢ),  pixel = C·(1 − T) + opaque·T,
+ * where cᵢ is the fragment's colour (unclamped), αᵢ its opacity and `opaque` the opaque image
+ * as the 8-bit framebuffer holds it. The rasteriser keeps one fragment per pixel, so each
+ * translucent draw is peeled: drawn once per depth layer into a scratch framebuffer, each
+ * layer the nearest fragments behind the previous one (Options::PeelDepth), until a layer is
+ * empty. Coincident fragments of one draw (equal depth) count once.
+ */
+#ifndef vtkPhongTranslucency_h
+#define vtkPhongTranslucency_h
+
+#include "Rasterizer.h"
+
+#include <vector>
+
+namespace phong
+{
+namespace pass
+{
+class TranslucentLayers
+{
+public:
+  /// Starts a frame's translucent draws over `opaque` (sizes and clears the sums).
+  void Begin(const raster::Framebuffer& opaque);
+  /// Starts peeling one draw: nothing is peeled yet.
+  void BeginDraw();
+  /// The scratch framebuffer for the next layer: the opaque depth, no colour.
+  raster::Framebuffer& Layer();
+  /// Options::PeelDepth for the next layer.
+  const float* Peel() const { return this->PeelDepth.data(); }
+  /// Adds the layer just drawn with opacity `alpha` and peels it; false when it was empty.
+  bool Accumulate(float alpha);
+  /// Blends the sums over `fb` (Color and Bytes); its depth is left as it is.
+  void Composite(raster::Framebuffer& fb) const;
+
+private:
+  const raster::Framebuffer* Opaque = nullptr;
+  raster::Framebuffer Scratch;
+  std::vector<float> Sum, Alpha, Transmit, PeelDepth; ///< Σαc (3 per pixel), Σα, Π(1−α)
+  int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;       ///< pixels with a fragment
+};
+
+} // namespace pass
+} // namespace phong
+
+#endif
