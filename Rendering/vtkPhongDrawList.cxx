@@ -101,10 +101,34 @@ void DrawList::AddPath(vtkProp* prop, vtkMatrix4x4* matrix)
   this->AddActor(actor, ToGlm(matrix ? matrix : actor->GetMatrix()));
 }
 
+/// What an actor asks for that the pass does not draw: named, the rest of the actor drawn.
+void DrawList::NoteUnsupported(vtkActor* actor)
+{
+  vtkProperty* p = actor->GetProperty();
+  const std::string name = actor->GetClassName();
+  if (p->GetEdgeVisibility() && p->GetRepresentation() == VTK_SURFACE)
+  {
+    this->Skips.push_back(name + "'s EdgeVisibility (the surface is drawn without edges)");
+  }
+  if (actor->GetTexture() || p->GetNumberOfTextures() > 0)
+  {
+    this->Skips.push_back(name + "'s textures (drawn untextured)");
+  }
+  if (p->GetRenderPointsAsSpheres() || p->GetRenderLinesAsTubes())
+  {
+    this->Skips.push_back(name + "'s spheres/tubes rendering (drawn as flat points and lines)");
+  }
+  if (p->GetInterpolation() == VTK_PBR)
+  {
+    this->Skips.push_back(name + "'s PBR interpolation (drawn with Phong's equation)");
+  }
+}
+
 void DrawList::AddActor(vtkActor* actor, const glm::dmat4& model)
 {
   vtkMapper* mapper = actor->GetMapper();
   mapper->Update();
+  this->NoteUnsupported(actor);
   vtkDataObject* input = mapper->GetInputDataObject(0, 0);
   if (vtkCompositeDataSet::SafeDownCast(input))
   {

@@ -68,12 +68,14 @@ public:
   void Gather(vtkRenderer* renderer);
 
   const std::vector<DrawItem>& Items() const { return this->Draws; }
-  /// One line per prop (or block) not drawn: "vtkVolume (volumes are left to VTK)".
+  /// One line per prop (or block) not drawn, or feature of a drawn actor left out:
+  /// "vtkVolume (volume rendering is left to VTK)", "vtkActor's EdgeVisibility (…)".
   const std::vector<std::string>& Skipped() const { return this->Skips; }
 
 private:
   void AddPath(vtkProp* prop, vtkMatrix4x4* matrix);
   void AddActor(vtkActor* actor, const glm::dmat4& model);
+  void NoteUnsupported(vtkActor* actor);
   vtkPolyData* Surface(vtkDataSet* data);
   /// What a composite block inherits from its parents (vtkCompositeDataDisplayAttributes).
   struct BlockState

@@ -172,8 +172,7 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
     // One warning naming every prop left out and why; again only when that list changes
     // (an interactive render would otherwise repeat it every frame).
     vtkWarningMacro(
-      "Skipped " << report.SkippedProps
-                 << " prop(s), drawn by neither the pass nor VTK: " << report.SkipReason << ".");
+      "Left out of the image (drawn by neither the pass nor VTK): " << report.SkipReason << ".");
   }
   in.WarnedSkips = report.SkipReason;
   if (report.SkippedFaces != in.WarnedSkippedFaces && report.SkippedFaces)

@@ -9,6 +9,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include "vtkActor.h"
+#include "vtkActorCollection.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkElevationFilter.h"
@@ -39,6 +40,7 @@
 #include <cstdlib>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "PassTestUtil.h"
 
@@ -377,14 +379,17 @@ TEST_F(RenderTest, SoftwarePass_HDRDepthOverlayAndDeterminism)
 TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
 {
   vtkNew<vtkSoftwarePhongPass> pass;
-  int warnings = 0;
+  std::vector<std::string> warnings;
   vtkNew<vtkCallbackCommand> cb;
   cb->SetClientData(&warnings);
-  cb->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  cb->SetCallback([](vtkObject*, unsigned long, void* list, void* text)
+    { static_cast<std::vector<std::string>*>(list)->push_back(static_cast<const char*>(text)); });
   pass->AddObserver(vtkCommand::WarningEvent, cb);
   auto scene = [](vtkRenderer* r)
   {
     AddSphereAndTorus(r, VTK_PHONG);
+    // The torus asks for edges: drawn without, and named.
+    r->GetActors()->GetLastActor()->GetProperty()->EdgeVisibilityOn();
     vtkNew<vtkImageData> image; // an image slice: left to VTK, named in the warning
     image->SetDimensions(4, 4, 1);
     image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
@@ -395,7 +400,10 @@ TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
   vtkNew<vtkRenderWindow> window;
   Render(scene, pass, window);
   window->Render(); // the same list again: not repeated
-  EXPECT_EQ(warnings, 1);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("vtkImageActor (image slices are left to VTK)"), std::string::npos)
+    << warnings[0];
+  EXPECT_NE(warnings[0].find("EdgeVisibility"), std::string::npos) << warnings[0];
   EXPECT_EQ(pass->GetNumberOfRenderedProps(), 2);
 }
 
