@@ -240,7 +240,7 @@ TEST_F(RenderTest, PassDraws_LinesAndPoints)
         polyline->SetMapper(lm);
         polyline->GetProperty()->SetLineWidth(width);
         r->AddActor(polyline);
-        vtkMath::RandomSeed(7); // the same random points in both renders
+        vtkMath::RandomSeed(7);       // the same random points in both renders
         vtkNew<vtkPointSource> cloud; // vertex cells
         cloud->SetNumberOfPoints(60);
         cloud->SetRadius(0.5);
