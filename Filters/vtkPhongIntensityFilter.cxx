@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 vtkStandardNewMacro(vtkPhongIntensityFilter);
@@ -385,6 +386,7 @@ int vtkPhongIntensityFilter::RequestData(
     return 0;
   }
   this->UpdateProgress(0.0);
+  const vtkIdType computations = this->NumberOfNormalComputations;
   if (!this->UpdateGeometryCache(input, ghostLevels))
   {
     this->Internals->Structure = nullptr;
@@ -437,6 +439,14 @@ int vtkPhongIntensityFilter::RequestData(
 
   // Output arrays; the shaded elements follow FirstElement unshaded ones (verts, lines).
   const vtkIdType first = in.FirstElement, n = in.NumberOfElements;
+  const auto lights = static_cast<vtkIdType>(setup.Lights.size());
+  const auto directional = static_cast<vtkIdType>(std::count_if(setup.Lights.begin(),
+    setup.Lights.end(), [](const phong::Light<double>& l) { return !l.Positional; }));
+  this->LastNormalsReused = this->NumberOfNormalComputations == computations;
+  this->LastNumberOfShadedElements = n;
+  this->LastNumberOfLightEvaluations = n * lights;
+  this->LastNumberOfSkippedSpecularTerms = setup.Material.Specular == 0 ? n * lights : 0;
+  this->LastNumberOfSkippedAttenuations = n * directional;
   vtkNew<vtkDoubleArray> intensity;
   intensity->SetName("PhongIntensity");
   intensity->SetNumberOfComponents(3);
@@ -500,6 +510,19 @@ int vtkPhongIntensityFilter::RequestData(
   vtkPhongFaceSet::RemoveGhostCellsIfUnrequested(outputVector, output);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+std::string vtkPhongIntensityFilter::GetLastStatistics() const
+{
+  std::ostringstream s;
+  s << "shaded " << this->LastNumberOfShadedElements
+    << (this->ShadingMode == FLAT ? " faces" : " points") << ", "
+    << this->LastNumberOfLightEvaluations << " light evaluations; skipped "
+    << this->LastNumberOfSkippedSpecularTerms << " specular terms (ks = 0), "
+    << this->LastNumberOfSkippedAttenuations << " attenuations (directional lights)"
+    << (this->ShadingMode == FLAT ? ", all vertex normals (flat)" : "") << "; normals "
+    << (this->LastNormalsReused ? "reused (lighting-only change)" : "computed");
+  return s.str();
 }
 
 int vtkPhongIntensityFilter::RequestUpdateExtent(

@@ -41,6 +41,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
+#include <string> // for GetLastStatistics
 
 class vtkCamera;
 class vtkLight;
@@ -184,6 +185,19 @@ public:
   /// Executions that computed normals and topology (the others only relit). Starts at 0.
   vtkGetMacro(NumberOfNormalComputations, vtkIdType);
 
+  ///@{
+  /// What the last execution did and left out: elements (faces or points) shaded, light
+  /// evaluations (elements × switched-on lights), specular terms not computed because ks = 0,
+  /// attenuations not computed because the light is directional, and whether the normals and
+  /// topology were reused (a lighting-only change). GetLastStatistics() says it in one line.
+  vtkGetMacro(LastNumberOfShadedElements, vtkIdType);
+  vtkGetMacro(LastNumberOfLightEvaluations, vtkIdType);
+  vtkGetMacro(LastNumberOfSkippedSpecularTerms, vtkIdType);
+  vtkGetMacro(LastNumberOfSkippedAttenuations, vtkIdType);
+  vtkGetMacro(LastNormalsReused, bool);
+  std::string GetLastStatistics() const;
+  ///@}
+
   /// Includes the lights' and the camera's modification times.
   vtkMTimeType GetMTime() override;
 
@@ -206,6 +220,9 @@ protected:
   vtkTypeBool Splitting;
   double FeatureAngle;
   vtkIdType NumberOfNormalComputations = 0;
+  vtkIdType LastNumberOfShadedElements = 0, LastNumberOfLightEvaluations = 0;
+  vtkIdType LastNumberOfSkippedSpecularTerms = 0, LastNumberOfSkippedAttenuations = 0;
+  bool LastNormalsReused = false;
 
 private:
   vtkPhongIntensityFilter(const vtkPhongIntensityFilter&) = delete;

@@ -147,6 +147,42 @@ TEST(PhongIntensity, RelightReusesNormalsAndTopology)
   EXPECT_EQ(f->GetNumberOfNormalComputations(), 3);
 }
 
+TEST(PhongIntensity, StatisticsSayWhatWasLeftOut)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere(32, 16);
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(0, 0, 5);
+  vtkNew<vtkPhongIntensityFilter> f;
+  f->SetInputData(sphere);
+  f->SetCamera(camera);
+  f->SetShadingModeToGouraud();
+  f->AddLight(Directional(V(0, 0, 1)));
+  vtkNew<vtkLight> local;
+  local->SetPositional(true);
+  local->SetPosition(1, 2, 3);
+  f->AddLight(local);
+  f->Update();
+  const vtkIdType n = sphere->GetNumberOfPoints();
+  EXPECT_EQ(f->GetLastNumberOfShadedElements(), n);
+  EXPECT_EQ(f->GetLastNumberOfLightEvaluations(), 2 * n);
+  EXPECT_EQ(f->GetLastNumberOfSkippedSpecularTerms(), 0);
+  EXPECT_EQ(f->GetLastNumberOfSkippedAttenuations(), n); // the directional light's
+  EXPECT_FALSE(f->GetLastNormalsReused());
+  f->SetSpecular(0.0);
+  f->SetShadingModeToFlat();
+  f->Update();
+  const vtkIdType faces = sphere->GetNumberOfPolys();
+  EXPECT_EQ(f->GetLastNumberOfShadedElements(), faces);
+  EXPECT_EQ(f->GetLastNumberOfSkippedSpecularTerms(), 2 * faces);
+  f->SetAmbient(0.3); // lighting only: the flat geometry is reused
+  f->Update();
+  EXPECT_TRUE(f->GetLastNormalsReused());
+  const std::string text = f->GetLastStatistics();
+  EXPECT_NE(text.find(std::to_string(2 * faces) + " specular terms (ks = 0)"), std::string::npos)
+    << text;
+  EXPECT_NE(text.find("reused"), std::string::npos) << text;
+}
+
 TEST(PhongIntensity, CameraLightAndHeadlightResolveLikeTheRenderer)
 {
   vtkSmartPointer<vtkPolyData> sphere = Sphere(16, 8);
