@@ -129,6 +129,10 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   lighting.TwoSided = twoSided;
   ScalarColors colors(item.Mapper, pd, item.Opacity);
   lighting.ScalarColors = colors.Any();
+  if (lighting.ScalarColors && settings.VTKCompatible)
+  {
+    lighting.Back = lighting.Front; // VTK 9.2's shader ignores the back property with scalars
+  }
   lighting.Prepare();
   const Transforms transforms(item.Model, mesh, frame);
   // VTK's order: vertex cells, line cells, then the faces (as surface, lines or points).
@@ -161,6 +165,17 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   ActorDraw draw{ this->Buffers, mesh, transforms, lighting, colors, mode, shared,
     shared ? mesh.Points.size() : 3 * mesh.FaceOf.size(), this->RasterOptions() };
   draw.Cull(frame, settings, property);
+  if (draw.Raster.SkipBlocks) // triangles of blocks facing away: not even read
+  {
+    const std::size_t nt = mesh.FaceOf.size();
+    for (std::size_t b = 0; b << Options::BlockShift < nt; ++b)
+    {
+      report.TrianglesInSkippedBlocks += draw.Raster.SkipBlocks[b]
+        ? std::min<std::size_t>(
+            std::size_t(1) << Options::BlockShift, nt - (b << Options::BlockShift))
+        : 0;
+    }
+  }
   if (mode == ADAPTIVE)
   {
     // Decide only where it can pay: many triangles per pixel → per pixel, no decision.
@@ -225,6 +240,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   report.SetupMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
   report.RasterMs += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
   report.Triangles += stats.TrianglesIn;
+  report.TrianglesRasterized += stats.TrianglesRasterized;
   report.Fragments += stats.Fragments;
   ++report.RenderedActors;
 }

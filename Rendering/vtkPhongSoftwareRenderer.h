@@ -84,6 +84,10 @@ public:
     std::vector<std::string> Skipped; ///< each prop (or block) not drawn, and why
     std::string SkipReason;           ///< Skipped, joined by "; "
     std::size_t Triangles = 0, Fragments = 0;
+    /// Of Triangles: those in blocks skipped whole (normal cone facing away: not read), and
+    /// those set up and binned (the rest were culled: back-facing, outside the view, or
+    /// covering no pixel centre).
+    std::size_t TrianglesInSkippedBlocks = 0, TrianglesRasterized = 0;
     std::size_t Segments = 0, Points = 0; ///< lines and points drawn (as two triangles each)
     int TranslucentLayers = 0;            ///< depth layers peeled, over all translucent draws
     std::size_t SkippedFaces = 0; ///< faces touching a non-finite point: left out, the rest drawn

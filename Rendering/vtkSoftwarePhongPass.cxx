@@ -27,6 +27,7 @@
 #include "vtk_glew.h"
 
 #include <chrono>
+#include <sstream>
 #include <vector>
 
 /// The sequence's middle pass: hands the render state back to the owning vtkSoftwarePhongPass
@@ -160,6 +161,13 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   this->LastPreparationTime = report.PrepareMs;
   this->LastNumberOfTriangles = static_cast<vtkIdType>(report.Triangles);
+  this->LastNumberOfTrianglesInSkippedBlocks =
+    static_cast<vtkIdType>(report.TrianglesInSkippedBlocks);
+  this->LastNumberOfRasterizedTriangles = static_cast<vtkIdType>(report.TrianglesRasterized);
+  this->LastNumberOfFragments = static_cast<vtkIdType>(report.Fragments);
+  this->LastNumberOfSegments = static_cast<vtkIdType>(report.Segments);
+  this->LastNumberOfPoints = static_cast<vtkIdType>(report.Points);
+  this->LastNumberOfTranslucentLayers = report.TranslucentLayers;
   this->LastNumberOfAdaptiveGouraudTriangles =
     static_cast<vtkIdType>(report.AdaptiveGouraudTriangles);
   this->LastNumberOfAdaptivePhongTriangles = static_cast<vtkIdType>(report.AdaptivePhongTriangles);
@@ -308,6 +316,28 @@ void vtkSoftwarePhongPass::ReleaseGraphicsResources(vtkWindow* w)
   }
   in.ColorTexture->ReleaseGraphicsResources(w);
   in.DepthTexture->ReleaseGraphicsResources(w);
+}
+
+std::string vtkSoftwarePhongPass::GetLastStatistics() const
+{
+  std::ostringstream s;
+  s << this->LastNumberOfTriangles << " triangles: " << this->LastNumberOfTrianglesInSkippedBlocks
+    << " in back-facing blocks not read, "
+    << this->LastNumberOfTriangles - this->LastNumberOfTrianglesInSkippedBlocks -
+      this->LastNumberOfRasterizedTriangles
+    << " culled (back-facing, outside the view or between pixel centres), "
+    << this->LastNumberOfRasterizedTriangles << " rasterised; " << this->LastNumberOfFragments
+    << " fragments shaded";
+  if (this->LastNumberOfAdaptiveGouraudTriangles + this->LastNumberOfAdaptivePhongTriangles > 0)
+  {
+    s << " (adaptive: " << this->LastNumberOfAdaptiveGouraudPixels << " interpolated, "
+      << this->LastNumberOfAdaptivePhongPixels << " per pixel; "
+      << this->LastNumberOfAdaptiveGouraudTriangles << " triangles within the tolerance, "
+      << this->LastNumberOfAdaptivePhongTriangles << " not)";
+  }
+  s << "; " << this->LastNumberOfSegments << " segments, " << this->LastNumberOfPoints
+    << " points, " << this->LastNumberOfTranslucentLayers << " translucent layers";
+  return s.str();
 }
 
 void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)

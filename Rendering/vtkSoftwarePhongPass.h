@@ -33,6 +33,7 @@
 #include "vtkRenderPass.h"
 
 #include <memory> // for std::unique_ptr
+#include <string> // for GetLastStatistics
 
 class vtkImageData;
 
@@ -125,6 +126,21 @@ public:
   vtkGetMacro(LastNumberOfTriangles, vtkIdType);
   ///@}
 
+  ///@{
+  /// What the last render left out, and how it drew the rest: of LastNumberOfTriangles, those
+  /// in 64-triangle blocks skipped whole (normal cone facing away from the eye: not read) and
+  /// those rasterised (the others culled: back-facing, outside the view, or covering no pixel
+  /// centre); fragments shaded; line segments and points drawn; translucent depth layers
+  /// peeled. GetLastStatistics() gives all of it (with ADAPTIVE's split) in one line.
+  vtkGetMacro(LastNumberOfTrianglesInSkippedBlocks, vtkIdType);
+  vtkGetMacro(LastNumberOfRasterizedTriangles, vtkIdType);
+  vtkGetMacro(LastNumberOfFragments, vtkIdType);
+  vtkGetMacro(LastNumberOfSegments, vtkIdType);
+  vtkGetMacro(LastNumberOfPoints, vtkIdType);
+  vtkGetMacro(LastNumberOfTranslucentLayers, int);
+  std::string GetLastStatistics() const;
+  ///@}
+
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
@@ -143,6 +159,9 @@ protected:
   double LastUploadTime = 0.0;
   double LastPreparationTime = 0.0;
   vtkIdType LastNumberOfTriangles = 0;
+  vtkIdType LastNumberOfTrianglesInSkippedBlocks = 0, LastNumberOfRasterizedTriangles = 0;
+  vtkIdType LastNumberOfFragments = 0, LastNumberOfSegments = 0, LastNumberOfPoints = 0;
+  int LastNumberOfTranslucentLayers = 0;
   double AdaptiveTolerance = 0.5 / 255.0;
   vtkIdType LastNumberOfAdaptiveGouraudTriangles = 0, LastNumberOfAdaptivePhongTriangles = 0;
   vtkIdType LastNumberOfAdaptiveGouraudPixels = 0, LastNumberOfAdaptivePhongPixels = 0;

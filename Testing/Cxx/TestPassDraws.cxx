@@ -27,13 +27,13 @@
 
 namespace
 {
-vtkSmartPointer<vtkActor> SphereActor(double x, double y, double radius = 0.4)
+vtkSmartPointer<vtkActor> SphereActor(double x, double y, double radius = 0.4, int theta = 32)
 {
   vtkNew<vtkSphereSource> s;
   s->SetCenter(x, y, 0);
   s->SetRadius(radius);
-  s->SetThetaResolution(32);
-  s->SetPhiResolution(16);
+  s->SetThetaResolution(theta);
+  s->SetPhiResolution(theta / 2);
   vtkNew<vtkPolyDataMapper> m;
   m->SetInputConnection(s->GetOutputPort());
   auto a = vtkSmartPointer<vtkActor>::New();
@@ -288,4 +288,37 @@ TEST_F(RenderTest, PassDraws_TranslucencyAsVTKsOrderIndependentPass)
       b->GetProperty()->SetColor(1.0, 0.5, 0.2);
       r->AddActor(b);
     });
+}
+
+TEST_F(RenderTest, PassDraws_StatisticsSayWhatWasLeftOut)
+{
+  vtkNew<vtkSoftwarePhongPass> pass;
+  auto scene = [](vtkRenderer* r)
+  {
+    // Closed and outward, fine enough for 64-triangle blocks to face away: back blocks skipped.
+    r->AddActor(SphereActor(-0.5, 0, 0.45, 128));
+    vtkNew<vtkLineSource> line;
+    line->SetResolution(3);
+    vtkNew<vtkPolyDataMapper> m;
+    m->SetInputConnection(line->GetOutputPort());
+    vtkNew<vtkActor> a;
+    a->SetMapper(m);
+    r->AddActor(a);
+    vtkSmartPointer<vtkActor> glass = SphereActor(0.5, 0, 0.3);
+    glass->GetProperty()->SetOpacity(0.5);
+    r->AddActor(glass);
+  };
+  vtkSmartPointer<vtkImageData> image = Render(scene, pass);
+  const vtkIdType triangles = pass->GetLastNumberOfTriangles();
+  EXPECT_GT(pass->GetLastNumberOfTrianglesInSkippedBlocks(), 0);
+  EXPECT_LE(
+    pass->GetLastNumberOfTrianglesInSkippedBlocks() + pass->GetLastNumberOfRasterizedTriangles(),
+    triangles);
+  EXPECT_GT(pass->GetLastNumberOfFragments(), 0);
+  EXPECT_EQ(pass->GetLastNumberOfSegments(), 3);
+  EXPECT_EQ(pass->GetLastNumberOfPoints(), 0);
+  EXPECT_EQ(pass->GetLastNumberOfTranslucentLayers(), 2); // front and back of the glass sphere
+  const std::string text = pass->GetLastStatistics();
+  EXPECT_NE(text.find(std::to_string(triangles) + " triangles"), std::string::npos) << text;
+  EXPECT_NE(text.find("2 translucent layers"), std::string::npos) << text;
 }
