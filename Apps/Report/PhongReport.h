@@ -34,6 +34,7 @@ struct ReportRow
   double PreprocessMinMs = 0, PreprocessMaxMs = 0, RenderMinMs = 0, RenderMaxMs = 0;
   ErrorFigures Error;
   bool FromHDR = false;
+  std::string Statistics; ///< what the method left out (filter and pass rows)
 };
 
 /// The exact CSV header.

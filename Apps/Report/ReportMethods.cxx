@@ -276,6 +276,7 @@ void MethodRunner::Internals::RunFilter(const MethodSpec& method, vtkPolyData* m
     t.push_back(Since(t0));
   }
   Summarise(t, run.PreprocessMs, run.PreprocessMinMs, run.PreprocessMaxMs);
+  run.Statistics = filter->GetLastStatistics();
   vtkNew<vtkPolyData> shaded;
   shaded->ShallowCopy(filter->GetOutput());
   Window& w = this->WindowFor(0);
@@ -305,6 +306,7 @@ void MethodRunner::Internals::RunPass(const MethodSpec& method, vtkPolyData* mes
 
   this->FromPass(pass, run.Picture, nullptr);
   run.FromHDR = true;
+  run.Statistics = pass->GetLastStatistics();
   this->Grab(w, run);
   w.Renderer->SetPass(nullptr);
 }

@@ -51,7 +51,8 @@ struct MethodRun
   double RenderMs = 0, RenderMinMs = 0, RenderMaxMs = 0; ///< whole Render(), median/min/max
   Image Picture;                                         ///< display units, row 0 at the bottom
   std::vector<unsigned char> Rgb8;                       ///< the image as written to PNG
-  bool FromHDR = false; ///< unclamped float source (no 8-bit quantisation)
+  bool FromHDR = false;   ///< unclamped float source (no 8-bit quantisation)
+  std::string Statistics; ///< what the filter or the pass left out (GetLastStatistics())
 };
 
 /// The renderer, windows and timing shared by all runs of one report.

@@ -250,6 +250,7 @@ struct Run
     row.RenderMaxMs = r.RenderMaxMs;
     row.TotalMs = r.PreprocessMs + r.RenderMs;
     row.FromHDR = r.FromHDR;
+    row.Statistics = r.Statistics;
     row.Error = compare(r.Picture, this->Ref.Picture, this->Ref.Info, edges.Edges, edges.Shows);
     this->Rows.push_back(row);
 
@@ -481,6 +482,10 @@ int RunReport(const Options& o)
     return fail(error);
   }
   for (const std::string& line : ReadNumbers(run.Rows))
+  {
+    std::cout << "  " << line << "\n";
+  }
+  for (const std::string& line : LeftOut(run.Rows, false))
   {
     std::cout << "  " << line << "\n";
   }

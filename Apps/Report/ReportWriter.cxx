@@ -347,6 +347,25 @@ void Table(std::ostream& md, const std::vector<ReportRow>& rows)
 }
 }
 
+std::vector<std::string> LeftOut(const std::vector<ReportRow>& rows, bool everyLevel)
+{
+  std::vector<std::string> out;
+  int finest = 0;
+  for (const ReportRow& r : rows)
+  {
+    finest = std::max(finest, r.Segments);
+  }
+  for (const ReportRow& r : rows)
+  {
+    if (!r.Statistics.empty() && (everyLevel || r.Segments == finest))
+    {
+      out.push_back("left out by " + r.Method + " at " + std::to_string(r.Segments) +
+        " segments: " + r.Statistics);
+    }
+  }
+  return out;
+}
+
 bool WriteMarkdown(const std::vector<ReportRow>& rows, const ReportContext& c,
   const std::string& path, std::string& error)
 {
@@ -373,6 +392,14 @@ bool WriteMarkdown(const std::vector<ReportRow>& rows, const ReportContext& c,
   }
   md << "## Rows\n\n";
   Table(md, rows);
+  md << "\n## What each method left out\n\n"
+     << "From the filters' and the pass's statistics (GetLastStatistics()) of the timed "
+        "runs.\n\n";
+  for (const std::string& line : LeftOut(rows, true))
+  {
+    md << "- " << line << "\n";
+  }
+  md << "\n";
   Definitions(md, c);
   md << "Every image is in `images/METHOD_SEGMENTS.png`, its per-pixel error in "
         "`heatmaps/METHOD_SEGMENTS.png`; the rows in `report.csv`.\n";

@@ -32,6 +32,8 @@ bool WriteMarkdown(const std::vector<ReportRow>& rows, const ReportContext& cont
 /// The automatic reading of the rows: cheapest method per error target, coarse Phong against
 /// fine Gouraud at equal time, VTK's distance from the truth, Gouraud's lost highlight.
 std::vector<std::string> ReadNumbers(const std::vector<ReportRow>& rows);
+/// One line per filter or pass row saying what it left out (at every level, or the finest).
+std::vector<std::string> LeftOut(const std::vector<ReportRow>& rows, bool everyLevel);
 
 /// RGB8 (row 0 at the bottom) to PNG.
 bool WritePng(const std::vector<unsigned char>& rgb, int width, int height, const std::string& path,
