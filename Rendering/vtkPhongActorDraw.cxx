@@ -202,11 +202,20 @@ void ActorDraw::LightVertices(vtkDataArray* pointNormals)
       const std::int32_t face = this->Mesh.FaceOf[t];
       Triangle& tri = this->In.Triangles[t];
       tri.Face = face;
-      const double* fn = &this->Mesh.Faces.Normals[3 * static_cast<std::size_t>(face)];
+      const std::uint32_t* c = &this->Mesh.Corners[3 * t];
+      // Without point normals VTK's shader takes each triangle's own plane (dFdx × dFdy), not
+      // the polygon's: they differ on non-planar polygons. The face's normal stands in for a
+      // degenerate triangle.
+      Vec3 own = glm::cross(P[c[1]] - P[c[0]], P[c[2]] - P[c[0]]);
+      if (!pointNormals && !(glm::dot(own, own) > 0.f))
+      {
+        const double* fn = &this->Mesh.Faces.Normals[3 * static_cast<std::size_t>(face)];
+        own = Vec3(float(fn[0]), float(fn[1]), float(fn[2]));
+      }
       for (int k = 0; k < 3; ++k)
       {
-        const std::size_t point = this->Mesh.Corners[3 * t + k];
-        const Vec3 n = pointNormals ? N[point] : Vec3(float(fn[0]), float(fn[1]), float(fn[2]));
+        const std::size_t point = c[k];
+        const Vec3 n = pointNormals ? N[point] : own;
         const Vec3 color = this->Colors(
           this->Colors.CellFlag == 1 ? this->Mesh.CellOf[face] : static_cast<vtkIdType>(point));
         tri.Index[k] = static_cast<std::uint32_t>(3 * t + k);

@@ -90,6 +90,12 @@ void DrawList::Gather(vtkRenderer* renderer)
 void DrawList::AddPath(vtkProp* prop, vtkMatrix4x4* matrix)
 {
   auto* actor = vtkActor::SafeDownCast(prop);
+  if (actor && actor->GetMapper() && actor->GetMapper()->IsA("vtkPointGaussianMapper"))
+  {
+    this->Skips.push_back(std::string(actor->GetClassName()) +
+      " with a vtkPointGaussianMapper (splats are left to VTK)");
+    return;
+  }
   if (!actor || !actor->GetMapper())
   {
     if (prop->IsA("vtkProp3D"))
