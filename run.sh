@@ -5,6 +5,7 @@
 #   ./run.sh test-standalone         every test against Debian 12's own VTK 9.1, in a cached root
 #   ./run.sh bench                   the benchmark tables (normals; whole-frame rendering)
 #   ./run.sh bench-memory            peak bytes per triangle, 1M–10M triangles (~10 min)
+#   ./run.sh vtk-scripts             VTK 9.2's own Python test scripts, by VTK and by the pass
 #   ./run.sh coverage                the tests in a --coverage build, and gcovr's per-file summary
 #   ./run.sh package                 the Debian package build/phongshading_<version>_amd64.deb
 #   ./run.sh format                  rewrite the sources with clang-format-14 (VTK's style)
@@ -215,6 +216,12 @@ case "$cmd" in
     configure_and_build
     PYTHONPATH="$build/lib/python3.11/site-packages" with_x nice -n 10 /usr/bin/python3 \
       "$here/Testing/Benchmark/bench_memory.py" --build "$build" --markdown "$build/memory.md" "$@"
+    ;;
+  vtk-scripts)
+    # Testing/VTKScripts/README.md: needs a Kitware/VTK checkout (--vtk-git DIR or --vtk-src DIR).
+    install_missing
+    configure_and_build
+    with_x /usr/bin/python3 "$here/Testing/VTKScripts/run_vtk_scripts.py" --build "$build" "$@"
     ;;
   package)
     install_missing
