@@ -82,10 +82,51 @@ void ActorDraw::Cull(
     settings.SkipHiddenBackFaces && BackFacesHidden(this->Mesh, this->T.Model, this->T.MVP);
   this->Raster.CullBackFaces = settings.CullBackFaces || hidden || property->GetBackfaceCulling();
   this->Raster.CullFrontFaces = property->GetFrontfaceCulling() != 0;
-  if (!hidden || this->Mesh.Cones.empty()) // (per-corner triangles keep Shared's order)
+  this->In.SkipBlocks.clear();
+  if (hidden && !this->Mesh.Cones.empty()) // (per-corner triangles keep Shared's order)
   {
-    return;
+    this->MarkBackFacingBlocks(frame);
   }
+  this->MarkBlocksOutsideTheView();
+  this->Raster.SkipBlocks = this->In.SkipBlocks.empty() ? nullptr : this->In.SkipBlocks.data();
+}
+
+/// Blocks whose bounds lie wholly beyond one plane of the view frustum draw no pixel: skipped
+/// (a margin of 1e-5·|w| keeps blocks touching a plane).
+void ActorDraw::MarkBlocksOutsideTheView()
+{
+  const std::size_t blocks = this->Mesh.BlockMin.size();
+  std::vector<std::uint8_t>& skip = this->In.SkipBlocks;
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    if (!skip.empty() && skip[b])
+    {
+      continue;
+    }
+    int outside = 0x3F; // bit per plane: every corner beyond it so far
+    for (int corner = 0; corner < 8 && outside; ++corner)
+    {
+      const glm::vec3 p((corner & 1 ? this->Mesh.BlockMax : this->Mesh.BlockMin)[b].x,
+        (corner & 2 ? this->Mesh.BlockMax : this->Mesh.BlockMin)[b].y,
+        (corner & 4 ? this->Mesh.BlockMax : this->Mesh.BlockMin)[b].z);
+      const glm::vec4 c = this->T.ToClip * glm::vec4(p, 1.f);
+      const float m = 1e-5f * std::abs(c.w);
+      outside &= (c.x > c.w + m) | (c.x < -c.w - m) << 1 | (c.y > c.w + m) << 2 |
+        (c.y < -c.w - m) << 3 | (c.z > c.w + m) << 4 | (c.z < -c.w - m) << 5;
+    }
+    if (outside)
+    {
+      if (skip.empty())
+      {
+        skip.assign(blocks, 0);
+      }
+      skip[b] = 1;
+    }
+  }
+}
+
+void ActorDraw::MarkBackFacingBlocks(const Frame& frame)
+{
   // In the cones' frame: object space relative to the mesh centre. Exactness at the
   // silhouette does not matter there (the faces are hidden).
   const glm::dmat4 toObject = glm::inverse(this->T.Model);
@@ -93,7 +134,6 @@ void ActorDraw::Cull(
     ? glm::normalize(glm::dmat3(toObject) * frame.Direction)
     : glm::dvec3(toObject * glm::dvec4(frame.Eye, 1.0)) - this->Mesh.Centre;
   phong::raster::markBackFacingBlocks(this->Mesh.Cones, frame.Parallel, eye, this->In.SkipBlocks);
-  this->Raster.SkipBlocks = this->In.SkipBlocks.data();
 }
 
 void ActorDraw::MarkNeeded()

@@ -140,6 +140,8 @@ struct ActorDraw
   /// Flat and Gouraud light faces or points before the draw: with blocks skipped, only those a
   /// triangle outside the skipped blocks uses (a hidden face's colour is never read).
   void MarkNeeded();
+  void MarkBackFacingBlocks(const Frame& frame);
+  void MarkBlocksOutsideTheView();
   bool IsNeeded(std::size_t i) const { return this->In.Needed.empty() || this->In.Needed[i]; }
 
   bool BackFaces() const { return !this->Raster.CullBackFaces; } // else no back-side lighting

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace phong
 {
@@ -135,6 +136,21 @@ void MeshCache::Build(vtkPolyData* pd)
   if (this->ClosedOutward)
   {
     this->Cones = phong::raster::buildNormalCones(this->Points.data(), this->Shared);
+  }
+  const std::size_t block = std::size_t(1) << raster::Options::BlockShift;
+  for (std::size_t b = 0; b < this->Shared.size(); b += block)
+  {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (std::size_t t = b; t < std::min(b + block, this->Shared.size()); ++t)
+    {
+      for (std::uint32_t v : this->Shared[t].Index)
+      {
+        lo = glm::min(lo, this->Points[v]);
+        hi = glm::max(hi, this->Points[v]);
+      }
+    }
+    this->BlockMin.push_back(lo);
+    this->BlockMax.push_back(hi);
   }
 }
 

@@ -46,6 +46,9 @@ struct MeshCache
   std::vector<glm::vec3> Points;        ///< object space minus Centre, as floats
   std::vector<glm::vec3> Normals;       ///< object space, as floats (if the data has them)
   std::vector<raster::Triangle> Shared; ///< the triangles over shared point ids
+  /// Bounds of each block of 2^Options::BlockShift consecutive triangles (in Points' frame),
+  /// for skipping blocks outside the view frustum.
+  std::vector<glm::vec3> BlockMin, BlockMax;
   std::vector<raster::NormalCone>
     Cones;                    ///< of Shared's blocks (in Points' frame), when ClosedOutward
   bool ClosedOutward = false; ///< closed, consistently outward (see isClosedAndOutward)

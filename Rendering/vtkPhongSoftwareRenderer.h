@@ -84,7 +84,8 @@ public:
     std::vector<std::string> Skipped; ///< each prop (or block) not drawn, and why
     std::string SkipReason;           ///< Skipped, joined by "; "
     std::size_t Triangles = 0, Fragments = 0;
-    /// Of Triangles: those in blocks skipped whole (normal cone facing away: not read), and
+    /// Of Triangles: those in blocks skipped whole (normal cone facing away, or outside the
+    /// view frustum: not read), and
     /// those set up and binned (the rest were culled: back-facing, outside the view, or
     /// covering no pixel centre).
     std::size_t TrianglesInSkippedBlocks = 0, TrianglesRasterized = 0;

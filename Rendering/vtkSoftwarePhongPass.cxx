@@ -322,7 +322,7 @@ std::string vtkSoftwarePhongPass::GetLastStatistics() const
 {
   std::ostringstream s;
   s << this->LastNumberOfTriangles << " triangles: " << this->LastNumberOfTrianglesInSkippedBlocks
-    << " in back-facing blocks not read, "
+    << " in blocks not read (facing away or outside the view), "
     << this->LastNumberOfTriangles - this->LastNumberOfTrianglesInSkippedBlocks -
       this->LastNumberOfRasterizedTriangles
     << " culled (back-facing, outside the view or between pixel centres), "

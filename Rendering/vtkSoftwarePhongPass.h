@@ -128,7 +128,8 @@ public:
 
   ///@{
   /// What the last render left out, and how it drew the rest: of LastNumberOfTriangles, those
-  /// in 64-triangle blocks skipped whole (normal cone facing away from the eye: not read) and
+  /// in 64-triangle blocks skipped whole (normal cone facing away from the eye, or bounds
+  /// outside the view frustum: not read) and
   /// those rasterised (the others culled: back-facing, outside the view, or covering no pixel
   /// centre); fragments shaded; line segments and points drawn; translucent depth layers
   /// peeled. GetLastStatistics() gives all of it (with ADAPTIVE's split) in one line.

@@ -5,7 +5,10 @@
 #include "vtkSoftwarePhongPass.h"
 
 #include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -16,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <vector>
@@ -30,7 +34,7 @@ struct Timing
 
 /// Median whole-Render() time (and the pass's own times) over `frames` after 2 warm-up frames.
 Timing Measure(vtkPolyDataMapper* mapper, int width, int height, int msaa,
-  vtkSoftwarePhongPass* pass, int frames)
+  vtkSoftwarePhongPass* pass, int frames, double zoom = 1.0, double distance = 0.0)
 {
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
@@ -49,6 +53,19 @@ Timing Measure(vtkPolyDataMapper* mapper, int width, int height, int msaa,
   window->SetSize(width, height);
   window->AddRenderer(renderer);
   renderer->ResetCamera();
+  if (distance > 0) // looking straight at the origin from `distance`, 30° view angle
+  {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetPosition(0, 0, distance);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetViewAngle(30);
+    renderer->ResetCameraClippingRange();
+  }
+  else
+  {
+    renderer->GetActiveCamera()->Zoom(zoom);
+  }
   std::vector<double> render, cpu, upload;
   for (int f = 0; f < frames + 2; ++f)
   {
@@ -104,6 +121,26 @@ int main(int argc, char* argv[])
     std::printf("%10lld | %10.1f %10.1f | %10.1f %10.1f | %9.1f %9.1f %9.1f | %9.2f %9.2f\n",
       triangles, vtk0.Render, vtk8.Render, pass[1].Render, pass[0].Render, pass[1].CPU,
       pass[1].CPUMin, pass[1].Upload, vtk0.Render / pass[1].Render, vtk8.Render / pass[1].Render);
+  }
+  // Zoomed into a tenth of a plane's area, the plane filling the square window in both views
+  // (the same pixels shaded): the blocks outside the view are not read.
+  {
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetResolution(quick ? 100 : 708, quick ? 100 : 708);
+    plane->SetOrigin(-0.5, -0.5, 0);
+    plane->SetPoint1(0.5, -0.5, 0);
+    plane->SetPoint2(-0.5, 0.5, 0);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(plane->GetOutputPort());
+    vtkNew<vtkSoftwarePhongPass> full, zoomed;
+    const int side = height;
+    const double fit = 0.5 / std::tan(vtkMath::RadiansFromDegrees(15.0)); // 30° view angle
+    const Timing f = Measure(mapper, side, side, 0, full, frames, 0.0, fit);
+    const Timing z = Measure(mapper, side, side, 0, zoomed, frames, 0.0, fit * std::sqrt(0.1));
+    std::printf("\n%lld-triangle plane filling a %dx%d window: pass CPU %.1f ms for a tenth of "
+                "it vs %.1f ms for all of it (ratio %.2f; fastest frames %.2f)\n  zoomed: %s\n",
+      static_cast<long long>(2 * (quick ? 100 : 708) * (quick ? 100 : 708)), side, side, z.CPU,
+      f.CPU, z.CPU / f.CPU, z.CPUMin / f.CPUMin, zoomed->GetLastStatistics().c_str());
   }
   std::printf(
     "\npass = whole Render() with vtkSoftwarePhongPass (per-pixel Phong, VTK-compatible);\n"

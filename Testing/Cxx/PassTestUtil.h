@@ -42,7 +42,7 @@ protected:
 
 /// Renders a scene in a fresh window, with VTK's lighting or with the pass.
 vtkSmartPointer<vtkImageData> Render(const std::function<void(vtkRenderer*)>& scene,
-  vtkSoftwarePhongPass* pass, vtkRenderWindow* keep = nullptr)
+  vtkSoftwarePhongPass* pass, vtkRenderWindow* keep = nullptr, double zoom = 1.3)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.1, 0.15, 0.2);
@@ -61,7 +61,7 @@ vtkSmartPointer<vtkImageData> Render(const std::function<void(vtkRenderer*)>& sc
     renderer->SetPass(pass);
   }
   renderer->ResetCamera();
-  renderer->GetActiveCamera()->Zoom(1.3);
+  renderer->GetActiveCamera()->Zoom(zoom);
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
@@ -91,12 +91,14 @@ Comparison Compare(vtkImageData* ours, vtkImageData* vtk)
 /// Our VTK-compatible per-pixel Phong against VTK's OpenGL2 (which lights per fragment); with
 /// FROM_PROPERTY, the pass's defaults as they are.
 void ExpectMatchesVTK(const char* name, const std::function<void(vtkRenderer*)>& scene,
-  int shading = vtkSoftwarePhongPass::PHONG, double minCovered = 0.1)
+  int shading = vtkSoftwarePhongPass::PHONG, double minCovered = 0.1, double zoom = 1.3,
+  vtkSoftwarePhongPass* usePass = nullptr)
 {
-  vtkSmartPointer<vtkImageData> vtk = Render(scene, nullptr);
+  vtkSmartPointer<vtkImageData> vtk = Render(scene, nullptr, nullptr, zoom);
   vtkNew<vtkSoftwarePhongPass> pass;
   pass->SetShadingOverride(shading);
-  vtkSmartPointer<vtkImageData> ours = Render(scene, pass);
+  vtkSmartPointer<vtkImageData> ours =
+    Render(scene, usePass ? usePass : pass.GetPointer(), nullptr, zoom);
   const Comparison c = Compare(ours, vtk);
   if (const char* folder = std::getenv("PHONGSHADING_TEST_IMAGES")) // to look at a failure
   {

@@ -322,3 +322,14 @@ TEST_F(RenderTest, PassDraws_StatisticsSayWhatWasLeftOut)
   EXPECT_NE(text.find(std::to_string(triangles) + " triangles"), std::string::npos) << text;
   EXPECT_NE(text.find("2 translucent layers"), std::string::npos) << text;
 }
+
+TEST_F(RenderTest, PassDraws_BlocksOutsideTheViewAreNotRead)
+{
+  vtkNew<vtkSoftwarePhongPass> pass; // zoomed into a fine sphere: most blocks lie outside
+  pass->SetShadingOverride(vtkSoftwarePhongPass::PHONG);
+  ExpectMatchesVTK(
+    "zoomed in", [](vtkRenderer* r) { r->AddActor(SphereActor(0, 0, 0.5, 256)); },
+    vtkSoftwarePhongPass::PHONG, 0.1, 6.0, pass);
+  std::printf("[zoomed in] %s\n", pass->GetLastStatistics().c_str());
+  EXPECT_GT(pass->GetLastNumberOfTrianglesInSkippedBlocks(), pass->GetLastNumberOfTriangles() / 2);
+}
