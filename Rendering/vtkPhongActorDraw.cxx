@@ -179,6 +179,40 @@ void ActorDraw::MarkNeeded()
 }
 
 /// Vertex i of the draw at input point `point`, with object-space normal `n` and colour.
+bool ScalarColors::Translucent(vtkPolyData* pd) const
+{
+  if (this->TexCoords)
+  {
+    const int c = this->Texture.Components;
+    const std::size_t n = static_cast<std::size_t>(2 * this->Texture.Width);
+    for (std::size_t i = 0; (c == 2 || c == 4) && i < n; ++i)
+    {
+      if (this->Texture.Texels[c * i + c - 1] < 255)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  if (!this->RGBA || (this->Stride != 2 && this->Stride != 4))
+  {
+    return false;
+  }
+  const vtkIdType n = this->FieldTuple >= 0 ? 1
+    : this->CellFlag == 1                   ? pd->GetNumberOfCells()
+                                            : pd->GetNumberOfPoints();
+  const unsigned char* a =
+    this->RGBA + this->Stride * (this->FieldTuple >= 0 ? this->FieldTuple : 0) + this->Stride - 1;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (a[this->Stride * i] < 255)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 static void MakeVertex(
   const ActorDraw& d, std::size_t i, std::size_t point, const Vec3& n, const Vec3& color)
 {

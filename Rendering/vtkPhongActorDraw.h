@@ -78,6 +78,8 @@ struct ScalarColors
 
   ScalarColors(vtkMapper* mapper, vtkPolyData* pd, double opacity);
   bool Any() const { return this->RGBA || this->TexCoords; }
+  /// Some colour of `pd`'s has alpha below 1 (VTK would then draw the actor translucent).
+  bool Translucent(vtkPolyData* pd) const;
   Vec3 operator()(vtkIdType i) const
   {
     if (this->TexCoords)

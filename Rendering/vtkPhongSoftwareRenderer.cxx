@@ -48,6 +48,28 @@ Vec3 ToVec(const double* v)
 {
   return { float(v[0]), float(v[1]), float(v[2]) };
 }
+/// Report::SkipReason: each reason once, in order, with its count (a multiblock can repeat one).
+void JoinReasons(vtkPhongSoftwareRenderer::Report& report)
+{
+  report.SkippedProps = static_cast<int>(report.Skipped.size());
+  // One entry per reason, with its count (a multiblock can repeat one many times).
+  std::map<std::string, int> counts;
+  for (const std::string& why : report.Skipped)
+  {
+    ++counts[why];
+  }
+  for (const std::string& why : report.Skipped)
+  {
+    auto it = counts.find(why);
+    if (it == counts.end())
+    {
+      continue; // already listed
+    }
+    report.SkipReason += (report.SkipReason.empty() ? "" : "; ") + why +
+      (it->second > 1 ? " (x" + std::to_string(it->second) + ")" : "");
+    counts.erase(it);
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -129,6 +151,11 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   lighting.TwoSided = twoSided;
   ScalarColors colors(item.Mapper, pd, item.Opacity);
   lighting.ScalarColors = colors.Any();
+  if (item.Opacity >= 1.0 && colors.Translucent(pd))
+  {
+    report.Skipped.push_back(std::string(item.Actor->GetClassName()) +
+      "'s scalar opacity (lookup-table alpha below 1: drawn opaque)");
+  }
   if (lighting.ScalarColors && settings.VTKCompatible)
   {
     lighting.Back = lighting.Front; // VTK 9.2's shader ignores the back property with scalars
@@ -466,11 +493,12 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
     in.DrawActor(item, frame, scene, twoSided, settings, report);
   }
   in.DrawTranslucent(translucent, frame, scene, twoSided, settings, report);
-  report.SkippedProps = static_cast<int>(report.Skipped.size());
-  for (const std::string& why : report.Skipped)
+  if (renderer->GetUseDepthPeeling() && !translucent.empty())
   {
-    report.SkipReason += (report.SkipReason.empty() ? "" : "; ") + why;
+    report.Skipped.push_back("the renderer's depth peeling (translucency is blended as VTK's "
+                             "default order-independent pass blends it)");
   }
+  JoinReasons(report);
   in.FB.finishClear(); // when nothing was drawn, the first draw having done it otherwise
   return report;
 }
