@@ -3,7 +3,7 @@
 #   ./run.sh demo [phongshade args]  the main job on the built-in scene (or a mesh you name)
 #   ./run.sh test                    every test (C++, Python, render, standalone-VTK configure)
 #   ./run.sh test-standalone         every test against Debian 12's own VTK 9.1, in a cached root
-#   ./run.sh bench                   the benchmark tables (normals; whole-frame rendering)
+#   ./run.sh bench                   the benchmark tables (normals; whole-frame rendering; adaptive)
 #   ./run.sh bench-memory            peak bytes per triangle, 1M–10M triangles (~10 min)
 #   ./run.sh vtk-scripts             VTK 9.2's own Python test scripts, by VTK and by the pass
 #   ./run.sh coverage                the tests in a --coverage build, and gcovr's per-file summary
@@ -210,6 +210,7 @@ case "$cmd" in
     configure_and_build
     "$build/bin/BenchNormals"
     with_x "$build/bin/BenchRender"
+    with_x "$build/bin/BenchAdaptive"
     ;;
   bench-memory)
     install_missing
