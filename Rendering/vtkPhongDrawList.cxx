@@ -23,19 +23,6 @@ namespace pass
 {
 namespace
 {
-glm::dmat4 ToGlm(vtkMatrix4x4* m)
-{
-  glm::dmat4 g;
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      g[c][r] = m->GetElement(r, c); // VTK is row-major, GLM column-major
-    }
-  }
-  return g;
-}
-
 /// Why a 3D prop that is not an actor with a mapper is not drawn.
 std::string WhyNot(vtkProp* prop)
 {
@@ -55,6 +42,19 @@ std::string WhyNot(vtkProp* prop)
   return name + " (not a vtkActor: left to VTK)";
 }
 } // namespace
+
+glm::dmat4 ToGlm(vtkMatrix4x4* m)
+{
+  glm::dmat4 g;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      g[c][r] = m->GetElement(r, c); // VTK is row-major, GLM column-major
+    }
+  }
+  return g;
+}
 
 DrawList::DrawList() = default;
 DrawList::~DrawList() = default;

@@ -45,6 +45,9 @@ namespace phong
 {
 namespace pass
 {
+/// A VTK matrix (row-major) as GLM's (column-major).
+glm::dmat4 ToGlm(vtkMatrix4x4* m);
+
 /// One draw: an actor's polydata with the matrix and property it is drawn with.
 struct DrawItem
 {

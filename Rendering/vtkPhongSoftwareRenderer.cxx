@@ -31,19 +31,6 @@ using namespace phong::raster;
 using namespace phong::pass;
 using Clock = std::chrono::steady_clock;
 
-glm::dmat4 ToGlm(vtkMatrix4x4* m)
-{
-  glm::dmat4 g;
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      g[c][r] = m->GetElement(r, c); // VTK is row-major, GLM column-major
-    }
-  }
-  return g;
-}
-
 Vec3 ToVec(const double* v)
 {
   return { float(v[0]), float(v[1]), float(v[2]) };
