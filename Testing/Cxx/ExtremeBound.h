@@ -68,7 +68,9 @@ inline LD Bound(const Case& c, LD u)
   }
   else
   {
-    l = phong::safeNormalize(lightPos);
+    // As Evaluate() passes it: a unit vector rounded to double, not renormalised. Where the
+    // problem is ill-conditioned (L + V ≈ 0), the last ulp of L decides the sign of N·H.
+    l = lightPos;
   }
   const V toEye = eye - p;
   const LD gv = 1 + (glm::length(eye) + glm::length(p)) / std::max(glm::length(toEye), LD(1e-300));
@@ -92,7 +94,9 @@ inline LD Bound(const Case& c, LD u)
   LD dLobe = nExp == 0 ? 0 : nExp * std::pow(std::max(ce, dCos), nExp - 1) * dCos;
   if (std::fabs(cosine - floor) < dCos) // max(·) could flip: the whole lobe is uncertain
   {
-    dLobe = std::max(dLobe, std::pow(std::max(std::fabs(cosine), dCos), nExp));
+    // The computed cosine lies within cosine ± dCos, so the lobe between its floor and
+    // (|cosine| + dCos)^n: no two results differ by more than that.
+    dLobe = std::max(dLobe, std::pow(std::fabs(cosine) + dCos, nExp));
   }
   const LD dNoL = C * u * nn * g;
   const LD lit = att * (c.Kd * std::max(NoL, LD(0)) + c.Ks * lobe);
@@ -101,10 +105,16 @@ inline LD Bound(const Case& c, LD u)
   {
     err += att * c.Ks * lobe;
   }
-  // Relative to max(1, |I|) of the answer itself, as Measured() is: unlit it is the ambient
-  // term alone, whatever lit would have been; where the gate could flip, either may be the
-  // answer, and the smaller scale gives the bound that holds for both.
-  const LD I = c.Ka + (NoL > dNoL ? lit : LD(0));
+  // Relative to max(1, |I|) of the answer itself, as Measured() is, so the scale is the
+  // smallest answer the roundings above allow: unlit (or where the N·L gate could flip) the
+  // ambient term alone, whatever lit would have been; where the lobe's max(·) could flip (an
+  // ill-conditioned cosine: Blinn's L + V near 0, say) the lobe at its floor, 0 for the
+  // textbook max(c, 0)^n with n > 0, however large the lobe of the exact cosine is.
+  const LD lobeMin = nExp == 0 ? LD(1) : (floor > 0 ? std::pow(floor, nExp) : LD(0));
+  const LD lobeLow = std::max(lobe - dLobe, lobeMin);
+  const LD litLow =
+    NoL > dNoL ? att * (c.Kd * (NoL - dNoL) + c.Ks * lobeLow) * (1 - C * u * g) : LD(0);
+  const LD I = c.Ka + std::max(litLow, LD(0));
   return err / std::max(LD(1), I);
 }
 
