@@ -184,6 +184,12 @@ int vtkPhongSoftwareImageFilter::RequestData(
     vtkErrorMacro("Cannot draw the input: " << report.SkipReason << ".");
     return 0;
   }
+  if (report.NaNPixels)
+  {
+    vtkWarningMacro(<< report.NaNPixels << " pixel(s) came out NaN (black in the colour image): "
+                    << "the lighting overflows float (coefficient × colour, light intensity or "
+                    << "attenuation beyond ~1e12); use smaller values.");
+  }
   this->UpdateProgress(0.9);
 
   const phong::raster::Framebuffer& fb = this->Internals->Software.GetFramebuffer();

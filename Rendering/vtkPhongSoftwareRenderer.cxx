@@ -22,7 +22,9 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 
 namespace
@@ -57,6 +59,24 @@ void JoinReasons(vtkPhongSoftwareRenderer::Report& report)
     counts.erase(it);
   }
 }
+/// Values whose float products can overflow to ∞ (and ∞·0 give NaN): beyond ~1e12, the cube
+/// root of float's range. Only then are the frame's pixels checked for NaN.
+constexpr double OverflowScale = 1e12;
+bool Overflows(const phong::Light<double>& l)
+{
+  const double c = std::max({ std::abs(l.Color.x), std::abs(l.Color.y), std::abs(l.Color.z) });
+  return !(c < OverflowScale) || (l.Positional && !(l.Attenuation.x > 1.0 / OverflowScale));
+}
+bool Overflows(const phong::Material<float>& m)
+{
+  auto big = [](float k, const Vec3& c)
+  {
+    const float v = std::abs(k) * std::max({ std::abs(c.x), std::abs(c.y), std::abs(c.z) });
+    return !(v < float(OverflowScale));
+  };
+  return big(m.Ambient, m.AmbientColor) || big(m.Diffuse, m.DiffuseColor) ||
+    big(m.Specular, m.SpecularColor);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -68,6 +88,20 @@ struct vtkPhongSoftwareRenderer::Internals
   std::map<vtkPolyData*, MeshCache> Meshes;
   DrawList Draws;
   TranslucentLayers Layers;
+  bool MayOverflow = false; ///< a light or material of this frame can overflow float
+  std::size_t CountNaNPixels() const
+  {
+    std::size_t n = 0;
+    for (int y = std::max(this->FB.MinY, 0); y <= this->FB.MaxY; ++y)
+    {
+      const float* row = &this->FB.Color[3 * (static_cast<std::size_t>(y) * this->FB.Width)];
+      for (int x = std::max(this->FB.MinX, 0); x <= this->FB.MaxX; ++x)
+      {
+        n += std::isnan(row[3 * x]) || std::isnan(row[3 * x + 1]) || std::isnan(row[3 * x + 2]);
+      }
+    }
+    return n;
+  }
   Framebuffer* Target = &FB;   ///< what the draws write: FB, or a translucent layer
   const float* Peel = nullptr; ///< the layer's peel depth (translucent draws)
   Options RasterOptions() const
@@ -129,6 +163,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   vtkProperty* property = item.Property;
   ActorLighting lighting;
   lighting.Front = MaterialOf(property);
+  this->MayOverflow = this->MayOverflow || Overflows(lighting.Front);
   lighting.Back = item.Actor->GetBackfaceProperty() ? MaterialOf(item.Actor->GetBackfaceProperty())
                                                     : lighting.Front;
   lighting.Scene = &scene;
@@ -409,6 +444,7 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
 {
   Report report;
   Internals& in = *this->I;
+  in.MayOverflow = false;
   Framebuffer::Planes planes;
   planes.Bytes = settings.Bytes;
   in.FB.resize(width, height, planes);
@@ -451,6 +487,7 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
     f.ConeAngle = float(l.ConeAngle);
     f.Exponent = float(l.Exponent);
     lights.push_back(f);
+    in.MayOverflow = in.MayOverflow || Overflows(l);
   }
   phong::Scene<float> scene;
   scene.Lights = lights.data();
@@ -487,5 +524,9 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   }
   JoinReasons(report);
   in.FB.finishClear(); // when nothing was drawn, the first draw having done it otherwise
+  if (in.MayOverflow)
+  {
+    report.NaNPixels = in.CountNaNPixels();
+  }
   return report;
 }

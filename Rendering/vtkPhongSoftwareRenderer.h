@@ -91,6 +91,10 @@ public:
     std::size_t TrianglesInSkippedBlocks = 0, TrianglesRasterized = 0;
     std::size_t Segments = 0, Points = 0; ///< lines and points drawn (as two triangles each)
     int TranslucentLayers = 0;            ///< depth layers peeled, over all translucent draws
+    /// HDR pixels that came out NaN (∞·0 in float: a light's intensity or attenuation, or a
+    /// material's coefficient × colour, beyond ~1e12); they are drawn black. Counted only when
+    /// such values are present (otherwise no float overflow can occur: 0).
+    std::size_t NaNPixels = 0;
     std::size_t SkippedFaces = 0; ///< faces touching a non-finite point: left out, the rest drawn
     double SetupMs = 0;           ///< vertex stage (transform + per-vertex/face lighting)
     double RasterMs = 0;          ///< set-up, binning, rasterisation and per-pixel shading

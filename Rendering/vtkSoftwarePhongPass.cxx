@@ -58,6 +58,7 @@ struct vtkSoftwarePhongPass::vtkInternals
   vtkNew<vtkImageData> HDR, Depth;
   std::string WarnedSkips;            ///< the list the last skipped-props warning gave
   std::size_t WarnedSkippedFaces = 0; ///< the count the last warning gave
+  std::size_t WarnedNaNPixels = 0;
 
   /// The full-screen quad: colour from one texture, gl_FragDepth from the other.
   void InitQuad(vtkOpenGLRenderWindow* window)
@@ -190,6 +191,13 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
                  << "point; the rest is drawn. (Warned again only if the count changes.)");
   }
   in.WarnedSkippedFaces = report.SkippedFaces;
+  if (report.NaNPixels && report.NaNPixels != in.WarnedNaNPixels)
+  {
+    vtkWarningMacro(<< report.NaNPixels << " pixel(s) came out NaN and are drawn black: the "
+                    << "lighting overflows float (a light's intensity or attenuation, or a "
+                    << "material's coefficient × colour, beyond ~1e12); use smaller values.");
+  }
+  in.WarnedNaNPixels = report.NaNPixels;
 
   // Upload: the colour bytes (rounded as an 8-bit framebuffer stores them, so the window holds
   // exactly our bytes) and the depth as float.

@@ -7,12 +7,14 @@
 
 #include "vtkActor.h"
 #include "vtkAssembly.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkConeSource.h"
 #include "vtkDataSetMapper.h"
 #include "vtkDelaunay3D.h"
 #include "vtkElevationFilter.h"
+#include "vtkLight.h"
 #include "vtkLineSource.h"
 #include "vtkLookupTable.h"
 #include "vtkMath.h"
@@ -25,6 +27,10 @@
 #include "vtkProperty.h"
 #include "vtkSphereSource.h"
 #include "vtkVersionMacros.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -85,6 +91,11 @@ TEST_F(RenderTest, PassDraws_AssemblyAndPropAssembly)
 
 TEST_F(RenderTest, PassDraws_DataSetMapperOnAnUnstructuredGrid)
 {
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0)
+  // Measured (test-standalone): the same surface, 0 coverage mismatches, but VTK 9.1 shades a
+  // surface without normals and with point scalars otherwise (91% within 2/255, up to 38/255).
+  GTEST_SKIP() << "VTK 9.1 shades normal-less surfaces with point scalars differently from 9.2";
+#endif
   ExpectMatchesVTK("unstructured grid",
     [](vtkRenderer* r)
     {
@@ -358,4 +369,42 @@ TEST_F(RenderTest, PassDraws_BlocksOutsideTheViewAreNotRead)
     vtkSoftwarePhongPass::PHONG, 0.1, 6.0, pass);
   std::printf("[zoomed in] %s\n", pass->GetLastStatistics().c_str());
   EXPECT_GT(pass->GetLastNumberOfTrianglesInSkippedBlocks(), pass->GetLastNumberOfTriangles() / 2);
+}
+
+TEST_F(RenderTest, PassDraws_OverflowingLightingIsWarnedNotSilentNaN)
+{
+  // kd = ks = 0 under a light whose attenuation × intensity overflows float: ∞·0 per pixel.
+  vtkNew<vtkSoftwarePhongPass> pass;
+  std::vector<std::string> warnings;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&warnings);
+  cb->SetCallback([](vtkObject*, unsigned long, void* list, void* text)
+    { static_cast<std::vector<std::string>*>(list)->push_back(static_cast<const char*>(text)); });
+  pass->AddObserver(vtkCommand::WarningEvent, cb);
+  auto scene = [](vtkRenderer* r)
+  {
+    vtkSmartPointer<vtkActor> a = SphereActor(0, 0, 0.5);
+    a->GetProperty()->SetDiffuse(0);
+    a->GetProperty()->SetSpecular(0);
+    r->AddActor(a);
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPositional(true);
+    light->SetConeAngle(180);
+    light->SetPosition(0, 0, 3);
+    light->SetIntensity(1e10);
+    light->SetAttenuationValues(1e-30, 0, 0);
+    r->AddLight(light);
+  };
+  vtkSmartPointer<vtkImageData> image = Render(scene, pass);
+  vtkDataArray* hdr = pass->GetHDRImage()->GetPointData()->GetScalars();
+  vtkIdType nan = 0;
+  for (vtkIdType i = 0; i < hdr->GetNumberOfTuples(); ++i)
+  {
+    nan += std::isnan(hdr->GetComponent(i, 0)) ? 1 : 0;
+  }
+  ASSERT_GT(nan, 0); // float cannot hold att·Ip here
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find(std::to_string(nan) + " pixel(s) came out NaN"), std::string::npos)
+    << warnings[0];
 }
