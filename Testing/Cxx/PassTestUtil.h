@@ -8,6 +8,7 @@
 #include "vtkSoftwarePhongPass.h"
 
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -22,6 +23,7 @@
 #include <cstdlib>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -68,6 +70,23 @@ vtkSmartPointer<vtkImageData> Render(const std::function<void(vtkRenderer*)>& sc
   grab->Update();
   vtkSmartPointer<vtkImageData> image = grab->GetOutput();
   return image;
+}
+
+/// The text of every warning `object` emits from now on (kept alive by the object's observer).
+const std::vector<std::string>& RecordWarnings(vtkObject* object)
+{
+  struct Recorder : vtkCommand
+  {
+    std::vector<std::string> Texts;
+    void Execute(vtkObject*, unsigned long, void* text) override
+    {
+      this->Texts.push_back(static_cast<const char*>(text));
+    }
+  };
+  auto* recorder = new Recorder;
+  object->AddObserver(vtkCommand::WarningEvent, recorder);
+  recorder->Delete(); // the observer holds it
+  return recorder->Texts;
 }
 
 struct Comparison

@@ -7,7 +7,6 @@
 
 #include "vtkActor.h"
 #include "vtkAssembly.h"
-#include "vtkCallbackCommand.h"
 #include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkConeSource.h"
@@ -375,12 +374,7 @@ TEST_F(RenderTest, PassDraws_OverflowingLightingIsWarnedNotSilentNaN)
 {
   // kd = ks = 0 under a light whose attenuation × intensity overflows float: ∞·0 per pixel.
   vtkNew<vtkSoftwarePhongPass> pass;
-  std::vector<std::string> warnings;
-  vtkNew<vtkCallbackCommand> cb;
-  cb->SetClientData(&warnings);
-  cb->SetCallback([](vtkObject*, unsigned long, void* list, void* text)
-    { static_cast<std::vector<std::string>*>(list)->push_back(static_cast<const char*>(text)); });
-  pass->AddObserver(vtkCommand::WarningEvent, cb);
+  const std::vector<std::string>& warnings = RecordWarnings(pass);
   auto scene = [](vtkRenderer* r)
   {
     vtkSmartPointer<vtkActor> a = SphereActor(0, 0, 0.5);

@@ -379,12 +379,7 @@ TEST_F(RenderTest, SoftwarePass_HDRDepthOverlayAndDeterminism)
 TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
 {
   vtkNew<vtkSoftwarePhongPass> pass;
-  std::vector<std::string> warnings;
-  vtkNew<vtkCallbackCommand> cb;
-  cb->SetClientData(&warnings);
-  cb->SetCallback([](vtkObject*, unsigned long, void* list, void* text)
-    { static_cast<std::vector<std::string>*>(list)->push_back(static_cast<const char*>(text)); });
-  pass->AddObserver(vtkCommand::WarningEvent, cb);
+  const std::vector<std::string>& warnings = RecordWarnings(pass);
   auto scene = [](vtkRenderer* r)
   {
     AddSphereAndTorus(r, VTK_PHONG);
