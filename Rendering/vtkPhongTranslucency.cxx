@@ -15,6 +15,13 @@ void TranslucentLayers::Begin(const raster::Framebuffer& opaque)
   this->Opaque = &opaque;
   const std::size_t n = static_cast<std::size_t>(opaque.Width) * opaque.Height;
   this->Scratch.resize(opaque.Width, opaque.Height);
+  // The scratch starts as "no fragment" everywhere; each layer then restores only what the
+  // previous one touched (Layer()), not the whole framebuffer.
+  std::copy(opaque.Depth.begin(), opaque.Depth.end(), this->Scratch.Depth.begin());
+  std::fill(this->Scratch.Color.begin(), this->Scratch.Color.end(),
+    std::numeric_limits<float>::quiet_NaN());
+  this->Scratch.MinX = this->Scratch.MinY = 0;
+  this->Scratch.MaxX = this->Scratch.MaxY = -1;
   this->Sum.assign(3 * n, 0.f);
   this->Alpha.assign(n, 0.f);
   this->Transmit.assign(n, 1.f);
@@ -31,8 +38,13 @@ void TranslucentLayers::BeginDraw()
 raster::Framebuffer& TranslucentLayers::Layer()
 {
   raster::Framebuffer& s = this->Scratch;
-  std::copy(this->Opaque->Depth.begin(), this->Opaque->Depth.end(), s.Depth.begin());
-  std::fill(s.Color.begin(), s.Color.end(), std::numeric_limits<float>::quiet_NaN());
+  for (int y = std::max(s.MinY, 0); y <= s.MaxY; ++y) // what the last layer drew, undone
+  {
+    const std::size_t row = static_cast<std::size_t>(y) * s.Width;
+    const int x0 = std::max(s.MinX, 0), n = s.MaxX - x0 + 1;
+    std::copy_n(&this->Opaque->Depth[row + x0], n, &s.Depth[row + x0]);
+    std::fill_n(&s.Color[3 * (row + x0)], 3 * n, std::numeric_limits<float>::quiet_NaN());
+  }
   s.MinX = s.MinY = 0;
   s.MaxX = s.MaxY = -1;
   return s;
