@@ -56,6 +56,7 @@ ScalarColors::ScalarColors(vtkMapper* mapper, vtkPolyData* pd, double opacity)
     {
       this->TexCoords = coords->GetPointer(0);
       this->Texture.Texels = bytes->GetPointer(0);
+      this->Source = bytes;
       this->Texture.Width = texture->GetDimensions()[0];
       this->Texture.Components = bytes->GetNumberOfComponents();
       this->CellFlag = 0;
@@ -67,6 +68,7 @@ ScalarColors::ScalarColors(vtkMapper* mapper, vtkPolyData* pd, double opacity)
     return;
   }
   this->RGBA = colors->GetPointer(0);
+  this->Source = colors;
   this->Stride = colors->GetNumberOfComponents();
   if (this->CellFlag == 2) // field data: one tuple for everything, else a colour per cell
   {

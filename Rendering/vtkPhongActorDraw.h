@@ -72,6 +72,8 @@ struct ScalarColors
   vtkIdType FieldTuple = -1;        ///< field data: every cell takes this tuple's colour
   const float* TexCoords = nullptr; ///< 2 per point: (s, t) into Texture
   ColorTexture Texture;
+  /// The mapper's array the colours (or texels) point into, for caching what is derived from it.
+  vtkDataArray* Source = nullptr;
   /// With a texture: operator() gives the coordinates (s, t, 0) for the shader to look up per
   /// pixel (as VTK does), else the texel at the vertex.
   bool PerPixel = true;

@@ -11,6 +11,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkDataArray.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMapper.h"
@@ -89,6 +90,22 @@ struct vtkPhongSoftwareRenderer::Internals
   DrawList Draws;
   TranslucentLayers Layers;
   bool MayOverflow = false; ///< a light or material of this frame can overflow float
+  /// ScalarColors::Translucent() per colour array, kept while the array's MTime holds (it scans
+  /// every colour: not once per frame).
+  std::map<vtkDataArray*, std::pair<vtkMTimeType, bool>> Alphas;
+  bool TranslucentColors(const ScalarColors& colors, vtkPolyData* pd)
+  {
+    if (!colors.Source)
+    {
+      return false;
+    }
+    auto& cached = this->Alphas[colors.Source];
+    if (cached.first != colors.Source->GetMTime())
+    {
+      cached = { colors.Source->GetMTime(), colors.Translucent(pd) };
+    }
+    return cached.second;
+  }
   std::size_t CountNaNPixels() const
   {
     std::size_t n = 0;
@@ -173,7 +190,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   lighting.TwoSided = twoSided;
   ScalarColors colors(item.Mapper, pd, item.Opacity);
   lighting.ScalarColors = colors.Any();
-  if (item.Opacity >= 1.0 && colors.Translucent(pd))
+  if (item.Opacity >= 1.0 && this->TranslucentColors(colors, pd))
   {
     report.Skipped.push_back(std::string(item.Actor->GetClassName()) +
       "'s scalar opacity (lookup-table alpha below 1: drawn opaque)");
