@@ -231,30 +231,21 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   ActorDraw draw{ this->Buffers, mesh, transforms, lighting, colors, mode, shared,
     shared ? mesh.Points.size() : 3 * mesh.FaceOf.size(), this->RasterOptions() };
   draw.Cull(frame, settings, property);
-  if (draw.Raster.SkipBlocks) // triangles of blocks facing away: not even read
+  // Triangles of blocks skipped whole (facing away, outside the view): not even read.
+  const std::size_t nt = mesh.FaceOf.size();
+  std::size_t skipped = 0;
+  for (std::size_t b = 0; draw.Raster.SkipBlocks && b << Options::BlockShift < nt; ++b)
   {
-    const std::size_t nt = mesh.FaceOf.size();
-    for (std::size_t b = 0; b << Options::BlockShift < nt; ++b)
-    {
-      report.TrianglesInSkippedBlocks += draw.Raster.SkipBlocks[b]
-        ? std::min<std::size_t>(
-            std::size_t(1) << Options::BlockShift, nt - (b << Options::BlockShift))
-        : 0;
-    }
+    skipped += draw.Raster.SkipBlocks[b]
+      ? std::min<std::size_t>(
+          std::size_t(1) << Options::BlockShift, nt - (b << Options::BlockShift))
+      : 0;
   }
+  report.TrianglesInSkippedBlocks += skipped;
   if (mode == ADAPTIVE)
   {
     // Decide only where it can pay: many triangles per pixel → per pixel, no decision.
-    std::size_t drawn = 0;
-    const std::size_t nt = mesh.FaceOf.size();
-    for (std::size_t b = 0; b << Options::BlockShift < nt; ++b)
-    {
-      if (!(draw.Raster.SkipBlocks && draw.Raster.SkipBlocks[b]))
-      {
-        drawn += std::min<std::size_t>(
-          std::size_t(1) << Options::BlockShift, nt - (b << Options::BlockShift));
-      }
-    }
+    const std::size_t drawn = nt - skipped;
     if (double(drawn) > settings.AdaptiveMaxTrianglesPerPixel * double(this->Target->Width) *
         double(this->Target->Height))
     {
