@@ -77,12 +77,15 @@ public:
       "Pass rows: the float renderer's HDR pixels against the double core at the exact\n"
       "ray-surface point of each pixel centre, with the same bound in float plus the\n"
       "shading change from 1/256-pixel vertex snapping; coverage against exact edge\n"
-      "functions in double (pixels within 1/64 px of an edge excluded), both of the exact\n"
+      "functions in double of the triangles' union (pixels within 1/64 px of a boundary\n"
+      "edge excluded; inner edges of a tiling are not, whatever slivers they bound), both of the "
+      "exact\n"
       "vertices and of the pass's own float vertices (its float vertex path replicated);\n"
       "the float vertices against the exact ones within γ_7·Σ|M_ij||p_j| in clip space\n"
       "(points relative to the draw's origin, the mesh centre), carried through x/w. Where\n"
       "that bound exceeds the 1/64 px band, coverage of the exact vertices is not determined\n"
-      "in float and is reported, not checked. ∞: ill-posed there.\n\n"
+      "in float and is reported, not checked. Every pass row shades and compares at least\n"
+      "one pixel. ∞: ill-posed there.\n\n"
       "| suite | case | bound | measured | finite? | note |\n|---|---|---|---|---|---|\n");
     for (const Row& r : Rows())
     {

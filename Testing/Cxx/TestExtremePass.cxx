@@ -6,6 +6,7 @@
 // float rounding: where that bound exceeds the 1/64 px band, coverage against the exact vertices
 // is not determined in float, and the table says by how much it may differ.
 #include "ExtremeTable.h"
+#include "PassFloatVertices.h"
 #include "PhongLighting.h"
 #include "Rasterizer.h"
 #include "vtkPhongSoftwareRenderer.h"
@@ -26,10 +27,13 @@
 #include <glm/vector_relational.hpp>
 
 #include <algorithm>
+#include <array>
 #include <limits>
+#include <tuple>
 
 namespace
 {
+using namespace extreme;
 using glm::dvec3;
 using glm::dvec4;
 
@@ -60,99 +64,12 @@ glm::dmat4 ToGlm(vtkMatrix4x4* m)
 struct Result
 {
   double Bound = 0, Measured = 0;
-  long long Covered = 0, Mismatches = 0, OverBound = 0, PassOnly = 0;
+  long long Covered = 0, Mismatches = 0, OverBound = 0, PassOnly = 0, CoverageCompared = 0;
   long long FloatMismatches = -1; ///< against the pass's float vertices; −1: some are clipped
   long long FloatCompared = 0;
   double VertexError = 0, VertexBound = 0;             ///< px, over the vertices drawn unclipped
   double WorstW = 0, WorstErrorW = 0, WorstOffset = 0; ///< that vertex, when its bound is ∞
   bool Finite = true;
-};
-
-const double uf = std::numeric_limits<float>::epsilon() / 2;
-
-/// A vertex as the pass computes it, replicated: points relative to the middle of their bounds
-/// (vtkPhongMeshCache) rounded to float, the matrix clip ← centred point composed in double and
-/// rounded to float (vtkPhongSoftwareRenderer's Transforms), clip = M·p in float as
-/// Rendering/Core does it (glm: (m0·x + m1·y) + (m2·z + m3)). Error: a bound on |clip − vp·P|
-/// per coordinate. Each term M_ij·p_j carries at most five roundings of u_f (the point, the
-/// matrix entry, the product, the two sums; fewer for m3), so the error is within
-/// γ_5·Σ_j |M_ij|·|p_j| (p_3 = 1) of the exact M, p; of the rounded ones summed here, γ_7.
-struct FloatVertex
-{
-  dvec4 Clip, Exact, Error;
-  double Offset = 0; ///< distance from the draw's origin (the mesh centre)
-};
-
-std::vector<FloatVertex> FloatVertices(const Scene& s, const glm::dmat4& vp)
-{
-  dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (const dvec3& p : s.Points)
-  {
-    lo = glm::min(lo, s.Offset + p), hi = glm::max(hi, s.Offset + p);
-  }
-  const dvec3 centre = (lo + hi) * 0.5;
-  glm::dmat4 translation(1.0);
-  translation[3] = dvec4(centre, 1.0);
-  const glm::mat4 toClip(vp * translation);
-  const double gamma = 7 * uf / (1 - 7 * uf);
-  std::vector<FloatVertex> out;
-  for (const dvec3& p : s.Points)
-  {
-    const glm::vec3 pf(s.Offset + p - centre);
-    FloatVertex v;
-    v.Clip = dvec4(toClip * glm::vec4(pf, 1.f));
-    v.Exact = vp * dvec4(s.Offset + p, 1.0);
-    v.Offset = glm::length(s.Offset + p - centre);
-    for (int i = 0; i < 4; ++i)
-    {
-      v.Error[i] = gamma *
-        (std::fabs(toClip[0][i]) * std::fabs(pf.x) + std::fabs(toClip[1][i]) * std::fabs(pf.y) +
-          std::fabs(toClip[2][i]) * std::fabs(pf.z) + std::fabs(toClip[3][i]));
-    }
-    out.push_back(v);
-  }
-  return out;
-}
-
-/// Window position (px) of a clip-space point in front of the eye.
-glm::dvec2 Window(const dvec4& c, int w, int h)
-{
-  return { (c.x / c.w * 0.5 + 0.5) * w, (c.y / c.w * 0.5 + 0.5) * h };
-}
-
-/// Whether the rasteriser draws the vertex as it is (in front of the near plane, inside the
-/// guard band: Rendering/Core's vertexFlags()), not through the clipper.
-bool Unclipped(const dvec4& c, int w, int h)
-{
-  const double gx = 1 + 2.0 * phong::raster::Rasterizer::GuardBandPixels / w,
-               gy = 1 + 2.0 * phong::raster::Rasterizer::GuardBandPixels / h;
-  return c.w > 0 && c.z >= -c.w && std::fabs(c.x) <= gx * c.w && std::fabs(c.y) <= gy * c.w;
-}
-
-/// Bound (px) on the window position of a vertex with clip error e: over the box x ± e.x,
-/// w ± e.w, x/w stays within (e.x·w + |x|·e.w) / (w·(w − e.w)) of x/w, and is unbounded once
-/// w − e.w ≤ 0 (the vertex may be behind the eye); plus the float projection's own roundings
-/// (1/w, the product, +½, ·W: 4 u_f of the window coordinate) and 1/512 px of snapping.
-double WindowBound(const dvec4& c, const dvec4& e, int w, int h)
-{
-  if (!(c.w - e.w > 0))
-  {
-    return std::numeric_limits<double>::infinity();
-  }
-  const double dx = (e.x * c.w + std::fabs(c.x) * e.w) / (c.w * (c.w - e.w)) * 0.5 * w,
-               dy = (e.y * c.w + std::fabs(c.y) * e.w) / (c.w * (c.w - e.w)) * 0.5 * h;
-  const glm::dvec2 p = Window(c, w, h);
-  return std::hypot(
-    dx + 4 * uf * std::fabs(p.x) + 1.0 / 512, dy + 4 * uf * std::fabs(p.y) + 1.0 / 512);
-}
-
-/// The triangles of the pass's float vertices in window space (double from then on), when every
-/// vertex is drawn unclipped.
-struct FloatTriangle
-{
-  glm::dvec2 S[3];
-  double Z[3], Area;
-  glm::dvec2 Lo, Hi;
 };
 
 /// Shading in double at p (the case's exact inputs) and its first-order float bound.
@@ -171,7 +88,153 @@ phong::Vec3<double> Shade(const Scene& s, const dvec3& p)
   return phong::shade(m, scene, p, dvec3(0, 0, 1));
 }
 
-Result RenderAndCompare(const Scene& s)
+/// Which edges lie on the mesh's boundary (used by one triangle only; edge e of a triangle is
+/// the one opposite its vertex e). Coverage is that of the triangles' union, so only boundary
+/// edges make a pixel ambiguous: a tiling's inner edges (slivers, a million tiny triangles) may
+/// pass as close to a pixel centre as they like.
+std::vector<std::array<bool, 3>> BoundaryEdges(const std::vector<dvec3>& points)
+{
+  struct Key
+  {
+    std::array<double, 6> P;
+    std::size_t T;
+    int E;
+  };
+  std::vector<Key> keys;
+  keys.reserve(points.size());
+  for (std::size_t k = 0; k < points.size(); k += 3)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      dvec3 a = points[k + (e + 1) % 3], b = points[k + (e + 2) % 3];
+      if (std::tie(b.x, b.y, b.z) < std::tie(a.x, a.y, a.z))
+      {
+        std::swap(a, b);
+      }
+      keys.push_back({ { a.x, a.y, a.z, b.x, b.y, b.z }, k / 3, e });
+    }
+  }
+  std::sort(keys.begin(), keys.end(), [](const Key& l, const Key& r) { return l.P < r.P; });
+  std::vector<std::array<bool, 3>> boundary(points.size() / 3, { true, true, true });
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+  {
+    if (keys[i].P == keys[i + 1].P)
+    {
+      boundary[keys[i].T][keys[i].E] = boundary[keys[i + 1].T][keys[i + 1].E] = false;
+    }
+  }
+  return boundary;
+}
+
+/// A point's barycentric weights may fall this far below 0 and still count as inside: away from
+/// the boundary a tiling covers every point, and double rounding must not open its inner edges.
+const double InnerTolerance = 1e-9;
+
+/// What the pixel loop needs of a scene and its camera.
+struct View
+{
+  const Scene& S;
+  glm::dmat4 VP, Inv;
+  dvec3 Lo, Hi; ///< bounds of the points, relative to the offset
+  std::vector<std::array<bool, 3>> Boundary;
+
+  glm::dvec2 ToPixel(const dvec3& p) const { return Window(VP * dvec4(p, 1.0), S.W, S.H); }
+};
+
+/// Coverage of the exact triangles at q (a pixel centre's hit on the plane, relative to the
+/// offset): inside their union, ambiguous within 1/64 px of a boundary edge, and the extent of
+/// the triangles holding it (for the shading bound).
+struct ExactSample
+{
+  bool Inside = false, Ambiguous = false;
+  double Extent = 0;
+};
+
+ExactSample ExactAt(const View& v, const dvec3& q, const dvec3& hit, double margin)
+{
+  ExactSample out;
+  const std::vector<dvec3>& pts = v.S.Points;
+  for (std::size_t k = 0; k < pts.size(); k += 3)
+  {
+    const dvec3 &v0 = pts[k], &v1 = pts[k + 1], &v2 = pts[k + 2];
+    if (q.x < std::min({ v0.x, v1.x, v2.x }) - margin ||
+      q.x > std::max({ v0.x, v1.x, v2.x }) + margin ||
+      q.y < std::min({ v0.y, v1.y, v2.y }) - margin ||
+      q.y > std::max({ v0.y, v1.y, v2.y }) + margin)
+    {
+      continue;
+    }
+    bool in = true;
+    for (int e = 0; e < 3; ++e)
+    {
+      const dvec3 &p0 = pts[k + (e + 1) % 3], &p1 = pts[k + (e + 2) % 3], &pe = pts[k + e];
+      const glm::dvec2 edge(p1 - p0), nrm(-edge.y, edge.x);
+      const double lambda = glm::dot(nrm, glm::dvec2(q - p0)) / glm::dot(nrm, glm::dvec2(pe - p0));
+      in = in && lambda >= -InnerTolerance;
+      if (!v.Boundary[k / 3][e])
+      {
+        continue;
+      }
+      // Distance to this edge in pixels (first order), for the snapping band.
+      const dvec3 step =
+        1e-6 * glm::length(q - p0 + dvec3(1e-300)) * dvec3(glm::normalize(nrm), 0.0);
+      const double perWorld =
+        glm::length(v.ToPixel(hit + step) - v.ToPixel(hit)) / glm::length(step);
+      const double dist = std::fabs(glm::dot(glm::normalize(nrm), glm::dvec2(q - p0))) * perWorld;
+      out.Ambiguous = out.Ambiguous || !(dist > 1.0 / 64);
+    }
+    if (in)
+    {
+      out.Inside = true;
+      for (int e = 0; e < 3; ++e)
+      {
+        out.Extent = std::max(out.Extent, glm::length(pts[k + e] - q));
+      }
+    }
+  }
+  return out;
+}
+
+/// Coverage of the triangles of the pass's float vertices at a pixel centre: exact edge
+/// functions and depth (affine in window space, as the rasteriser interpolates it), 1/64 px
+/// from a boundary edge excluded.
+void FloatAt(const View& v, const std::vector<FloatTriangle>& ft, const glm::dvec2& lo,
+  const glm::dvec2& hi, const glm::dvec2& centre, bool& inside, bool& ambiguous)
+{
+  inside = ambiguous = false;
+  if (glm::any(glm::lessThan(centre, lo)) || glm::any(glm::greaterThan(centre, hi)))
+  {
+    return;
+  }
+  for (std::size_t k = 0; k < ft.size(); ++k)
+  {
+    const FloatTriangle& t = ft[k];
+    if (glm::any(glm::lessThan(centre, t.Lo)) || glm::any(glm::greaterThan(centre, t.Hi)) ||
+      t.Area == 0)
+    {
+      continue;
+    }
+    double e[3];
+    bool in = true;
+    for (int j = 0; j < 3; ++j)
+    {
+      const glm::dvec2 &a = t.S[(j + 1) % 3], &b = t.S[(j + 2) % 3];
+      e[j] = (b.x - a.x) * (centre.y - a.y) - (b.y - a.y) * (centre.x - a.x);
+      ambiguous = ambiguous || (v.Boundary[k][j] && !(std::fabs(e[j]) > glm::length(b - a) / 64));
+      in = in && e[j] / t.Area >= -InnerTolerance;
+    }
+    if (in)
+    {
+      const double z = (e[0] * t.Z[0] + e[1] * t.Z[1] + e[2] * t.Z[2]) / t.Area;
+      ambiguous = ambiguous || std::fabs(z - 1) < 1e-6 || std::fabs(z) < 1e-6;
+      inside = inside || (z > 0 && z < 1);
+    }
+  }
+}
+
+/// Renders the scene through the pass's software renderer (textbook Phong per pixel); returns
+/// the camera's composite projection.
+glm::dmat4 Render(const Scene& s, vtkPhongSoftwareRenderer& software)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -212,47 +275,38 @@ Result RenderAndCompare(const Scene& s)
   camera->SetFocalPoint(focal.x, focal.y, focal.z);
   camera->SetViewUp(0, 0, 1);
   camera->SetClippingRange(s.Near, s.Far);
-  vtkPhongSoftwareRenderer software;
   vtkPhongSoftwareRenderer::Settings settings;
   settings.VTKCompatible = false;
   settings.ShadingOverride = vtkPhongSoftwareRenderer::PHONG;
   software.Render(renderer, s.W, s.H, settings);
-  const phong::raster::Framebuffer& fb = software.GetFramebuffer();
-  const glm::dmat4 vp =
-    ToGlm(camera->GetCompositeProjectionTransformMatrix(double(s.W) / s.H, -1, 1));
-  const glm::dmat4 inv = glm::inverse(vp);
-  auto toPixel = [&](const dvec3& p)
-  {
-    const dvec4 c = vp * dvec4(p, 1.0);
-    return glm::dvec2((c.x / c.w * 0.5 + 0.5) * s.W, (c.y / c.w * 0.5 + 0.5) * s.H);
-  };
-  dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (const dvec3& p : s.Points)
-  {
-    lo = glm::min(lo, p), hi = glm::max(hi, p);
-  }
-  Result r;
-  // The pass's float vertices: their error against the exact ones, and their triangles.
-  const std::vector<FloatVertex> fv = FloatVertices(s, vp);
+  return ToGlm(camera->GetCompositeProjectionTransformMatrix(double(s.W) / s.H, -1, 1));
+}
+
+/// The pass's float vertices: their error against the exact ones (into r), and their triangles
+/// in window space when every vertex is drawn unclipped (else none, and r.FloatMismatches −1).
+std::vector<FloatTriangle> FloatTriangles(const View& v, Result& r)
+{
+  const Scene& s = v.S;
+  const std::vector<FloatVertex> fv = FloatVertices(s.Points, s.Offset, v.VP);
   bool allUnclipped = true;
-  for (const FloatVertex& v : fv)
+  for (const FloatVertex& f : fv)
   {
-    allUnclipped = allUnclipped && Unclipped(v.Clip, s.W, s.H);
-    if (!Unclipped(v.Exact, s.W, s.H) || !Unclipped(v.Clip, s.W, s.H))
+    allUnclipped = allUnclipped && Unclipped(f.Clip, s.W, s.H);
+    if (!Unclipped(f.Exact, s.W, s.H) || !Unclipped(f.Clip, s.W, s.H))
     {
       continue; // through the clipper: its vertices are not these
     }
-    const double bound = WindowBound(v.Clip, v.Error, s.W, s.H);
+    const double bound = WindowBound(f.Clip, f.Error, s.W, s.H);
     if (bound > r.VertexBound)
     {
       r.VertexBound = bound;
-      r.WorstW = v.Exact.w, r.WorstErrorW = v.Error.w, r.WorstOffset = v.Offset;
+      r.WorstW = f.Exact.w, r.WorstErrorW = f.Error.w, r.WorstOffset = f.Offset;
     }
     r.VertexError =
-      std::max(r.VertexError, glm::length(Window(v.Clip, s.W, s.H) - Window(v.Exact, s.W, s.H)));
+      std::max(r.VertexError, glm::length(Window(f.Clip, s.W, s.H) - Window(f.Exact, s.W, s.H)));
   }
+  r.FloatMismatches = allUnclipped ? 0 : -1;
   std::vector<FloatTriangle> ft;
-  glm::dvec2 ftLo(std::numeric_limits<double>::max()), ftHi(-std::numeric_limits<double>::max());
   for (std::size_t k = 0; allUnclipped && k < fv.size(); k += 3)
   {
     FloatTriangle t;
@@ -266,138 +320,100 @@ Result RenderAndCompare(const Scene& s)
       (t.S[1].x - t.S[0].x) * (t.S[2].y - t.S[0].y) - (t.S[1].y - t.S[0].y) * (t.S[2].x - t.S[0].x);
     t.Lo = glm::min(glm::min(t.S[0], t.S[1]), t.S[2]) - 1.0;
     t.Hi = glm::max(glm::max(t.S[0], t.S[1]), t.S[2]) + 1.0;
-    ftLo = glm::min(ftLo, t.Lo), ftHi = glm::max(ftHi, t.Hi);
     ft.push_back(t);
   }
-  r.FloatMismatches = allUnclipped ? 0 : -1;
+  return ft;
+}
+
+/// Compares one covered pixel's HDR colour with the double core at the exact point. Bound:
+/// float shading of the exact point (16·u_f·(1 + |I|)), plus the shading change over the
+/// position error: 1/256 px of snapping and the float weights over the triangle's extent.
+void CompareShading(
+  const View& v, const float* color, const dvec3& hit, double along, double extent, Result& r)
+{
+  const Scene& s = v.S;
+  const phong::Vec3<double> ref = Shade(s, hit);
+  const double footprint =
+    along / glm::length(v.ToPixel(hit + dvec3(along, 0, 0)) - v.ToPixel(hit)); // world units per px
+  const double dp = footprint / 128 + 64 * uf * (extent + glm::length(hit - (s.Offset + s.Eye)));
+  double slope = 0;
+  for (const dvec3& axis : { dvec3(1, 0, 0), dvec3(0, 1, 0), dvec3(-1, 0, 0), dvec3(0, -1, 0) })
+  {
+    const phong::Vec3<double> moved = Shade(s, hit + 2 * dp * axis); // both sides, ≥ first order
+    slope = std::max({ slope, std::fabs(moved.x - ref.x), std::fabs(moved.y - ref.y),
+      std::fabs(moved.z - ref.z) });
+  }
+  const double scale = std::max(1.0, ref.x);
+  const double bound = (2 * slope + 64 * uf * (1 + ref.x)) / scale;
+  double err = 0;
+  for (int c = 0; c < 3; ++c)
+  {
+    r.Finite = r.Finite && std::isfinite(color[c]);
+    err = std::max(err, std::fabs(double(color[c]) - ref[c]) / scale);
+  }
+  ++r.Covered;
+  r.Measured = std::max(r.Measured, err);
+  r.Bound = std::max(r.Bound, bound);
+  r.OverBound += err > bound;
+}
+
+Result RenderAndCompare(const Scene& s)
+{
+  vtkPhongSoftwareRenderer software;
+  View v{ s, Render(s, software), {}, dvec3(std::numeric_limits<double>::max()),
+    dvec3(-std::numeric_limits<double>::max()), BoundaryEdges(s.Points) };
+  v.Inv = glm::inverse(v.VP);
+  for (const dvec3& p : s.Points)
+  {
+    v.Lo = glm::min(v.Lo, p), v.Hi = glm::max(v.Hi, p);
+  }
+  const phong::raster::Framebuffer& fb = software.GetFramebuffer();
+  Result r;
+  const std::vector<FloatTriangle> ft = FloatTriangles(v, r);
+  glm::dvec2 ftLo(std::numeric_limits<double>::max()), ftHi(-std::numeric_limits<double>::max());
+  for (const FloatTriangle& t : ft)
+  {
+    ftLo = glm::min(ftLo, t.Lo), ftHi = glm::max(ftHi, t.Hi);
+  }
   const long long stride =
     std::max<long long>(1, static_cast<long long>(s.W) * s.H / 200000); // sampled
   for (long long i = 0; i < static_cast<long long>(s.W) * s.H; i += stride)
   {
     const int x = static_cast<int>(i % s.W), y = static_cast<int>(i / s.W);
     // The ray through the pixel centre, and its hit on the plane z = Offset.z.
-    const dvec4 a = inv * dvec4((x + 0.5) / s.W * 2 - 1, (y + 0.5) / s.H * 2 - 1, -1, 1);
-    const dvec4 b = inv * dvec4((x + 0.5) / s.W * 2 - 1, (y + 0.5) / s.H * 2 - 1, 1, 1);
+    const dvec4 a = v.Inv * dvec4((x + 0.5) / s.W * 2 - 1, (y + 0.5) / s.H * 2 - 1, -1, 1);
+    const dvec4 b = v.Inv * dvec4((x + 0.5) / s.W * 2 - 1, (y + 0.5) / s.H * 2 - 1, 1, 1);
     const dvec3 o = dvec3(a) / a.w, d = dvec3(b) / b.w - o;
     const double t = (s.Offset.z - o.z) / d.z;
-    const dvec3 hit = o + t * d;
+    const dvec3 hit = o + t * d, q = hit - s.Offset;
     const bool inDepth = t > 1e-9 && t < 1 - 1e-9;
-    bool inside = false, ambiguous = !(std::fabs(t) > 1e-9 && std::fabs(1 - t) > 1e-9);
-    double extent = 0;
-    const dvec3 q = hit - s.Offset;
     const double margin = 1e-3 * t * glm::length(d) + 1e-12; // ≫ 1/64 px here: no edge nearby
-    const bool nearAny =
-      q.x > lo.x - margin && q.y > lo.y - margin && q.x < hi.x + margin && q.y < hi.y + margin;
-    for (std::size_t k = 0; inDepth && nearAny && k < s.Points.size(); k += 3)
-    {
-      const dvec3 &v0 = s.Points[k], &v1 = s.Points[k + 1], &v2 = s.Points[k + 2];
-      if (q.x < std::min({ v0.x, v1.x, v2.x }) - margin ||
-        q.x > std::max({ v0.x, v1.x, v2.x }) + margin ||
-        q.y < std::min({ v0.y, v1.y, v2.y }) - margin ||
-        q.y > std::max({ v0.y, v1.y, v2.y }) + margin)
-      {
-        continue;
-      }
-      double lambda[3];
-      bool in = true;
-      for (int e = 0; e < 3; ++e)
-      {
-        const dvec3 &p0 = s.Points[k + (e + 1) % 3], &p1 = s.Points[k + (e + 2) % 3],
-                    &pe = s.Points[k + e];
-        const glm::dvec2 edge(p1 - p0), nrm(-edge.y, edge.x);
-        lambda[e] = glm::dot(nrm, glm::dvec2(q - p0)) / glm::dot(nrm, glm::dvec2(pe - p0));
-        in = in && lambda[e] >= 0;
-        // Distance to this edge in pixels (first order), for the snapping band.
-        const dvec3 step =
-          1e-6 * glm::length(q - p0 + dvec3(1e-300)) * dvec3(glm::normalize(nrm), 0.0);
-        const double perWorld = glm::length(toPixel(hit + step) - toPixel(hit)) / glm::length(step);
-        const double dist = std::fabs(glm::dot(glm::normalize(nrm), glm::dvec2(q - p0))) * perWorld;
-        ambiguous = ambiguous || !(dist > 1.0 / 64);
-      }
-      if (in)
-      {
-        inside = true;
-        for (int e = 0; e < 3; ++e)
-        {
-          extent = std::max(extent, glm::length(s.Points[k + e] - (hit - s.Offset)));
-        }
-      }
-    }
+    const bool nearAny = inDepth && q.x > v.Lo.x - margin && q.y > v.Lo.y - margin &&
+      q.x < v.Hi.x + margin && q.y < v.Hi.y + margin;
+    ExactSample exact = nearAny ? ExactAt(v, q, hit, margin) : ExactSample();
+    exact.Ambiguous = exact.Ambiguous || !(std::fabs(t) > 1e-9 && std::fabs(1 - t) > 1e-9);
     const bool covered = fb.Depth[i] < 1.f;
-    // Against the triangles of the float vertices: exact edge functions and depth (affine in
-    // window space, as the rasteriser interpolates it), 1/64 px from an edge excluded.
-    const glm::dvec2 centre(x + 0.5, y + 0.5);
     bool floatInside = false, floatAmbiguous = false;
-    for (std::size_t k = 0; allUnclipped && k < ft.size(); ++k)
+    if (r.FloatMismatches >= 0)
     {
-      const FloatTriangle& t = ft[k];
-      if (glm::any(glm::lessThan(centre, ftLo)) || glm::any(glm::greaterThan(centre, ftHi)))
+      FloatAt(v, ft, ftLo, ftHi, glm::dvec2(x + 0.5, y + 0.5), floatInside, floatAmbiguous);
+      if (!floatAmbiguous)
       {
-        break;
-      }
-      if (glm::any(glm::lessThan(centre, t.Lo)) || glm::any(glm::greaterThan(centre, t.Hi)) ||
-        t.Area == 0)
-      {
-        continue;
-      }
-      double e[3];
-      bool in = true;
-      for (int j = 0; j < 3; ++j)
-      {
-        const glm::dvec2 &a = t.S[(j + 1) % 3], &b = t.S[(j + 2) % 3];
-        e[j] = (b.x - a.x) * (centre.y - a.y) - (b.y - a.y) * (centre.x - a.x);
-        floatAmbiguous = floatAmbiguous || !(std::fabs(e[j]) > glm::length(b - a) / 64);
-        in = in && (t.Area > 0 ? e[j] >= 0 : e[j] <= 0);
-      }
-      if (in)
-      {
-        const double z = (e[0] * t.Z[0] + e[1] * t.Z[1] + e[2] * t.Z[2]) / t.Area;
-        floatAmbiguous = floatAmbiguous || std::fabs(z - 1) < 1e-6 || std::fabs(z) < 1e-6;
-        floatInside = floatInside || (z > 0 && z < 1);
+        r.FloatMismatches += covered != floatInside;
+        ++r.FloatCompared;
       }
     }
-    if (allUnclipped && !floatAmbiguous)
-    {
-      r.FloatMismatches += covered != floatInside;
-      ++r.FloatCompared;
-    }
-    if (ambiguous)
+    if (exact.Ambiguous)
     {
       continue;
     }
-    r.Mismatches += covered != (inside && inDepth);
-    r.PassOnly += covered && !(inside && inDepth);
-    if (!covered || !inside)
+    ++r.CoverageCompared;
+    r.Mismatches += covered != (exact.Inside && inDepth);
+    r.PassOnly += covered && !(exact.Inside && inDepth);
+    if (covered && exact.Inside)
     {
-      continue;
+      CompareShading(v, &fb.Color[3 * i], hit, 1e-6 * t * glm::length(d), exact.Extent, r);
     }
-    ++r.Covered;
-    // Bound: float shading of the exact point (16·u_f·(1 + |I|)), plus the shading change over
-    // the position error: 1/256 px of snapping and the float weights over the triangle's extent.
-    const phong::Vec3<double> ref = Shade(s, hit);
-    const double footprint = 1.0 /
-      glm::length(toPixel(hit + dvec3(1e-6 * t * glm::length(d), 0, 0)) - toPixel(hit)) * 1e-6 * t *
-      glm::length(d);
-    const double dp = footprint / 128 + 64 * uf * (extent + glm::length(hit - eye));
-    double slope = 0;
-    for (const dvec3& axis : { dvec3(1, 0, 0), dvec3(0, 1, 0), dvec3(-1, 0, 0), dvec3(0, -1, 0) })
-    {
-      const phong::Vec3<double> moved = Shade(s, hit + 2 * dp * axis); // both sides, ≥ first order
-      slope = std::max({ slope, std::fabs(moved.x - ref.x), std::fabs(moved.y - ref.y),
-        std::fabs(moved.z - ref.z) });
-    }
-    const double scale = std::max(1.0, ref.x);
-    const double bound = (2 * slope + 64 * uf * (1 + ref.x)) / scale;
-    double err = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      const float v = fb.Color[3 * i + c];
-      r.Finite = r.Finite && std::isfinite(v);
-      err = std::max(err, std::fabs(double(v) - ref[c]) / scale);
-    }
-    r.Measured = std::max(r.Measured, err);
-    r.Bound = std::max(r.Bound, bound);
-    r.OverBound += err > bound;
   }
   return r;
 }
@@ -432,26 +448,46 @@ TEST(ExtremePass, FloatRendererAgainstTheDoubleCore)
   far.Points = { { -1, -1, 0 }, { 1, -1, 0 }, { 0, 3e7, 0 } };
   far.Far = 1e9;
   scenes.push_back(far);
-  Scene sliver = base; // aspect 1e9
-  sliver.Name = "sliver triangles, aspect 1e9";
-  sliver.Points = { { -1, 0, 0 }, { 1, 0, 0 }, { 0, 2e-9, 0 }, { -1, 0.3, 0 }, { 1, 0.3, 0 },
-    { 1, 0.3 + 2e-9, 0 } };
-  scenes.push_back(sliver);
-  Scene million = base; // 1M triangles in about one pixel (a fan of tiny slivers)
-  million.Name = "1M triangles in one pixel";
-  million.Points.clear();
-  for (int k = 0; k < 1000000; ++k)
+  // Slivers of aspect 1e9 inside a tiling of the square: a vertex 4e-9 off each side of the
+  // diagonal splits each half into three, one of them a sliver along the diagonal. Pixel
+  // centres on the diagonal fall in or beside the slivers, whose weights have areas of 1e-9.
+  Scene sliver = base;
+  sliver.Name = "sliver triangles, aspect 1e9, tiling a square";
+  sliver.Points.clear();
+  const dvec3 c00(-1, -1, 0), c10(1, -1, 0), c11(1, 1, 0), c01(-1, 1, 0);
+  for (const auto& half :
+    { std::array<dvec3, 3>{ c00, c11, c01 }, std::array<dvec3, 3>{ c11, c00, c10 } })
   {
-    const double a0 = 2 * 3.14159265358979 * k / 1e6, a1 = 2 * 3.14159265358979 * (k + 1) / 1e6,
-                 rad = 0.004;
-    million.Points.insert(million.Points.end(),
-      { { 0, 0, 0 }, { rad * std::cos(a0), rad * std::sin(a0), 0 },
-        { rad * std::cos(a1), rad * std::sin(a1), 0 } });
+    const dvec3 m = half[0] == c00 ? dvec3(-0.3, -0.3 + 4e-9, 0) : dvec3(0.4, 0.4 - 4e-9, 0);
+    sliver.Points.insert(
+      sliver.Points.end(), { half[0], half[1], m, half[1], half[2], m, half[2], half[0], m });
+  }
+  scenes.push_back(sliver);
+  // 1M triangles (a 1000×500 grid of cell pairs) tiling a 0.006-unit square around the view's
+  // centre, which an odd window puts on a pixel centre: that pixel is covered (0.16 px inside
+  // the square), its neighbours are not, whichever of the tiny triangles holds the centre.
+  Scene million = base;
+  million.Name = "1M triangles in one pixel";
+  million.W = 161, million.H = 121;
+  million.Points.clear();
+  million.Points.reserve(3000000);
+  const double side = 0.006;
+  for (int j = 0; j < 500; ++j)
+  {
+    for (int i = 0; i < 1000; ++i)
+    {
+      const double x0 = side * (i / 1000.0 - 0.5), x1 = side * ((i + 1) / 1000.0 - 0.5),
+                   y0 = side * (j / 500.0 - 0.5), y1 = side * ((j + 1) / 500.0 - 0.5);
+      million.Points.insert(million.Points.end(),
+        { { x0, y0, 0 }, { x1, y0, 0 }, { x1, y1, 0 }, { x0, y0, 0 }, { x1, y1, 0 },
+          { x0, y1, 0 } });
+    }
   }
   scenes.push_back(million);
-  Scene tiny = base;
+  Scene tiny = base; // the one pixel centre is off the square's diagonal (0.35 units)
   tiny.Name = "1×1 window";
   tiny.W = tiny.H = 1;
+  tiny.Focal = dvec3(0.3, -0.2, 0);
   scenes.push_back(tiny);
   Scene huge = base;
   huge.Name = "7680×4320 window (200K pixels sampled)";
@@ -475,8 +511,9 @@ TEST(ExtremePass, FloatRendererAgainstTheDoubleCore)
     // Coverage against the exact vertices is determined in float where the vertices' window
     // positions are, to within the 1/64 px band.
     const bool determined = r.VertexBound < 1.0 / 64;
-    std::string note = std::to_string(r.Covered) + " px compared, " + std::to_string(r.Mismatches) +
-      " coverage mismatches";
+    std::string note = std::to_string(r.Covered) + " px shaded and compared, " +
+      std::to_string(r.Mismatches) + " coverage mismatches in " +
+      std::to_string(r.CoverageCompared) + " px";
     if (r.FloatMismatches >= 0)
     {
       note += " (" + std::to_string(r.FloatMismatches) + " of " + std::to_string(r.FloatCompared) +
@@ -501,5 +538,6 @@ TEST(ExtremePass, FloatRendererAgainstTheDoubleCore)
       EXPECT_EQ(r.Mismatches, 0) << s.Name;
     }
     EXPECT_EQ(r.OverBound, 0) << s.Name;
+    EXPECT_GT(r.Covered, 0) << s.Name << ": no pixel compared";
   }
 }
