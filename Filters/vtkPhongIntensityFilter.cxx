@@ -492,12 +492,17 @@ int vtkPhongIntensityFilter::RequestData(
   {
     return 1; // no half-written intensities; the geometry cache stays valid
   }
-  // Finite but huge parameters can overflow double inside the equation (∞·0, ∞ − ∞): an
-  // error, never a silent NaN (found by Testing/Fuzz/FuzzPolyData).
-  if (std::any_of(I, I + 3 * (first + n), [](double v) { return std::isnan(v); }))
+  // Finite but huge parameters can overflow double inside the equation (∞, ∞·0, ∞ − ∞): an
+  // error, never a silent NaN or Inf (found by Testing/Fuzz/FuzzPolyData and TestBadInput).
+  const vtkIdType overflowed =
+    std::count_if(I, I + 3 * (first + n), [](double v) { return !std::isfinite(v); });
+  if (overflowed)
   {
-    vtkErrorMacro("The lighting overflows double (NaN from products of huge coefficients, "
-                  "colours, light intensities or attenuations); use smaller values.");
+    vtkErrorMacro("The lighting overflows double ("
+      << overflowed
+      << " intensity value(s) NaN or "
+         "Inf from products of huge coefficients, colours, light intensities or "
+         "attenuations); use smaller values.");
     return 0;
   }
 

@@ -30,7 +30,8 @@
  * exchange boundary normals with the other ranks.
  *
  * @warning Errors (RequestData returns 0): NaN/Inf points, no polygons or strips, negative or
- * non-finite coefficients, colours or shininess, invalid lights (see vtkPhongScene::Validate).
+ * non-finite coefficients, colours or shininess, invalid lights (see vtkPhongScene::Validate),
+ * and finite parameters so large that an intensity overflows double (NaN or Inf).
  *
  * @sa vtkOpenMeshNormals vtkLight vtkCamera vtkProperty
  */
