@@ -184,6 +184,11 @@ int vtkPhongSoftwareImageFilter::RequestData(
     vtkErrorMacro("Cannot draw the input: " << report.SkipReason << ".");
     return 0;
   }
+  if (report.SkippedFaces)
+  {
+    vtkWarningMacro(<< report.SkippedFaces << " face(s) touch a non-finite (NaN or Inf) point and "
+                    << "were left out; the rest is drawn.");
+  }
   if (report.NaNPixels)
   {
     vtkWarningMacro(<< report.NaNPixels << " pixel(s) came out NaN (black in the colour image): "

@@ -13,8 +13,9 @@
  * semantics; no light set means one headlight). The input's own point normals are used when it
  * has them (else face normals); scalar colouring is not used: the material colours apply.
  *
- * @warning Width and Height must be in [1, 16384]; an input that cannot be drawn (no polygons,
- * NaN points) is an error.
+ * @warning Width and Height must be in [1, 16384]. Faces that touch a NaN or Inf point are left
+ * out with a warning (the rest is drawn, as the pass does); an input that cannot be drawn at all
+ * (a cell id past the points) is an error; an empty input gives the background.
  *
  * @sa vtkSoftwarePhongPass vtkPhongSoftwareRenderer vtkPhongIntensityFilter
  */
