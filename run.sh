@@ -138,11 +138,12 @@ case "$cmd" in
       -DPHONGSHADING_USE_PARAVIEW=OFF -DVTK_DIR="$vtk_dir" -DPHONGSHADING_WRAP_PYTHON=OFF \
       -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
       >/dev/null
-    cmake --build "$build-vtk" -j "$jobs" --target TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases >/dev/null
-    for t in TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases; do
+    cmake --build "$build-vtk" -j "$jobs" --target TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases TestBadInput >/dev/null
+    for t in TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases TestBadInput; do
       echo "sanitized standalone-VTK build: $t"
       # (Mesa's GL driver keeps allocations until exit: leaks are not checked.)
       with_x env ASAN_OPTIONS=detect_leaks=0 PHONGSHADING_EXTREME_TABLE="$build-vtk/extreme-cases.md" \
+        PHONGSHADING_BAD_INPUT_TABLE="$build-vtk/bad-input.md" \
         "$build-vtk/bin/$t" --gtest_brief=1
     done
     # libFuzzer targets (Testing/Fuzz/README.md): the project's own code built with clang-14,

@@ -60,6 +60,16 @@ vtk_module_autoinit(TARGETS TestExtremeCases MODULES VTK::RenderingOpenGL2 VTK::
 gtest_discover_tests(TestExtremeCases TEST_PREFIX "extreme." DISCOVERY_TIMEOUT 60 PROPERTIES
   ENVIRONMENT "PHONGSHADING_EXTREME_TABLE=${CMAKE_BINARY_DIR}/Testing/Temporary/extreme-cases.md")
 
+# Bad input at every C++ entry point (filters, image filter, pass): an error or a defined result;
+# writes the matrix (docs/bad-input.md).
+add_executable(TestBadInput Cxx/TestBadInput.cxx)
+target_link_libraries(TestBadInput PRIVATE PhongShading::Rendering PhongShading::Filters
+  PhongShading::Core VTK::RenderingOpenGL2 VTK::FiltersSources VTK::FiltersCore
+  VTK::FiltersGeneral VTK::CommonComputationalGeometry VTK::InteractionStyle GTest::gtest)
+vtk_module_autoinit(TARGETS TestBadInput MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+gtest_discover_tests(TestBadInput TEST_PREFIX "badinput." DISCOVERY_TIMEOUT 60 PROPERTIES
+  ENVIRONMENT "PHONGSHADING_BAD_INPUT_TABLE=${CMAKE_BINARY_DIR}/Testing/Temporary/bad-input.md")
+
 if (PHONGSHADING_WRAP_PYTHON)
   find_program(PHONGSHADING_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
   add_test(NAME python.unittest

@@ -106,6 +106,23 @@ shade.SpecularPower = 20
 shade.UpdatePipeline()
 check(shade.GetDataInformation().GetNumberOfPoints() > 0, "valid again after the fix")
 
+# A NaN point upstream (a Calculator moving points through sqrt of a negative): every proxy
+# gives an error and no output, or draws the rest; none crashes or emits NaN.
+bad = Calculator(Input=sphere, CoordinateResults=1, ReplaceInvalidResults=0,
+                 Function="coords*sqrt(coordsX+0.45)")
+bad_normals = PhongNormalsOpenMesh(Input=bad)
+bad_normals.UpdatePipeline()
+check(bad_normals.GetDataInformation().GetNumberOfPoints() == 0, "a NaN point: no normals output")
+bad_shade = PhongIntensity(Input=bad, ShadingMode="Flat")
+bad_shade.UpdatePipeline()
+check(bad_shade.GetDataInformation().GetNumberOfPoints() == 0, "a NaN point: no intensity output")
+bad_image = PhongSoftwareImage(Input=bad, Width=64, Height=48)
+bad_image.UpdatePipeline()
+hdr = sm.Fetch(bad_image).GetPointData().GetArray("PhongIntensity")
+finite = hdr is not None and builtins.all(
+    builtins.abs(hdr.GetValue(i)) < float("inf") for i in range(hdr.GetNumberOfValues()))
+check(finite, "a NaN point: the software image draws the rest, finite")
+
 # Phong Software Image: the proxy's image equals the wrapped filter's.
 image = PhongSoftwareImage(Input=sphere, Width=160, Height=120, ShadingMode="Phong",
                            CameraPosition=[0, -2, 1.5], CameraViewUp=[0, 0, 1])
@@ -131,5 +148,5 @@ for name in ("PhongIntensity", "PhongColor", "Depth"):
 covered = builtins.sum(1 for i in range(160 * 120) if pv_image.GetPointData().GetArray("Depth").GetValue(i) < 1)
 check(covered > 3000, "the sphere covers %d pixels" % covered)
 
-print("%d passed, %d failed" % (14 - len(failures), len(failures)))
+print("%d passed, %d failed" % (17 - len(failures), len(failures)))
 sys.exit(1 if failures else 0)
