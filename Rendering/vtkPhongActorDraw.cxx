@@ -426,6 +426,7 @@ PassShader ActorDraw::Shader() const
       ? (this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data())
       : nullptr;
     shader.Normals = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
+    shader.TriangleNormals = this->TriangleNormals;
   }
   return shader;
 }

@@ -136,6 +136,9 @@ struct ActorDraw
   bool Shared;          ///< one vertex per point (every attribute per point), else per corner
   std::size_t Vertices; ///< of the draw
   Options Raster;
+  /// Phong with shared vertices and no point normals: the mesh's per-triangle normals (the
+  /// draw's triangles are then Mesh.SharedByTriangle(): a fragment's Face is its triangle).
+  const Vec3* TriangleNormals = nullptr;
 
   /// Back faces the surface hides (and the property's culling): culled, and blocks of them
   /// facing away not even read.

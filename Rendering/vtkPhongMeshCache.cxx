@@ -2,6 +2,8 @@
 
 #include "vtkPhongFaceSet.h"
 
+#include <glm/geometric.hpp>
+
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -304,6 +306,40 @@ const std::vector<std::uint32_t>& MeshCache::PolygonPoints() const
     }
   }
   return this->UsedPoints;
+}
+
+const std::vector<glm::vec3>& MeshCache::TriangleNormals() const
+{
+  if (this->OwnNormals.size() != this->FaceOf.size())
+  {
+    this->OwnNormals.resize(this->FaceOf.size());
+    const glm::vec3* P = this->Points.data();
+    for (std::size_t t = 0; t < this->FaceOf.size(); ++t)
+    {
+      const std::uint32_t* c = &this->Corners[3 * t];
+      glm::vec3 own = glm::cross(P[c[1]] - P[c[0]], P[c[2]] - P[c[0]]);
+      if (!(glm::dot(own, own) > 0.f))
+      {
+        const double* fn = &this->Faces.Normals[3 * static_cast<std::size_t>(this->FaceOf[t])];
+        own = glm::vec3(float(fn[0]), float(fn[1]), float(fn[2]));
+      }
+      this->OwnNormals[t] = own;
+    }
+  }
+  return this->OwnNormals;
+}
+
+const std::vector<raster::Triangle>& MeshCache::SharedByTriangle() const
+{
+  if (this->ByTriangle.size() != this->Shared.size())
+  {
+    this->ByTriangle = this->Shared;
+    for (std::size_t t = 0; t < this->ByTriangle.size(); ++t)
+    {
+      this->ByTriangle[t].Face = static_cast<std::int32_t>(t);
+    }
+  }
+  return this->ByTriangle;
 }
 
 //------------------------------------------------------------------------------

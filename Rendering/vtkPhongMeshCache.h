@@ -71,6 +71,13 @@ struct MeshCache
   const std::vector<std::uint32_t>& PolygonPoints() const;
   mutable std::vector<std::int32_t> EdgeFace;
 
+  /// Without point normals VTK lights each fragment with its triangle's own plane (dFdx × dFdy):
+  /// per triangle, that normal in Points' frame (unnormalised; the face's for a degenerate
+  /// triangle), and Shared with each triangle's own index as its face id, so that a fragment
+  /// finds its normal with shared vertices (built on first use).
+  const std::vector<glm::vec3>& TriangleNormals() const;
+  const std::vector<raster::Triangle>& SharedByTriangle() const;
+
 private:
   void BuildFaces(
     const vtkPhongFaceSet& faces, const std::vector<std::uint8_t>& bad, std::size_t nBad);
@@ -78,6 +85,8 @@ private:
     const double* xyz, std::size_t n, const std::vector<std::uint8_t>& bad, std::size_t nBad);
   void BuildLines(vtkPolyData* pd, const std::vector<std::uint8_t>& bad);
   mutable std::vector<std::uint32_t> Edges, UsedPoints;
+  mutable std::vector<glm::vec3> OwnNormals;
+  mutable std::vector<raster::Triangle> ByTriangle;
 };
 
 /// Back faces of a closed, outward surface are hidden when the whole surface lies beyond the

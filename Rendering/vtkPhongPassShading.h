@@ -14,11 +14,13 @@
 #include "PhongLighting.h"
 #include "Rasterizer.h"
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
 #include <algorithm>
-#include <atomic>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -156,11 +158,16 @@ struct PassShader
   glm::mat3 NormalMatrix; ///< its inverse transpose
   /// Scalar colours by texture: FrontColors hold texture coordinates, looked up per pixel.
   const ColorTexture* Texture = nullptr;
+  /// Phong without point normals, with shared vertices: one normal per triangle (the fragment's
+  /// Face is its triangle), taken as each of its vertices' normal, so the interpolation's bits
+  /// are those of corners that all carry it.
+  const Vec3* TriangleNormals = nullptr;
   /// ADAPTIVE: per face, 1 where Gouraud's interpolated colours are within the tolerance.
   const std::uint8_t* Interpolated = nullptr;
-  /// ADAPTIVE: fragments drawn interpolated and per pixel (added once per batch).
-  std::atomic<std::size_t>* GouraudPixels = nullptr;
-  std::atomic<std::size_t>* PhongPixels = nullptr;
+  /// ADAPTIVE: fragments drawn interpolated and per pixel, counted per thread (a shared atomic
+  /// per batch bounced its cache line between the cores: ~1 ms a frame at 1080p).
+  using PixelCounts = tbb::enumerable_thread_specific<std::array<std::size_t, 2>>;
+  PixelCounts* AdaptivePixels = nullptr;
 
   Vec3 Interpolate(const Fragment& f) const
   {
@@ -174,7 +181,19 @@ struct PassShader
   }
   Vec3 WorldNormal(const Fragment& f) const
   {
+    if (this->TriangleNormals)
+    {
+      const Vec3& n = this->TriangleNormals[static_cast<std::size_t>(f.Face)];
+      return phong::safeNormalize(
+        this->NormalMatrix * (f.Weight[0] * n + f.Weight[1] * n + f.Weight[2] * n));
+    }
     return phong::safeNormalize(this->NormalMatrix * interpolate(this->Normals, f));
+  }
+  /// The object-space normal of the fragment's vertex v.
+  const Vec3& VertexNormal(const Fragment& f, int v) const
+  {
+    return this->TriangleNormals ? this->TriangleNormals[static_cast<std::size_t>(f.Face)]
+                                 : this->Normals[f.Index[v]];
   }
 
   /// A batch: the mode's branch once; VTK's headlight then four fragments at a time.
@@ -234,11 +253,11 @@ struct PassShader
         colors[where[k]] = shaded[k];
       }
     }
-    if (this->GouraudPixels)
+    if (this->AdaptivePixels)
     {
-      this->GouraudPixels->fetch_add(
-        static_cast<std::size_t>(count - n), std::memory_order_relaxed);
-      this->PhongPixels->fetch_add(static_cast<std::size_t>(n), std::memory_order_relaxed);
+      std::array<std::size_t, 2>& counts = this->AdaptivePixels->local();
+      counts[0] += static_cast<std::size_t>(count - n);
+      counts[1] += static_cast<std::size_t>(n);
     }
   }
 
@@ -262,8 +281,8 @@ struct PassShader
     const Fragment& f3 = f[std::min(3, lanes - 1)];
     const bool isFront[4] = { f0.Front, f1.Front, f2.Front, f3.Front };
     auto term = [&](int v) { // weight · object-space normal of each fragment's vertex v
-      const Vec3 &a = this->Normals[f0.Index[v]], &b = this->Normals[f1.Index[v]],
-                 &c = this->Normals[f2.Index[v]], &d = this->Normals[f3.Index[v]];
+      const Vec3 &a = this->VertexNormal(f0, v), &b = this->VertexNormal(f1, v),
+                 &c = this->VertexNormal(f2, v), &d = this->VertexNormal(f3, v);
       return Float4(f0.Weight[v], f1.Weight[v], f2.Weight[v], f3.Weight[v]) *
         Vec3x4(Float4(a.x, b.x, c.x, d.x), Float4(a.y, b.y, c.y, d.y), Float4(a.z, b.z, c.z, d.z));
     };

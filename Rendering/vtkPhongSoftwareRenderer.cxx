@@ -225,11 +225,18 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   vtkDataArray* pointNormals =
     mode != FLAT && !flatNormalsOnly ? pd->GetPointData()->GetNormals() : nullptr;
   // Shared vertices when every attribute is per point (flat shading reads none: its colours are
-  // per face); else one vertex per triangle corner.
-  const bool shared = mode == FLAT || (pointNormals && (!colors.Any() || colors.CellFlag == 0));
+  // per face; Phong without point normals reads its triangles' own normals); else one vertex
+  // per triangle corner.
+  const bool ownPlanes = mode == PHONG && !pointNormals;
+  const bool shared =
+    mode == FLAT || ((pointNormals || ownPlanes) && (!colors.Any() || colors.CellFlag == 0));
   colors.PerPixel = mode == PHONG; // texture colours: looked up per pixel, else per vertex
   ActorDraw draw{ this->Buffers, mesh, transforms, lighting, colors, mode, shared,
     shared ? mesh.Points.size() : 3 * mesh.FaceOf.size(), this->RasterOptions() };
+  if (shared && ownPlanes)
+  {
+    draw.TriangleNormals = mesh.TriangleNormals().data();
+  }
   draw.Cull(frame, settings, property);
   // Triangles of blocks skipped whole (facing away, outside the view): not even read.
   const std::size_t nt = mesh.FaceOf.size();
@@ -280,16 +287,20 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
     : Vertices::FromClip(this->Buffers.Out.Clip);
   PassShader shader = draw.Shader();
   shader.Texture = colors.TexCoords && colors.PerPixel ? &colors.Texture : nullptr;
-  std::atomic<std::size_t> gouraudPixels{ 0 }, phongPixels{ 0 };
+  PassShader::PixelCounts adaptivePixels(std::array<std::size_t, 2>{ 0, 0 });
   if (mode == ADAPTIVE)
   {
-    shader.GouraudPixels = &gouraudPixels;
-    shader.PhongPixels = &phongPixels;
+    shader.AdaptivePixels = &adaptivePixels;
   }
-  const Statistics stats = this->Raster.draw(
-    *this->Target, vertices, shared ? mesh.Shared : this->Buffers.Triangles, shader, draw.Raster);
-  report.AdaptiveGouraudPixels += gouraudPixels.load();
-  report.AdaptivePhongPixels += phongPixels.load();
+  const Statistics stats = this->Raster.draw(*this->Target, vertices,
+    !shared ? this->Buffers.Triangles
+            : (draw.TriangleNormals ? mesh.SharedByTriangle() : mesh.Shared),
+    shader, draw.Raster);
+  for (const std::array<std::size_t, 2>& counts : adaptivePixels)
+  {
+    report.AdaptiveGouraudPixels += counts[0];
+    report.AdaptivePhongPixels += counts[1];
+  }
   if (mode == PHONG && settings.ShadingOverride == ADAPTIVE)
   {
     report.AdaptivePhongPixels += stats.Fragments; // ADAPTIVE fell back to PHONG

@@ -9,16 +9,19 @@
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkIdList.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <gtest/gtest.h>
 
@@ -189,12 +192,17 @@ TEST(PassPrecision, FarFromTheOriginAndScaledImagesEqualTheOriginImage)
 namespace
 {
 /// A lit sphere alone (Gouraud property, point normals, a positional light), as the renderer draws
-/// it.
+/// it; with `direct`, cell scalars are colours as they are.
 std::vector<float> RenderSphere(vtkPolyData* pd, const vtkPhongSoftwareRenderer::Settings& settings,
-  vtkPhongSoftwareRenderer::Report* report = nullptr)
+  vtkPhongSoftwareRenderer::Report* report = nullptr, bool direct = false)
 {
   vtkNew<vtkOpenGLPolyDataMapper> mapper;
   mapper->SetInputData(pd);
+  if (direct)
+  {
+    mapper->SetScalarModeToUseCellData();
+    mapper->SetColorModeToDirectScalars();
+  }
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetInterpolationToGouraud();
@@ -327,4 +335,46 @@ TEST(PassPrecision, ThePassWarnsOnceWithTheNumberOfSkippedFaces)
     << seen.Text;
   EXPECT_EQ(pass->GetNumberOfRenderedProps(), 1);
   EXPECT_GT(pass->GetLastNumberOfTriangles(), 0);
+}
+
+TEST(PassPrecision, WithoutPointNormalsSharedVerticesGiveTheCornerPathsImage)
+{
+  // Without point normals each fragment takes its triangle's plane. Drawn with shared vertices
+  // and one normal per triangle (no per-frame corner copies); white cell colours force the
+  // per-corner path for the same lighting: the two images differ only by the ulps of
+  // interpolating a white colour (weights summing to 1 within rounding).
+  vtkSmartPointer<vtkPolyData> bare = Sphere();
+  bare->GetPointData()->SetNormals(nullptr);
+  vtkNew<vtkPolyData> white;
+  white->ShallowCopy(bare);
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(white->GetNumberOfCells());
+  colours->Fill(255);
+  white->GetCellData()->SetScalars(colours);
+  vtkPhongSoftwareRenderer::Settings settings;
+  settings.ShadingOverride = vtkPhongSoftwareRenderer::PHONG;
+  vtkPhongSoftwareRenderer::Report shared, corners;
+  const std::vector<float> a = RenderSphere(bare, settings, &shared, true);
+  const std::vector<float> b = RenderSphere(white, settings, &corners, true);
+  ASSERT_EQ(a.size(), b.size());
+  double maxDiff = 0;
+  int lit = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    maxDiff = std::max(maxDiff, double(std::fabs(a[i] - b[i])));
+    lit += a[i] > 0.2f;
+  }
+  EXPECT_GT(lit, 3 * 1000) << "the sphere is drawn and lit";
+  EXPECT_LE(maxDiff, 1e-5) << "the same per-triangle lighting";
+  // Facets: neighbouring pixels inside one triangle have one normal, so the diffuse image is
+  // piecewise smooth with steps at edges, unlike the point-normal image.
+  const std::vector<float> smooth = RenderSphere(Sphere(), settings, nullptr, true);
+  double step = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    step = std::max(step, double(std::fabs(a[i] - smooth[i])));
+  }
+  std::printf("shared vertices vs corners: max %.3g; facets vs smooth: max %.3g\n", maxDiff, step);
+  EXPECT_GT(step, 0.02) << "the facets differ from the smooth sphere";
 }
