@@ -31,7 +31,7 @@ struct Timing
 {
   double Ms = 0;
   Renderer::Report Report;
-  std::vector<float> Color;
+  std::vector<float> Color, Depth;
 };
 
 Timing Time(Renderer& software, vtkRenderer* renderer, int w, int h, int shading, int frames)
@@ -52,6 +52,7 @@ Timing Time(Renderer& software, vtkRenderer* renderer, int w, int h, int shading
   std::sort(t.begin(), t.end());
   out.Ms = t[t.size() / 2];
   out.Color = software.GetFramebuffer().Color;
+  out.Depth = software.GetFramebuffer().Depth;
   return out;
 }
 
@@ -82,10 +83,11 @@ int main(int argc, char* argv[])
     "Adaptive shading benchmark, %dx%d, VTK-compatible equation, tolerance 0.5/255, median of %d "
     "frames (ms: vertex stage + decision + rasterise and shade)\n\n",
     width, height, frames);
-  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s | %9s %9s\n", "scene", "triangles",
-    "Gouraud", "adaptive", "Phong", "A/P", "A/G", "per-pixel", "per-pixel", "decision", "max|A-P|");
-  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s | %9s %9s\n", "", "", "ms", "ms", "ms",
-    "", "", "triangles", "pixels", "ms", "x255");
+  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s %10s | %9s %9s\n", "scene",
+    "triangles", "Gouraud", "adaptive", "Phong", "A/P", "A/G", "per-pixel", "per-pixel",
+    "|G-P|>tol", "decision", "max|A-P|");
+  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s %10s | %9s %9s\n", "", "", "ms", "ms",
+    "ms", "", "", "triangles", "pixels", "pixels", "ms", "x255");
   struct Case
   {
     std::string Name;
@@ -130,18 +132,37 @@ int main(int argc, char* argv[])
     {
       maxDiff = std::max(maxDiff, double(std::abs(a.Color[i] - p.Color[i])));
     }
+    // The floor any per-triangle decision has: pixels where Gouraud itself is off by more
+    // than the tolerance must be shaded per pixel, whatever the bound.
+    std::size_t covered = 0, needPhong = 0;
+    for (std::size_t i = 0; i < p.Depth.size(); ++i)
+    {
+      if (p.Depth[i] < 1.f)
+      {
+        ++covered;
+        double d = 0;
+        for (int k = 0; k < 3; ++k)
+        {
+          d = std::max(d, double(std::abs(g.Color[3 * i + k] - p.Color[3 * i + k])));
+        }
+        needPhong += d > 0.5 / 255;
+      }
+    }
     const Renderer::Report& r = a.Report;
     const double triShare = double(r.AdaptivePhongTriangles) /
       double(std::max<std::size_t>(1, r.AdaptivePhongTriangles + r.AdaptiveGouraudTriangles));
     const double pixShare = double(r.AdaptivePhongPixels) /
       double(std::max<std::size_t>(1, r.AdaptivePhongPixels + r.AdaptiveGouraudPixels));
-    std::printf("%-22s %9zu | %8.2f %8.2f %8.2f | %7.2f %7.2f | %9.1f%% %9.1f%% | %9.2f %9.3f\n",
+    std::printf(
+      "%-22s %9zu | %8.2f %8.2f %8.2f | %7.2f %7.2f | %9.1f%% %9.1f%% %9.1f%% | %9.2f %9.3f\n",
       c.Name.c_str(), r.Triangles, g.Ms, a.Ms, p.Ms, a.Ms / p.Ms, a.Ms / g.Ms, 100 * triShare,
-      100 * pixShare, r.AdaptiveDecisionMs, 255 * maxDiff);
+      100 * pixShare, 100.0 * double(needPhong) / double(std::max<std::size_t>(1, covered)),
+      r.AdaptiveDecisionMs, 255 * maxDiff);
   }
   std::printf(
     "\nA/P, A/G: adaptive's time over Phong's and Gouraud's; per-pixel: share of the triangles "
-    "(of drawn blocks) and of the shaded pixels ADAPTIVE draws per pixel; max|A-P| in 1/255 "
-    "(the tolerance is 0.5).\n");
+    "(of drawn blocks) and of the shaded pixels ADAPTIVE draws per pixel; |G-P|>tol: share of "
+    "the covered pixels where Gouraud's own colour is off by more than the tolerance (no "
+    "per-triangle decision draws fewer per pixel); max|A-P| in 1/255 (the tolerance is 0.5).\n");
   return 0;
 }

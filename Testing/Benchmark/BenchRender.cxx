@@ -9,6 +9,8 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -88,12 +90,61 @@ Timing Measure(vtkPolyDataMapper* mapper, int width, int height, int msaa,
   };
   return { median(render), median(cpu), median(upload), *std::min_element(cpu.begin(), cpu.end()) };
 }
+
+/// The frustum and no-normals rows: zoomed into a tenth of a plane's area (the plane filling the
+/// square window in both views: the same pixels shaded; the blocks outside the view are not
+/// read), and a 1M-triangle sphere with and without point normals (without, each fragment is lit
+/// with its triangle's normal, as VTK does).
+void CullingRows(bool quick, int height, int frames)
+{
+  {
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetResolution(quick ? 100 : 708, quick ? 100 : 708);
+    plane->SetOrigin(-0.5, -0.5, 0);
+    plane->SetPoint1(0.5, -0.5, 0);
+    plane->SetPoint2(-0.5, 0.5, 0);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(plane->GetOutputPort());
+    vtkNew<vtkSoftwarePhongPass> full, zoomed;
+    const int side = height;
+    const double fit = 0.5 / std::tan(vtkMath::RadiansFromDegrees(15.0)); // 30° view angle
+    const Timing f = Measure(mapper, side, side, 0, full, frames, 0.0, fit);
+    const Timing z = Measure(mapper, side, side, 0, zoomed, frames, 0.0, fit * std::sqrt(0.1));
+    std::printf("\n%lld-triangle plane filling a %dx%d window: pass CPU %.1f ms for a tenth of "
+                "it vs %.1f ms for all of it (ratio %.2f; fastest frames %.2f)\n  zoomed: %s\n",
+      static_cast<long long>(2 * (quick ? 100 : 708) * (quick ? 100 : 708)), side, side, z.CPU,
+      f.CPU, z.CPU / f.CPU, z.CPUMin / f.CPUMin, zoomed->GetLastStatistics().c_str());
+  }
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(quick ? 100 : 708);
+  sphere->SetPhiResolution(quick ? 101 : 707);
+  sphere->Update();
+  vtkNew<vtkPolyData> bare;
+  bare->ShallowCopy(sphere->GetOutput());
+  bare->GetPointData()->SetNormals(nullptr);
+  vtkNew<vtkPolyDataMapper> with, without;
+  with->SetInputConnection(sphere->GetOutputPort());
+  without->SetInputData(bare);
+  vtkNew<vtkSoftwarePhongPass> a, b;
+  const int width = quick ? 640 : 1920;
+  const Timing n = Measure(with, width, height, 0, a, frames);
+  const Timing o = Measure(without, width, height, 0, b, frames);
+  std::printf("%lld-triangle sphere at %dx%d: pass CPU %.1f ms without point normals vs %.1f ms "
+              "with them (ratio %.2f; fastest frames %.2f)\n",
+    static_cast<long long>(bare->GetNumberOfPolys()), width, height, o.CPU, n.CPU, o.CPU / n.CPU,
+    o.CPUMin / n.CPUMin);
 }
+} // namespace
 
 int main(int argc, char* argv[])
 {
   const bool quick = argc > 1 && !std::strcmp(argv[1], "--quick");
   const int width = quick ? 640 : 1920, height = quick ? 360 : 1080, frames = quick ? 1 : 11;
+  if (argc > 1 && !std::strcmp(argv[1], "--culling")) // these rows alone
+  {
+    CullingRows(false, height, frames);
+    return 0;
+  }
   const std::vector<int> thetas =
     quick ? std::vector<int>{ 100 } : std::vector<int>{ 100, 300, 708 };
   std::printf("Render benchmark, %dx%d, median of %d frames (ms); VTK on Mesa llvmpipe\n\n", width,
@@ -122,26 +173,7 @@ int main(int argc, char* argv[])
       triangles, vtk0.Render, vtk8.Render, pass[1].Render, pass[0].Render, pass[1].CPU,
       pass[1].CPUMin, pass[1].Upload, vtk0.Render / pass[1].Render, vtk8.Render / pass[1].Render);
   }
-  // Zoomed into a tenth of a plane's area, the plane filling the square window in both views
-  // (the same pixels shaded): the blocks outside the view are not read.
-  {
-    vtkNew<vtkPlaneSource> plane;
-    plane->SetResolution(quick ? 100 : 708, quick ? 100 : 708);
-    plane->SetOrigin(-0.5, -0.5, 0);
-    plane->SetPoint1(0.5, -0.5, 0);
-    plane->SetPoint2(-0.5, 0.5, 0);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(plane->GetOutputPort());
-    vtkNew<vtkSoftwarePhongPass> full, zoomed;
-    const int side = height;
-    const double fit = 0.5 / std::tan(vtkMath::RadiansFromDegrees(15.0)); // 30° view angle
-    const Timing f = Measure(mapper, side, side, 0, full, frames, 0.0, fit);
-    const Timing z = Measure(mapper, side, side, 0, zoomed, frames, 0.0, fit * std::sqrt(0.1));
-    std::printf("\n%lld-triangle plane filling a %dx%d window: pass CPU %.1f ms for a tenth of "
-                "it vs %.1f ms for all of it (ratio %.2f; fastest frames %.2f)\n  zoomed: %s\n",
-      static_cast<long long>(2 * (quick ? 100 : 708) * (quick ? 100 : 708)), side, side, z.CPU,
-      f.CPU, z.CPU / f.CPU, z.CPUMin / f.CPUMin, zoomed->GetLastStatistics().c_str());
-  }
+  CullingRows(quick, height, frames);
   std::printf(
     "\npass = whole Render() with vtkSoftwarePhongPass (per-pixel Phong, VTK-compatible);\n"
     "CPU = its vertex stage + rasterise + shade (median, and the fastest frame);\n"
