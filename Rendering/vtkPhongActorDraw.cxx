@@ -91,6 +91,9 @@ void ActorDraw::Cull(
   }
   this->MarkBlocksOutsideTheView();
   this->Raster.SkipBlocks = this->In.SkipBlocks.empty() ? nullptr : this->In.SkipBlocks.data();
+  // Shared vertices: the rasteriser projects only the points of the blocks it draws.
+  this->Raster.BlockVertices =
+    this->Shared && this->Raster.SkipBlocks ? this->Mesh.BlockVertices.data() : nullptr;
 }
 
 /// Blocks whose bounds lie wholly beyond one plane of the view frustum draw no pixel: skipped

@@ -143,16 +143,21 @@ void MeshCache::Build(vtkPolyData* pd)
   for (std::size_t b = 0; b < this->Shared.size(); b += block)
   {
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    std::uint32_t first = std::numeric_limits<std::uint32_t>::max(), last = 0;
     for (std::size_t t = b; t < std::min(b + block, this->Shared.size()); ++t)
     {
       for (std::uint32_t v : this->Shared[t].Index)
       {
         lo = glm::min(lo, this->Points[v]);
         hi = glm::max(hi, this->Points[v]);
+        first = std::min(first, v);
+        last = std::max(last, v);
       }
     }
     this->BlockMin.push_back(lo);
     this->BlockMax.push_back(hi);
+    this->BlockVertices.push_back(first);
+    this->BlockVertices.push_back(last + 1);
   }
 }
 

@@ -49,6 +49,9 @@ struct MeshCache
   /// Bounds of each block of 2^Options::BlockShift consecutive triangles (in Points' frame),
   /// for skipping blocks outside the view frustum.
   std::vector<glm::vec3> BlockMin, BlockMax;
+  /// And the range [first, last + 1) of the points each block's triangles use (2 per block), so
+  /// that the rasteriser projects only the points of blocks it draws.
+  std::vector<std::uint32_t> BlockVertices;
   std::vector<raster::NormalCone>
     Cones;                    ///< of Shared's blocks (in Points' frame), when ClosedOutward
   bool ClosedOutward = false; ///< closed, consistently outward (see isClosedAndOutward)

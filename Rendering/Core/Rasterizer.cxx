@@ -80,6 +80,51 @@ void clipPolygon(std::vector<Rasterizer::ClippedVertex>& poly,
 }
 } // namespace
 
+void Rasterizer::planProjection(
+  const Vertices& vertices, std::size_t triangles, const Options& options)
+{
+  constexpr std::size_t piece = 8192;
+  this->Pieces.clear();
+  auto add = [&](std::size_t first, std::size_t end)
+  {
+    for (std::size_t b = first; b < end; b += piece)
+    {
+      this->Pieces.emplace_back(b, std::min(end, b + piece));
+    }
+  };
+  if (!options.SkipBlocks || !options.BlockVertices)
+  {
+    add(0, vertices.Count);
+    return;
+  }
+  // Runs of drawn blocks, merged while their ranges touch (meshes number their points along
+  // their triangles, so a run is one range); a vertex in two runs is projected twice, alike.
+  const std::size_t blocks =
+    (triangles + (std::size_t(1) << Options::BlockShift) - 1) >> Options::BlockShift;
+  std::size_t first = 0, end = 0;
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    if (options.SkipBlocks[b])
+    {
+      continue;
+    }
+    const std::size_t lo = options.BlockVertices[2 * b],
+                      hi = std::min<std::size_t>(options.BlockVertices[2 * b + 1], vertices.Count);
+    if (lo >= hi)
+    {
+      continue;
+    }
+    if (end > first && lo <= end && hi >= first)
+    {
+      first = std::min(first, lo), end = std::max(end, hi);
+      continue;
+    }
+    add(first, end);
+    first = lo, end = hi;
+  }
+  add(first, end);
+}
+
 void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
   const std::vector<Triangle>& triangles, const Options& options)
 {
@@ -96,13 +141,19 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
   this->Flags.resize(vertices.Count);
   // The union of all flags too: when no vertex is outside the frustum (a mesh wholly in view,
   // the usual case) the triangle loop needs no per-vertex flags at all.
+  // Vertices of skipped blocks are never read: left unprojected when the caller says which
+  // vertices each block uses.
+  this->planProjection(vertices, n, options);
   const std::uint8_t anyFlag = tbb::parallel_reduce(
-    tbb::blocked_range<std::size_t>(0, vertices.Count, 8192), std::uint8_t(0),
+    tbb::blocked_range<std::size_t>(0, this->Pieces.size(), 1), std::uint8_t(0),
     [&](const tbb::blocked_range<std::size_t>& r, std::uint8_t any)
     {
-      return static_cast<std::uint8_t>(any |
-        detail::projectRange(
-          vertices, r.begin(), r.end(), vp, this->Projected.data(), this->Flags.data()));
+      for (std::size_t k = r.begin(); k != r.end(); ++k)
+      {
+        any |= detail::projectRange(vertices, this->Pieces[k].first, this->Pieces[k].second, vp,
+          this->Projected.data(), this->Flags.data());
+      }
+      return any;
     },
     [](std::uint8_t a, std::uint8_t b) { return static_cast<std::uint8_t>(a | b); });
 

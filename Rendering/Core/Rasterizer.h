@@ -25,6 +25,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace phong
@@ -149,6 +150,10 @@ struct Options
   /// [b·2^BlockShift, (b+1)·2^BlockShift) without reading them. Optional.
   const std::uint8_t* SkipBlocks = nullptr;
   static constexpr int BlockShift = 6;
+  /// With SkipBlocks: per block, the range [first, end) of the vertices its triangles use (2
+  /// entries per block). Only the vertices of blocks that are drawn are then projected (a view
+  /// zoomed into a part of a mesh projects that part). Optional.
+  const std::uint32_t* BlockVertices = nullptr;
   /// Depth peeling: a framebuffer-sized depth per pixel; samples at or in front of it are
   /// rejected, so the draw keeps the nearest fragment behind it. Optional.
   const float* PeelDepth = nullptr;
@@ -271,6 +276,9 @@ private:
   tbb::enumerable_thread_specific<TileBuffers> Scratch; ///< one visibility buffer per thread
   std::vector<Screen> Projected;   ///< window coordinates of the draw's vertices, once each
   std::vector<std::uint8_t> Flags; ///< their outcodes and NeedsClip
+  /// Pieces [first, end) of the vertices to project (all, or those of the drawn blocks).
+  std::vector<std::pair<std::size_t, std::size_t>> Pieces;
+  void planProjection(const Vertices& vertices, std::size_t triangles, const Options& options);
   int TilesX = 0, TilesY = 0;
 };
 

@@ -171,3 +171,73 @@ TEST(BackFaceCones, DrawSkipsExactlyTheMarkedBlocks)
     EXPECT_EQ(seen[t] > 0, t < 64 || t >= 128) << "triangle " << t;
   }
 }
+
+TEST(BackFaceCones, ProjectingOnlyTheDrawnBlocksVerticesGivesTheSameImage)
+{
+  // 200 squares over a 64×64 screen (400 triangles: 7 blocks, the last one partial), drawn from
+  // points; blocks 1, 2 and 5 skipped (the drawn blocks' vertex ranges touch: 0 | 3, 4 | 6).
+  const int W = 64, H = 64;
+  std::vector<glm::vec3> points;
+  std::vector<Triangle> triangles;
+  for (int q = 0; q < 200; ++q)
+  {
+    const float x0 = -1.f + 2.f * (3 * (q % 20) + 0.3f) / W,
+                y0 = -1.f + 2.f * (6 * (q / 20) + 0.3f) / H;
+    const float d = 2.f * 2.5f / W;
+    const std::uint32_t b = static_cast<std::uint32_t>(points.size());
+    for (const glm::vec2 c : { glm::vec2(x0, y0), glm::vec2(x0 + d, y0), glm::vec2(x0 + d, y0 + d),
+           glm::vec2(x0, y0 + d) })
+    {
+      points.emplace_back(c, 0.f);
+    }
+    const std::int32_t f = static_cast<std::int32_t>(triangles.size());
+    triangles.push_back({ { b, b + 1, b + 2 }, f });
+    triangles.push_back({ { b, b + 2, b + 3 }, f + 1 });
+  }
+  const std::size_t blocks = (triangles.size() + 63) / 64;
+  std::vector<std::uint32_t> ranges;
+  for (std::size_t k = 0; k < blocks; ++k)
+  {
+    std::uint32_t first = ~0u, end = 0;
+    for (std::size_t t = 64 * k; t < std::min(triangles.size(), 64 * (k + 1)); ++t)
+    {
+      for (std::uint32_t v : triangles[t].Index)
+      {
+        first = std::min(first, v), end = std::max(end, v + 1);
+      }
+    }
+    ranges.push_back(first);
+    ranges.push_back(end);
+  }
+  const std::uint8_t skip[7] = { 0, 1, 1, 0, 0, 1, 0 };
+  struct FaceShader
+  {
+    glm::vec3 operator()(const Fragment& f) const { return glm::vec3(float(f.Face)); }
+  };
+  auto render = [&](const std::uint32_t* blockVertices)
+  {
+    Framebuffer fb;
+    Framebuffer::Planes planes;
+    planes.Faces = true;
+    fb.resize(W, H, planes);
+    fb.clear(glm::vec3(0));
+    Options o;
+    o.SkipBlocks = skip;
+    o.BlockVertices = blockVertices;
+    Rasterizer r;
+    r.draw(fb, Vertices::FromPoints(points.data(), points.size(), glm::mat4(1.f)), triangles,
+      FaceShader{}, o);
+    return fb;
+  };
+  const Framebuffer all = render(nullptr), some = render(ranges.data());
+  EXPECT_EQ(all.Face, some.Face);
+  EXPECT_EQ(all.Color, some.Color);
+  EXPECT_EQ(all.Depth, some.Depth);
+  std::size_t drawn = 0;
+  for (std::int32_t f : some.Face)
+  {
+    drawn += f >= 0;
+    EXPECT_TRUE(f < 0 || !skip[static_cast<std::size_t>(f) / 64]);
+  }
+  EXPECT_GT(drawn, 900u); // 4 of 7 blocks, 6 pixels a square
+}
