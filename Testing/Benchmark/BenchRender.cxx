@@ -110,10 +110,22 @@ void CullingRows(bool quick, int height, int frames)
     const double fit = 0.5 / std::tan(vtkMath::RadiansFromDegrees(15.0)); // 30° view angle
     const Timing f = Measure(mapper, side, side, 0, full, frames, 0.0, fit);
     const Timing z = Measure(mapper, side, side, 0, zoomed, frames, 0.0, fit * std::sqrt(0.1));
+    // The floor: the same pixels shaded from two triangles (no geometry cost at all).
+    vtkNew<vtkPlaneSource> square;
+    square->SetOrigin(-0.5, -0.5, 0);
+    square->SetPoint1(0.5, -0.5, 0);
+    square->SetPoint2(-0.5, 0.5, 0);
+    vtkNew<vtkPolyDataMapper> squareMapper;
+    squareMapper->SetInputConnection(square->GetOutputPort());
+    vtkNew<vtkSoftwarePhongPass> two;
+    const Timing s2 = Measure(squareMapper, side, side, 0, two, frames, 0.0, fit);
     std::printf("\n%lld-triangle plane filling a %dx%d window: pass CPU %.1f ms for a tenth of "
                 "it vs %.1f ms for all of it (ratio %.2f; fastest frames %.2f)\n  zoomed: %s\n",
       static_cast<long long>(2 * (quick ? 100 : 708) * (quick ? 100 : 708)), side, side, z.CPU,
       f.CPU, z.CPU / f.CPU, z.CPUMin / f.CPUMin, zoomed->GetLastStatistics().c_str());
+    std::printf("  the same pixels from a 2-triangle square: %.1f ms (%.2f of the full view): "
+                "the zoomed frame's floor\n",
+      s2.CPU, s2.CPU / f.CPU);
   }
   vtkNew<vtkSphereSource> sphere;
   sphere->SetThetaResolution(quick ? 100 : 708);
