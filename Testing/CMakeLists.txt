@@ -4,7 +4,7 @@ include(GoogleTest)
 # Core tests link no VTK (TTK's examples/c++ spirit): the equation and the kernels alone.
 add_executable(TestCore Cxx/TestPhongLighting.cxx Cxx/TestMeshNormals.cxx Cxx/TestRasterizer.cxx
   Cxx/TestBackFaceCones.cxx Cxx/TestProjection.cxx Cxx/TestTinyTriangles.cxx
-  Cxx/TestLanes.cxx Cxx/TestBoundaryFans.cxx)
+  Cxx/TestLanes.cxx Cxx/TestBoundaryFans.cxx Cxx/TestLightCulling.cxx)
 target_link_libraries(TestCore PRIVATE PhongShading::Core PhongShading::Raster OpenMeshCore TBB::tbb GTest::gtest_main)
 gtest_discover_tests(TestCore TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
@@ -40,7 +40,7 @@ gtest_discover_tests(TestPassDraws TEST_PREFIX "pass.draws." DISCOVERY_TIMEOUT 6
 # points (the renderer on a window-less vtkRenderer; the pass's warning when there is X).
 add_executable(TestPassPrecision Cxx/TestPassPrecision.cxx)
 target_link_libraries(TestPassPrecision PRIVATE PhongShading::Rendering VTK::RenderingOpenGL2
-  VTK::FiltersSources VTK::InteractionStyle TBB::tbb GTest::gtest_main)
+  VTK::FiltersSources VTK::FiltersCore VTK::InteractionStyle TBB::tbb GTest::gtest_main)
 vtk_module_autoinit(TARGETS TestPassPrecision MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 gtest_discover_tests(TestPassPrecision TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
 

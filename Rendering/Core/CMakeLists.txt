@@ -1,5 +1,6 @@
 # The VTK-free rasteriser: triangle set-up, clipping, binning and the templated tile loop.
-add_library(PhongShadingRaster STATIC Framebuffer.cxx Rasterizer.cxx Projection.cxx BackFaceCones.cxx)
+add_library(PhongShadingRaster STATIC Framebuffer.cxx Rasterizer.cxx Projection.cxx BackFaceCones.cxx
+  LightCulling.cxx)
 add_library(PhongShading::Raster ALIAS PhongShadingRaster)
 # Installed (export set PhongShading) as PhongShading::Raster.
 set_target_properties(PhongShadingRaster PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME Raster)
@@ -8,5 +9,5 @@ target_include_directories(PhongShadingRaster PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/PhongShading>)
 target_compile_features(PhongShadingRaster PUBLIC cxx_std_17)
 target_link_libraries(PhongShadingRaster PUBLIC PhongShading::Core glm::glm TBB::tbb)
-install(FILES Rasterizer.h RasterizerTile.h BackFaceCones.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/PhongShading)
+install(FILES Rasterizer.h RasterizerTile.h BackFaceCones.h LightCulling.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/PhongShading)
 install(TARGETS PhongShadingRaster EXPORT PhongShading ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,0 +1,201 @@
+#include "LightCulling.h"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace phong
+{
+namespace raster
+{
+namespace
+{
+constexpr double HalfPi = 1.57079632679489661923;
+
+/// Angle between unit vectors, clamped against rounding.
+double angle(const glm::dvec3& a, const glm::dvec3& b)
+{
+  return std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0));
+}
+
+double frobenius(const glm::dmat3& m)
+{
+  double s = 0;
+  for (int c = 0; c < 3; ++c)
+  {
+    s += glm::dot(m[c], m[c]);
+  }
+  return std::sqrt(s);
+}
+
+/// A light as the tests need it: towards it in object space (a point, or a direction), and its
+/// spot cone in the lighting frame.
+struct Prepared
+{
+  bool Positional = false, Spot = false, Dark = false;
+  glm::dvec3 Object{ 0.0 };   ///< positional: the light in object space; else towards it
+  glm::dvec3 Position{ 0.0 }; ///< lighting frame
+  glm::dvec3 SpotAxis{ 0.0 }; ///< unit, lighting frame
+  double SpotLength = 0;      ///< |Direction|
+  double CosCone = 1;         ///< as spotFactor() computes it
+};
+} // namespace
+
+std::vector<ShadingCone> buildShadingCones(const glm::vec3* points, const glm::vec3* vertexNormals,
+  const glm::vec3* triangleNormals, const std::vector<Triangle>& triangles)
+{
+  constexpr std::size_t block = std::size_t(1) << Options::BlockShift;
+  std::vector<ShadingCone> cones((triangles.size() + block - 1) / block);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cones.size(), 64),
+    [&](const tbb::blocked_range<std::size_t>& r)
+    {
+      for (std::size_t b = r.begin(); b != r.end(); ++b)
+      {
+        const std::size_t begin = b * block, end = std::min(triangles.size(), begin + block);
+        auto normal = [&](std::size_t t, int k) {
+          return glm::dvec3(
+            vertexNormals ? vertexNormals[triangles[t].Index[k]] : triangleNormals[t]);
+        };
+        glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-lo), sum(0.0);
+        bool finite = true;
+        for (std::size_t t = begin; t < end; ++t)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            const glm::dvec3 p(points[triangles[t].Index[k]]), n = normal(t, k);
+            lo = glm::min(lo, p), hi = glm::max(hi, p);
+            const double length = glm::length(n);
+            finite = finite && std::isfinite(length) && std::isfinite(glm::dot(p, p));
+            sum += length > 0 ? n / length : glm::dvec3(0.0);
+          }
+        }
+        ShadingCone& cone = cones[b];
+        cone.Center = 0.5 * (lo + hi);
+        for (std::size_t t = begin; t < end; ++t)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            cone.Radius = std::max(
+              cone.Radius, glm::length(glm::dvec3(points[triangles[t].Index[k]]) - cone.Center));
+          }
+        }
+        const double length = glm::length(sum);
+        if (!finite || !(length > 0))
+        {
+          continue; // HalfAngle stays ≥ π/2: never culled by normals
+        }
+        cone.Axis = sum / length;
+        cone.HalfAngle = 0;
+        for (std::size_t t = begin; t < end; ++t)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            const glm::dvec3 n = normal(t, k);
+            const double l = glm::length(n);
+            if (l > 0)
+            {
+              cone.HalfAngle = std::max(cone.HalfAngle, angle(cone.Axis, n / l));
+            }
+          }
+        }
+      }
+    });
+  return cones;
+}
+
+bool cullLights(const std::vector<ShadingCone>& cones, const LightCullingInput& in,
+  const std::uint8_t* skip, std::vector<std::uint32_t>& masks)
+{
+  masks.assign(2 * cones.size(), 0);
+  const glm::dmat3 a(in.ToLighting);
+  const glm::dvec3 shift(in.ToLighting[3]);
+  const double det = glm::determinant(a);
+  if (!(std::fabs(det) > 0) || !std::isfinite(det))
+  {
+    return false;
+  }
+  const glm::dmat3 inverse = glm::inverse(a);
+  const double stretch = frobenius(a); // ≥ the largest singular value
+  if (!(stretch * frobenius(inverse) <= 100))
+  {
+    return false; // the object-space margins would not cover float rounding in the shader
+  }
+  const std::size_t n = std::min<std::size_t>(in.NumberOfLights, 32);
+  std::vector<Prepared> lights(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Light<float>& l = in.Lights[i];
+    Prepared& p = lights[i];
+    p.Dark = l.Color == glm::vec3(0.f);
+    p.Positional = l.Positional;
+    p.Position = glm::dvec3(l.Position);
+    p.Object = l.Positional ? inverse * (p.Position - shift)
+                            : glm::normalize(inverse * -glm::dvec3(l.Direction));
+    p.Spot = l.Positional && l.ConeAngle < 90 && glm::length(glm::dvec3(l.Direction)) > 0;
+    p.SpotAxis = p.Spot ? glm::normalize(glm::dvec3(l.Direction)) : glm::dvec3(0.0);
+    p.SpotLength = glm::length(glm::dvec3(l.Direction));
+    p.CosCone = std::cos(double(l.ConeAngle) * HalfPi / 90);
+  }
+  const double margin = in.Margin;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cones.size(), 256),
+    [&](const tbb::blocked_range<std::size_t>& r)
+    {
+      for (std::size_t b = r.begin(); b != r.end(); ++b)
+      {
+        if (skip && skip[b])
+        {
+          continue;
+        }
+        const ShadingCone& c = cones[b];
+        const glm::dvec3 centre = glm::dvec3(in.ToLighting * glm::dvec4(c.Center, 1.0));
+        const double radius = c.Radius * stretch;
+        std::uint32_t front = 0, back = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+          const Prepared& l = lights[i];
+          bool bothSides = l.Dark;
+          if (l.Spot) // the cone misses the block's sphere: spotFactor() is 0 everywhere
+          {
+            // spotFactor() compares (p − L)/|p − L| · Direction (not renormalised) with
+            // cos(ConeAngle): its largest value over the sphere, against that with a margin.
+            const glm::dvec3 w = centre - l.Position;
+            const double d = glm::length(w);
+            const double closest = d > radius
+              ? std::max(0.0, angle(w / d, l.SpotAxis) - std::asin(radius / d) - margin)
+              : 0.0;
+            bothSides = bothSides || l.SpotLength * std::cos(closest) < l.CosCone - 1e-4;
+          }
+          bool frontAway = false, backAway = false;
+          if (!bothSides && c.HalfAngle < HalfPi)
+          {
+            glm::dvec3 toLight = l.Object;
+            double beta = 0;
+            bool known = true;
+            if (l.Positional)
+            {
+              const glm::dvec3 v = l.Object - c.Center;
+              const double d = glm::length(v);
+              known = d > c.Radius;
+              toLight = known ? v / d : v;
+              beta = known ? std::asin(c.Radius / d) : 0;
+            }
+            const double limit = HalfPi + c.HalfAngle + beta + margin;
+            frontAway = known && angle(c.Axis, toLight) > limit;
+            backAway = known && angle(in.TwoSided ? -c.Axis : c.Axis, toLight) > limit;
+          }
+          front |= std::uint32_t(bothSides || frontAway) << i;
+          back |= std::uint32_t(bothSides || backAway) << i;
+        }
+        masks[2 * b] = front;
+        masks[2 * b + 1] = back;
+      }
+    });
+  return std::any_of(masks.begin(), masks.end(), [](std::uint32_t m) { return m != 0; });
+}
+
+} // namespace raster
+} // namespace phong
