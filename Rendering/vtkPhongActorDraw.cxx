@@ -96,6 +96,17 @@ void ActorDraw::Cull(
     this->Shared && this->Raster.SkipBlocks ? this->Mesh.BlockVertices.data() : nullptr;
 }
 
+void ActorDraw::CullLights(vtkDataArray* pointNormals)
+{
+  // The shortcut of VTK's lone headlight lights every point; one light per block changes
+  // nothing in any case.
+  const phong::Scene<float>& scene = *this->Lighting.Scene;
+  this->LightsCulled = this->Mode == PHONG && this->Lighting.Lighting &&
+    !phong::usesVTKHeadlight(scene) && scene.NumberOfLights > 0 &&
+    this->In.Lights.Build(this->Mesh.ShadingCones(pointNormals != nullptr), scene,
+      this->T.ToLighting, this->Lighting.TwoSided, this->Raster.SkipBlocks);
+}
+
 /// Blocks whose bounds lie wholly beyond one plane of the view frustum draw no pixel: skipped
 /// (a margin of 1e-5·|w| keeps blocks touching a plane).
 void ActorDraw::MarkBlocksOutsideTheView()
@@ -280,7 +291,7 @@ void ActorDraw::LightVertices(vtkDataArray* pointNormals)
     {
       const std::int32_t face = this->Mesh.FaceOf[t];
       Triangle& tri = this->In.Triangles[t];
-      tri.Face = face;
+      tri.Face = this->FaceIsTriangle() ? static_cast<std::int32_t>(t) : face;
       const std::uint32_t* c = &this->Mesh.Corners[3 * t];
       // Without point normals VTK's shader takes each triangle's own plane (dFdx × dFdy), not
       // the polygon's: they differ on non-planar polygons. The face's normal stands in for a
@@ -430,6 +441,11 @@ PassShader ActorDraw::Shader() const
       : nullptr;
     shader.Normals = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
     shader.TriangleNormals = this->TriangleNormals;
+    if (this->LightsCulled)
+    {
+      shader.BlockScenes = this->In.Lights.Scenes.data();
+      shader.SceneOfBlock = this->In.Lights.SceneOf.data();
+    }
   }
   return shader;
 }

@@ -12,6 +12,7 @@
 
 #include "BackFaceCones.h"
 #include "Rasterizer.h"
+#include "vtkPhongBlockLights.h"
 #include "vtkPhongMeshCache.h"
 #include "vtkPhongPassShading.h"
 #include "vtkPhongSoftwareRenderer.h"
@@ -108,7 +109,8 @@ struct DrawBuffers
   std::vector<std::uint8_t> SkipBlocks;
   std::vector<std::uint8_t> Needed; ///< faces (flat) or points (Gouraud) a drawn triangle uses
   std::vector<std::uint8_t> TriangleOK,
-    FaceOK; ///< ADAPTIVE: within the tolerance (per triangle, per face)
+    FaceOK;           ///< ADAPTIVE: within the tolerance (per triangle, per face)
+  BlockLights Lights; ///< PHONG: the lights of each block's fragments
 };
 
 template <typename F>
@@ -139,6 +141,13 @@ struct ActorDraw
   /// Phong with shared vertices and no point normals: the mesh's per-triangle normals (the
   /// draw's triangles are then Mesh.SharedByTriangle(): a fragment's Face is its triangle).
   const Vec3* TriangleNormals = nullptr;
+  /// PHONG with lights left out per block (In.Lights), when some can be.
+  bool LightsCulled = false;
+  /// The draw's triangles carry their own index as face id (Mesh.SharedByTriangle(), or the
+  /// corners' triangles): per-triangle normals and per-block lights are looked up by it.
+  bool FaceIsTriangle() const { return this->TriangleNormals || this->LightsCulled; }
+  /// Leaves out of each block the lights that cannot reach it (call after Cull()).
+  void CullLights(vtkDataArray* pointNormals);
 
   /// Back faces the surface hides (and the property's culling): culled, and blocks of them
   /// facing away not even read.

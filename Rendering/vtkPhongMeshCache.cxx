@@ -347,6 +347,21 @@ const std::vector<raster::Triangle>& MeshCache::SharedByTriangle() const
   return this->ByTriangle;
 }
 
+const std::vector<raster::ShadingCone>& MeshCache::ShadingCones(bool pointNormals) const
+{
+  std::vector<raster::ShadingCone>& cones =
+    pointNormals ? this->PointNormalCones : this->OwnNormalCones;
+  if (cones.empty() && !this->Shared.empty() &&
+    (!pointNormals || this->Normals.size() == this->Points.size()))
+  {
+    cones = pointNormals
+      ? raster::buildShadingCones(this->Points.data(), this->Normals.data(), nullptr, this->Shared)
+      : raster::buildShadingCones(
+          this->Points.data(), nullptr, this->TriangleNormals().data(), this->Shared);
+  }
+  return cones;
+}
+
 //------------------------------------------------------------------------------
 bool BackFacesHidden(const MeshCache& mesh, const glm::dmat4& model, const glm::dmat4& mvp)
 {

@@ -15,6 +15,7 @@
 #define vtkPhongMeshCache_h
 
 #include "BackFaceCones.h" // for phong::raster::NormalCone
+#include "LightCulling.h"  // for phong::raster::ShadingCone
 #include "MeshNormals.h"   // for phong::FaceGeometry
 #include "Rasterizer.h"    // for phong::raster::Triangle
 #include "vtkType.h"       // for vtkIdType, vtkMTimeType
@@ -80,6 +81,9 @@ struct MeshCache
   /// finds its normal with shared vertices (built on first use).
   const std::vector<glm::vec3>& TriangleNormals() const;
   const std::vector<raster::Triangle>& SharedByTriangle() const;
+  /// Per block of Shared, the cone of the normals its fragments are lit with (the point
+  /// normals, or the triangles' own) and its sphere, for leaving out lights (built on first use).
+  const std::vector<raster::ShadingCone>& ShadingCones(bool pointNormals) const;
 
 private:
   void BuildFaces(
@@ -90,6 +94,7 @@ private:
   mutable std::vector<std::uint32_t> Edges, UsedPoints;
   mutable std::vector<glm::vec3> OwnNormals;
   mutable std::vector<raster::Triangle> ByTriangle;
+  mutable std::vector<raster::ShadingCone> PointNormalCones, OwnNormalCones;
 };
 
 /// Back faces of a closed, outward surface are hidden when the whole surface lies beyond the

@@ -80,6 +80,12 @@ struct ActorLighting
   /// Colour of a surface point; `color` (scalar colour) replaces Ca and Cd when ScalarColors.
   Vec3 Shade(const Vec3& p, Vec3 n, bool front, const Vec3& color) const
   {
+    return this->Shade(p, n, front, color, *this->Scene);
+  }
+  /// The same with a subset of the lights (vtkPhongBlockLights.h: those that reach the point).
+  Vec3 Shade(
+    const Vec3& p, Vec3 n, bool front, const Vec3& color, const phong::Scene<float>& scene) const
+  {
     if (this->FrontHeadlight) // what Evaluate() computes then, without rebuilding the light
     {
       return front ? (*this->FrontHeadlight)(n) : (*this->BackHeadlight)(this->TwoSided ? -n : n);
@@ -87,14 +93,19 @@ struct ActorLighting
     const phong::Material<float>& side = front ? this->Front : this->Back;
     if (!this->ScalarColors)
     {
-      return this->Evaluate(side, p, n, front);
+      return this->Evaluate(side, p, n, front, scene);
     }
     phong::Material<float> m = side;
     m.AmbientColor = m.DiffuseColor = color;
-    return this->Evaluate(m, p, n, front);
+    return this->Evaluate(m, p, n, front, scene);
   }
 
   Vec3 Evaluate(const phong::Material<float>& m, const Vec3& p, Vec3 n, bool front) const
+  {
+    return this->Evaluate(m, p, n, front, *this->Scene);
+  }
+  Vec3 Evaluate(const phong::Material<float>& m, const Vec3& p, Vec3 n, bool front,
+    const phong::Scene<float>& scene) const
   {
     if (!this->Lighting)
     {
@@ -104,7 +115,7 @@ struct ActorLighting
     {
       n = -n; // gl_FrontFacing == false
     }
-    return phong::evaluate(this->VTKCompatible, m, *this->Scene, p, n);
+    return phong::evaluate(this->VTKCompatible, m, scene, p, n);
   }
 };
 
@@ -162,6 +173,13 @@ struct PassShader
   /// Face is its triangle), taken as each of its vertices' normal, so the interpolation's bits
   /// are those of corners that all carry it.
   const Vec3* TriangleNormals = nullptr;
+  /// PHONG with lights culled per block (vtkPhongBlockLights.h): per block, the scene of its
+  /// front and back fragments (a fragment's Face is then its triangle), and per thread the
+  /// light evaluations so left out.
+  const phong::Scene<float>* BlockScenes = nullptr;
+  const std::uint16_t* SceneOfBlock = nullptr;
+  using Counts = tbb::enumerable_thread_specific<std::size_t>;
+  Counts* CulledLightEvaluations = nullptr;
   /// ADAPTIVE: per face, 1 where Gouraud's interpolated colours are within the tolerance.
   const std::uint8_t* Interpolated = nullptr;
   /// ADAPTIVE: fragments drawn interpolated and per pixel, counted per thread (a shared atomic
@@ -202,6 +220,19 @@ struct PassShader
     if (this->Mode == ADAPTIVE)
     {
       this->ShadeAdaptive(f, count, colors);
+      return;
+    }
+    if (this->SceneOfBlock)
+    {
+      std::size_t culled = 0;
+      for (int j = 0; j < count; ++j)
+      {
+        const phong::Scene<float>& scene = this->SceneAt(f[j]);
+        culled += this->Lighting->Scene->NumberOfLights - scene.NumberOfLights;
+        colors[j] = this->Lighting->Shade(this->WorldPoint(f[j]), this->WorldNormal(f[j]),
+          f[j].Front, this->ScalarColor(f[j]), scene);
+      }
+      this->CulledLightEvaluations->local() += culled;
       return;
     }
     if (this->Mode != PHONG || !this->Lighting->FrontHeadlight)
@@ -327,6 +358,12 @@ struct PassShader
     return this->Texture ? (*this->Texture)(c) : c;
   }
 
+  const phong::Scene<float>& SceneAt(const Fragment& f) const
+  {
+    const std::size_t block = static_cast<std::size_t>(f.Face) >> raster::Options::BlockShift;
+    return this->BlockScenes[this->SceneOfBlock[2 * block + (f.Front ? 0 : 1)]];
+  }
+
   Vec3 operator()(const Fragment& f) const
   {
     switch (this->Mode)
@@ -342,8 +379,8 @@ struct PassShader
         }
         [[fallthrough]];
       default:
-        return this->Lighting->Shade(
-          this->WorldPoint(f), this->WorldNormal(f), f.Front, this->ScalarColor(f));
+        return this->Lighting->Shade(this->WorldPoint(f), this->WorldNormal(f), f.Front,
+          this->ScalarColor(f), this->SceneOfBlock ? this->SceneAt(f) : *this->Lighting->Scene);
     }
   }
 };

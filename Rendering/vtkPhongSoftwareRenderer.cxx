@@ -238,6 +238,10 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
     draw.TriangleNormals = mesh.TriangleNormals().data();
   }
   draw.Cull(frame, settings, property);
+  if (settings.CullLights)
+  {
+    draw.CullLights(pointNormals);
+  }
   // Triangles of blocks skipped whole (facing away, outside the view): not even read.
   const std::size_t nt = mesh.FaceOf.size();
   std::size_t skipped = 0;
@@ -288,14 +292,20 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   PassShader shader = draw.Shader();
   shader.Texture = colors.TexCoords && colors.PerPixel ? &colors.Texture : nullptr;
   PassShader::PixelCounts adaptivePixels(std::array<std::size_t, 2>{ 0, 0 });
+  PassShader::Counts culledLights(std::size_t(0));
+  shader.CulledLightEvaluations = &culledLights;
   if (mode == ADAPTIVE)
   {
     shader.AdaptivePixels = &adaptivePixels;
   }
   const Statistics stats = this->Raster.draw(*this->Target, vertices,
     !shared ? this->Buffers.Triangles
-            : (draw.TriangleNormals ? mesh.SharedByTriangle() : mesh.Shared),
+            : (draw.FaceIsTriangle() ? mesh.SharedByTriangle() : mesh.Shared),
     shader, draw.Raster);
+  for (std::size_t culled : culledLights)
+  {
+    report.LightEvaluationsCulled += culled;
+  }
   for (const std::array<std::size_t, 2>& counts : adaptivePixels)
   {
     report.AdaptiveGouraudPixels += counts[0];

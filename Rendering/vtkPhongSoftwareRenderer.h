@@ -74,6 +74,9 @@ public:
     /// (its triangles cover a few pixels each, and Gouraud's vertex lighting would cost more
     /// than it saves). Either choice is within the tolerance; this only trades time.
     double AdaptiveMaxTrianglesPerPixel = 0.125;
+    /// PHONG: leave out of each block of 64 triangles the lights that provably add nothing to
+    /// it (spot cone missed, facing away, zero colour); the image is the same bit for bit.
+    bool CullLights = true;
   };
 
   /// What the last Render() drew, and what it cost.
@@ -90,7 +93,9 @@ public:
     /// covering no pixel centre).
     std::size_t TrianglesInSkippedBlocks = 0, TrianglesRasterized = 0;
     std::size_t Segments = 0, Points = 0; ///< lines and points drawn (as two triangles each)
-    int TranslucentLayers = 0;            ///< depth layers peeled, over all translucent draws
+    /// CullLights: light evaluations left out (fragments × lights that cannot reach them).
+    std::size_t LightEvaluationsCulled = 0;
+    int TranslucentLayers = 0; ///< depth layers peeled, over all translucent draws
     /// HDR pixels that came out NaN (∞·0 in float: a light's intensity or attenuation, or a
     /// material's coefficient × colour, beyond ~1e12); they are drawn black. Counted only when
     /// such values are present (otherwise no float overflow can occur: 0).

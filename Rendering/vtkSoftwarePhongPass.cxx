@@ -153,6 +153,7 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   settings.VTKCompatible = this->VTKCompatible != 0;
   settings.CullBackFaces = this->CullBackFaces != 0;
   settings.SkipHiddenBackFaces = this->SkipHiddenBackFaces != 0;
+  settings.CullLights = this->CullLights != 0;
   settings.ShadingOverride = this->ShadingOverride;
   settings.AdaptiveTolerance = this->AdaptiveTolerance;
   const auto start = std::chrono::steady_clock::now();
@@ -169,6 +170,7 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   this->LastNumberOfSegments = static_cast<vtkIdType>(report.Segments);
   this->LastNumberOfPoints = static_cast<vtkIdType>(report.Points);
   this->LastNumberOfTranslucentLayers = report.TranslucentLayers;
+  this->LastNumberOfCulledLightEvaluations = static_cast<vtkIdType>(report.LightEvaluationsCulled);
   this->LastNumberOfAdaptiveGouraudTriangles =
     static_cast<vtkIdType>(report.AdaptiveGouraudTriangles);
   this->LastNumberOfAdaptivePhongTriangles = static_cast<vtkIdType>(report.AdaptivePhongTriangles);
@@ -335,7 +337,8 @@ std::string vtkSoftwarePhongPass::GetLastStatistics() const
       this->LastNumberOfRasterizedTriangles
     << " culled (back-facing, outside the view or between pixel centres), "
     << this->LastNumberOfRasterizedTriangles << " rasterised; " << this->LastNumberOfFragments
-    << " fragments shaded";
+    << " fragments shaded, " << this->LastNumberOfCulledLightEvaluations
+    << " light evaluations left out (lights that cannot reach a block)";
   if (this->LastNumberOfAdaptiveGouraudTriangles + this->LastNumberOfAdaptivePhongTriangles > 0)
   {
     s << " (adaptive: " << this->LastNumberOfAdaptiveGouraudPixels << " interpolated, "
@@ -355,6 +358,7 @@ void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VTKCompatible: " << (this->VTKCompatible ? "On" : "Off") << "\n";
   os << indent << "CullBackFaces: " << (this->CullBackFaces ? "On" : "Off") << "\n";
   os << indent << "SkipHiddenBackFaces: " << (this->SkipHiddenBackFaces ? "On" : "Off") << "\n";
+  os << indent << "CullLights: " << (this->CullLights ? "On" : "Off") << "\n";
   os << indent << "ShadingOverride: " << modes[this->ShadingOverride + 1] << "\n";
   os << indent << "LastCPUTime: " << this->LastCPUTime << " ms\n";
   os << indent << "LastUploadTime: " << this->LastUploadTime << " ms\n";

@@ -80,6 +80,16 @@ public:
   ///@}
 
   ///@{
+  /// Per-pixel lighting (PHONG): leave out of each block of 64 triangles the lights that
+  /// provably add nothing to any of its fragments (a spot cone that misses it, normals that all
+  /// face away from the light, a black light); the image is the same, bit for bit. Off is for
+  /// measuring what it saves. The default value is On.
+  vtkSetMacro(CullLights, vtkTypeBool);
+  vtkGetMacro(CullLights, vtkTypeBool);
+  vtkBooleanMacro(CullLights, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// Force one shading method for every actor (GOURAUD: true per-vertex Gouraud, whatever
   /// VTKCompatible says), or FROM_PROPERTY to use each property's Interpolation (with
   /// VTKCompatible, Gouraud is per pixel, as in VTK). ADAPTIVE (3): each face is drawn with
@@ -139,6 +149,8 @@ public:
   vtkGetMacro(LastNumberOfSegments, vtkIdType);
   vtkGetMacro(LastNumberOfPoints, vtkIdType);
   vtkGetMacro(LastNumberOfTranslucentLayers, int);
+  /// Light evaluations CullLights left out: Σ over fragments of the lights skipped there.
+  vtkGetMacro(LastNumberOfCulledLightEvaluations, vtkIdType);
   std::string GetLastStatistics() const;
   ///@}
 
@@ -155,6 +167,7 @@ protected:
   vtkTypeBool VTKCompatible;
   vtkTypeBool CullBackFaces;
   vtkTypeBool SkipHiddenBackFaces;
+  vtkTypeBool CullLights = 1;
   int ShadingOverride;
   double LastCPUTime = 0.0;
   double LastUploadTime = 0.0;
@@ -163,6 +176,7 @@ protected:
   vtkIdType LastNumberOfTrianglesInSkippedBlocks = 0, LastNumberOfRasterizedTriangles = 0;
   vtkIdType LastNumberOfFragments = 0, LastNumberOfSegments = 0, LastNumberOfPoints = 0;
   int LastNumberOfTranslucentLayers = 0;
+  vtkIdType LastNumberOfCulledLightEvaluations = 0;
   double AdaptiveTolerance = 0.5 / 255.0;
   vtkIdType LastNumberOfAdaptiveGouraudTriangles = 0, LastNumberOfAdaptivePhongTriangles = 0;
   vtkIdType LastNumberOfAdaptiveGouraudPixels = 0, LastNumberOfAdaptivePhongPixels = 0;

@@ -6,6 +6,8 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
@@ -24,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <vector>
 
 namespace
@@ -36,7 +39,8 @@ struct Timing
 
 /// Median whole-Render() time (and the pass's own times) over `frames` after 2 warm-up frames.
 Timing Measure(vtkPolyDataMapper* mapper, int width, int height, int msaa,
-  vtkSoftwarePhongPass* pass, int frames, double zoom = 1.0, double distance = 0.0)
+  vtkSoftwarePhongPass* pass, int frames, double zoom = 1.0, double distance = 0.0,
+  const std::function<void(vtkRenderer*)>& scene = {})
 {
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
@@ -45,6 +49,10 @@ Timing Measure(vtkPolyDataMapper* mapper, int width, int height, int msaa,
   actor->GetProperty()->SetSpecularPower(30);
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
+  if (scene)
+  {
+    scene(renderer);
+  }
   if (pass)
   {
     renderer->SetPass(pass);
@@ -146,6 +154,61 @@ void CullingRows(bool quick, int height, int frames)
     static_cast<long long>(bare->GetNumberOfPolys()), width, height, o.CPU, n.CPU, o.CPU / n.CPU,
     o.CPUMin / n.CPUMin);
 }
+/// Lights left out per block: a 1M-triangle terrain (an elevation-warped plane, whose
+/// 64-triangle blocks are patches) lit by four lights, two of them from below, with CullLights
+/// on and off (the same image).
+void LightRows(bool quick, int width, int height, int frames)
+{
+  const int res = quick ? 100 : 708;
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(res, res);
+  plane->SetOrigin(-1, -1, 0);
+  plane->SetPoint1(1, -1, 0);
+  plane->SetPoint2(-1, 1, 0);
+  plane->Update();
+  vtkNew<vtkPolyData> terrain;
+  terrain->DeepCopy(plane->GetOutput());
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(terrain->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < terrain->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    terrain->GetPoint(i, p);
+    const double a = 0.25;
+    terrain->GetPoints()->SetPoint(i, p[0], p[1], a * std::sin(4 * p[0]) * std::cos(3 * p[1]));
+    normals->SetTuple3(i, -4 * a * std::cos(4 * p[0]) * std::cos(3 * p[1]),
+      3 * a * std::sin(4 * p[0]) * std::sin(3 * p[1]), 1);
+  }
+  terrain->GetPointData()->SetNormals(normals);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(terrain);
+  auto lights = [](vtkRenderer* renderer)
+  {
+    const double positions[4][3] = { { 2, 1, 3 }, { 0.3, 0.2, -3 }, { 0, 0, -1 }, { 3, 0, 1 } };
+    for (int i = 0; i < 4; ++i)
+    {
+      vtkNew<vtkLight> light;
+      light->SetLightTypeToSceneLight();
+      light->SetPosition(positions[i][0], positions[i][1], positions[i][2]);
+      light->SetFocalPoint(i == 3 ? 3 : 0, i == 3 ? 2 : 0, 0);
+      light->SetPositional(i >= 2);
+      light->SetConeAngle(i == 3 ? 15 : 180);
+      renderer->AddLight(light);
+    }
+  };
+  vtkNew<vtkSoftwarePhongPass> on, off;
+  off->CullLightsOff();
+  const Timing a = Measure(mapper, width, height, 0, on, frames, 1.0, 0.0, lights);
+  const Timing b = Measure(mapper, width, height, 0, off, frames, 1.0, 0.0, lights);
+  std::printf("%lld-triangle terrain, 4 lights, %dx%d: pass CPU %.1f ms with lights left out "
+              "per block vs %.1f ms without (ratio %.2f; fastest frames %.2f); %lld of %lld "
+              "light evaluations left out\n",
+    static_cast<long long>(terrain->GetNumberOfPolys() * 2), width, height, a.CPU, b.CPU,
+    a.CPU / b.CPU, a.CPUMin / b.CPUMin,
+    static_cast<long long>(on->GetLastNumberOfCulledLightEvaluations()),
+    4 * static_cast<long long>(on->GetLastNumberOfFragments()));
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -155,6 +218,7 @@ int main(int argc, char* argv[])
   if (argc > 1 && !std::strcmp(argv[1], "--culling")) // these rows alone
   {
     CullingRows(false, height, frames);
+    LightRows(false, width, height, frames);
     return 0;
   }
   const std::vector<int> thetas =
@@ -186,6 +250,7 @@ int main(int argc, char* argv[])
       pass[1].CPUMin, pass[1].Upload, vtk0.Render / pass[1].Render, vtk8.Render / pass[1].Render);
   }
   CullingRows(quick, height, frames);
+  LightRows(quick, width, height, frames);
   std::printf(
     "\npass = whole Render() with vtkSoftwarePhongPass (per-pixel Phong, VTK-compatible);\n"
     "CPU = its vertex stage + rasterise + shade (median, and the fastest frame);\n"

@@ -10,10 +10,12 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -21,6 +23,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
+#include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <gtest/gtest.h>
@@ -377,4 +380,110 @@ TEST(PassPrecision, WithoutPointNormalsSharedVerticesGiveTheCornerPathsImage)
   }
   std::printf("shared vertices vs corners: max %.3g; facets vs smooth: max %.3g\n", maxDiff, step);
   EXPECT_GT(step, 0.02) << "the facets differ from the smooth sphere";
+}
+
+namespace
+{
+/// A wavy terrain (ParaView's elevation-warped plane) seen from above: its blocks of 64
+/// consecutive triangles are patches, unlike vtkSphereSource's pole-to-pole meridians.
+vtkSmartPointer<vtkPolyData> Terrain(bool normals)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(64, 64);
+  plane->SetOrigin(-1, -1, 0);
+  plane->SetPoint1(1, -1, 0);
+  plane->SetPoint2(-1, 1, 0);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(plane->GetOutputPort());
+  triangles->Update();
+  vtkSmartPointer<vtkPolyData> pd = triangles->GetOutput();
+  vtkNew<vtkFloatArray> n;
+  n->SetNumberOfComponents(3);
+  n->SetNumberOfTuples(pd->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    const double a = 0.25, z = a * std::sin(4 * p[0]) * std::cos(3 * p[1]);
+    pd->GetPoints()->SetPoint(i, p[0], p[1], z);
+    n->SetTuple3(i, -4 * a * std::cos(4 * p[0]) * std::cos(3 * p[1]),
+      3 * a * std::sin(4 * p[0]) * std::sin(3 * p[1]), 1);
+  }
+  pd->GetPointData()->SetNormals(normals ? n.Get() : nullptr);
+  return pd;
+}
+} // namespace
+
+TEST(PassPrecision, LeavingOutLightsPerBlockChangesNoBit)
+{
+  // Each scene twice, CullLights on and off: the same colours and depths, bit for bit, and
+  // light evaluations left out only with it on. Four lights: directional from above-side and
+  // from below (reaching only back faces), a positional one below, a narrow spot aside.
+  struct Case
+  {
+    const char* Name;
+    bool Normals, CellColours, VTKCompatible, TwoSided;
+    double Scale[3];
+  };
+  const Case cases[] = { { "point normals", true, false, true, true, { 1, 1, 1 } },
+    { "no normals, cell colours, scaled", false, true, true, true, { 1.5, 1, 0.7 } },
+    { "no normals, textbook, one-sided", false, false, false, false, { 1, 1, 1 } },
+    { "point normals, textbook, scaled", true, false, false, true, { 0.8, 1.3, 1 } } };
+  for (const Case& c : cases)
+  {
+    vtkSmartPointer<vtkPolyData> pd = Terrain(c.Normals);
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetNumberOfComponents(3);
+    colours->SetNumberOfTuples(pd->GetNumberOfCells());
+    for (vtkIdType i = 0; i < pd->GetNumberOfCells(); ++i)
+    {
+      colours->SetTuple3(i, 255, 128 + i % 128, 40 + i % 200);
+    }
+    if (c.CellColours)
+    {
+      pd->GetCellData()->SetScalars(colours);
+    }
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkOpenGLPolyDataMapper> mapper;
+    mapper->SetInputData(pd);
+    mapper->SetScalarModeToUseCellData();
+    mapper->SetColorModeToDirectScalars();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->SetScale(c.Scale[0], c.Scale[1], c.Scale[2]);
+    actor->RotateX(-20);
+    actor->GetProperty()->SetInterpolationToPhong();
+    actor->GetProperty()->SetSpecular(0.5);
+    actor->GetProperty()->SetSpecularPower(20);
+    renderer->AddActor(actor);
+    renderer->SetTwoSidedLighting(c.TwoSided);
+    const double positions[4][3] = { { 2, 1, 3 }, { 0.3, 0.2, -3 }, { 0, 0, -1 }, { 3, 0, 1 } };
+    for (int i = 0; i < 4; ++i)
+    {
+      vtkNew<vtkLight> light;
+      light->SetLightTypeToSceneLight();
+      light->SetPosition(positions[i][0], positions[i][1], positions[i][2]);
+      light->SetFocalPoint(i == 3 ? 3 : 0, i == 3 ? 2 : 0, 0);
+      light->SetPositional(i >= 2);
+      light->SetConeAngle(i == 3 ? 15 : 180);
+      light->SetDiffuseColor(1, 0.9 - 0.2 * i, 0.7 + 0.1 * i);
+      renderer->AddLight(light);
+    }
+    renderer->GetActiveCamera()->SetPosition(0.3, -2, 2.5);
+    renderer->GetActiveCamera()->SetFocalPoint(0, 0, 0);
+    renderer->ResetCameraClippingRange();
+    vtkPhongSoftwareRenderer software;
+    vtkPhongSoftwareRenderer::Settings settings;
+    settings.VTKCompatible = c.VTKCompatible;
+    const vtkPhongSoftwareRenderer::Report on = software.Render(renderer, W, H, settings);
+    const Image culled{ software.GetFramebuffer().Color, software.GetFramebuffer().Depth };
+    settings.CullLights = false;
+    const vtkPhongSoftwareRenderer::Report off = software.Render(renderer, W, H, settings);
+    EXPECT_EQ(culled.Color, software.GetFramebuffer().Color) << c.Name;
+    EXPECT_EQ(culled.Depth, software.GetFramebuffer().Depth) << c.Name;
+    std::printf("%s: %zu of %zu light evaluations left out\n", c.Name, on.LightEvaluationsCulled,
+      4 * on.Fragments);
+    EXPECT_GT(on.LightEvaluationsCulled, on.Fragments) << c.Name << ": over a quarter";
+    EXPECT_EQ(off.LightEvaluationsCulled, 0u) << c.Name;
+  }
 }
