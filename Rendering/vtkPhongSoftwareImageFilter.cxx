@@ -22,6 +22,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <cmath>
 #include <string>
 
 vtkStandardNewMacro(vtkPhongSoftwareImageFilter);
@@ -107,7 +108,11 @@ int vtkPhongSoftwareImageFilter::RequestData(
   const double* const colors[4] = { this->AmbientColor, this->DiffuseColor, this->SpecularColor,
     this->AmbientLightColor };
   std::string error;
-  if (!vtkPhongScene::ValidateMaterial(coefficients, colors, error) ||
+  if (!std::isfinite(this->AdaptiveTolerance))
+  {
+    error = "AdaptiveTolerance must be finite";
+  }
+  if (!error.empty() || !vtkPhongScene::ValidateMaterial(coefficients, colors, error) ||
     !vtkPhongScene::ValidateLights(this->Internals->Lights, error))
   {
     vtkErrorMacro("Invalid parameters: " << error << ".");
@@ -176,6 +181,7 @@ int vtkPhongSoftwareImageFilter::RequestData(
   vtkPhongSoftwareRenderer::Settings settings;
   settings.VTKCompatible = this->VTKCompatible != 0;
   settings.ShadingOverride = this->ShadingMode;
+  settings.AdaptiveTolerance = this->AdaptiveTolerance;
   settings.BlinnPhong = this->SpecularModel == 1;
   const vtkPhongSoftwareRenderer::Report report =
     this->Internals->Software.Render(renderer, this->Width, this->Height, settings);
@@ -235,8 +241,9 @@ void vtkPhongSoftwareImageFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CameraViewAngle: " << this->CameraViewAngle << "\n";
   os << indent << "ParallelProjection: " << (this->ParallelProjection ? "On" : "Off") << "\n";
   os << indent << "ParallelScale: " << this->ParallelScale << "\n";
-  static const char* modes[] = { "Flat", "Gouraud", "Phong" };
+  static const char* modes[] = { "Flat", "Gouraud", "Phong", "Adaptive" };
   os << indent << "ShadingMode: " << modes[this->ShadingMode] << "\n";
+  os << indent << "AdaptiveTolerance: " << this->AdaptiveTolerance << "\n";
   os << indent << "SpecularModel: " << (this->SpecularModel ? "BlinnPhong" : "Phong") << "\n";
   os << indent << "VTKCompatible: " << (this->VTKCompatible ? "On" : "Off") << "\n";
   os << indent << "Ambient: " << this->Ambient << "\n"

@@ -64,9 +64,18 @@ public:
   ///@}
 
   ///@{
-  /// Flat (0), Gouraud (1) or per-pixel Phong (2). The default value is 2.
-  vtkSetClampMacro(ShadingMode, int, 0, 2);
+  /// Flat (0), Gouraud (1), per-pixel Phong (2) or adaptive (3): Gouraud's interpolated colours
+  /// on the faces where a derived bound keeps |Gouraud − Phong| ≤ AdaptiveTolerance, Phong
+  /// elsewhere (docs/adaptive-shading.md). The default value is 2.
+  vtkSetClampMacro(ShadingMode, int, 0, 3);
   vtkGetMacro(ShadingMode, int);
+  ///@}
+
+  ///@{
+  /// Adaptive shading's tolerance per channel, in the unclamped intensity's units; ≤ 0 gives
+  /// Phong's image bit for bit. Must be finite. The default value is 0.5/255.
+  vtkSetMacro(AdaptiveTolerance, double);
+  vtkGetMacro(AdaptiveTolerance, double);
   ///@}
 
   ///@{
@@ -142,6 +151,7 @@ protected:
   vtkTypeBool ParallelProjection;
   double ParallelScale;
   int ShadingMode;
+  double AdaptiveTolerance = 0.5 / 255.0;
   int SpecularModel;
   vtkTypeBool VTKCompatible;
   double Ambient, Diffuse, Specular, SpecularPower;

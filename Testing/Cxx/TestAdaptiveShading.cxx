@@ -4,14 +4,19 @@
 // Gouraud's colours. Runs vtkPhongSoftwareRenderer on a window-less vtkRenderer (no X), and the
 // pass's getters in a window when there is one.
 #include "vtkPhongOffscreenWindows.h"
+#include "vtkPhongSoftwareImageFilter.h"
 #include "vtkPhongSoftwareRenderer.h"
 #include "vtkSoftwarePhongPass.h"
 
 #include "vtkActor.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkPointData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -24,6 +29,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -315,4 +321,60 @@ TEST(AdaptiveShading, PassGettersInAWindow)
   EXPECT_GT(
     pass->GetLastNumberOfAdaptiveGouraudPixels() + pass->GetLastNumberOfAdaptivePhongPixels(), 0);
   renderer->SetPass(nullptr);
+}
+
+/// The image filter's ShadingMode 3 is ADAPTIVE: within its tolerance of ShadingMode 2, some
+/// faces interpolated (a diffuse-only fine sphere), Phong's image at tolerance 0; a non-finite
+/// tolerance is an error.
+TEST(AdaptiveShading, SoftwareImageFilterShadingMode3)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(160);
+  sphere->SetPhiResolution(80);
+  auto image = [&](int mode, double tolerance)
+  {
+    vtkNew<vtkPhongSoftwareImageFilter> f;
+    f->SetInputConnection(sphere->GetOutputPort());
+    f->SetWidth(640); // 25K triangles: under 1/8 per pixel, so the faces are decided
+    f->SetHeight(480);
+    f->SetCameraPosition(0, -3, 1);
+    f->SetCameraViewUp(0, 0, 1);
+    f->SetSpecular(0);
+    f->SetShadingMode(mode);
+    f->SetAdaptiveTolerance(tolerance);
+    f->Update();
+    vtkSmartPointer<vtkDataArray> hdr = f->GetOutput()->GetPointData()->GetArray("PhongIntensity");
+    return hdr;
+  };
+  vtkSmartPointer<vtkDataArray> phong = image(2, 0.5 / 255), adaptive = image(3, 0.5 / 255),
+                                exact = image(3, 0);
+  ASSERT_TRUE(phong && adaptive && exact);
+  double maxDiff = 0, maxExact = 0;
+  vtkIdType differ = 0;
+  for (vtkIdType i = 0; i < phong->GetNumberOfValues(); ++i)
+  {
+    const double d =
+      std::fabs(adaptive->GetVariantValue(i).ToDouble() - phong->GetVariantValue(i).ToDouble());
+    maxDiff = std::max(maxDiff, d);
+    differ += d > 0;
+    maxExact = std::max(maxExact,
+      std::fabs(exact->GetVariantValue(i).ToDouble() - phong->GetVariantValue(i).ToDouble()));
+  }
+  EXPECT_LE(maxDiff, 0.5 / 255);
+  std::printf("adaptive vs Phong: %lld values differ, max %.3g (x255)\n",
+    static_cast<long long>(differ), 255 * maxDiff);
+  EXPECT_GT(differ, 1000) << "faces drawn with Gouraud's colours";
+  EXPECT_EQ(maxExact, 0.0);
+  vtkNew<vtkPhongSoftwareImageFilter> bad;
+  bad->SetInputConnection(sphere->GetOutputPort());
+  bad->SetShadingMode(3);
+  bad->SetAdaptiveTolerance(std::numeric_limits<double>::quiet_NaN());
+  vtkNew<vtkCallbackCommand> quiet; // the error is expected
+  quiet->SetCallback(
+    [](vtkObject*, unsigned long, void* errors, void*) { ++*static_cast<int*>(errors); });
+  int errors = 0;
+  quiet->SetClientData(&errors);
+  bad->AddObserver(vtkCommand::ErrorEvent, quiet);
+  bad->Update();
+  EXPECT_EQ(errors, 1);
 }

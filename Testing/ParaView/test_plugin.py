@@ -148,5 +148,12 @@ for name in ("PhongIntensity", "PhongColor", "Depth"):
 covered = builtins.sum(1 for i in range(160 * 120) if pv_image.GetPointData().GetArray("Depth").GetValue(i) < 1)
 check(covered > 3000, "the sphere covers %d pixels" % covered)
 
-print("%d passed, %d failed" % (17 - len(failures), len(failures)))
+# Adaptive (ShadingMode 3) through the proxy: within its tolerance of Phong's image.
+image.ShadingMode = "Adaptive"
+image.AdaptiveTolerance = 0.5 / 255
+adaptive = sm.Fetch(image).GetPointData().GetArray("PhongIntensity")
+d = max_difference(adaptive, pv_image.GetPointData().GetArray("PhongIntensity"))
+check(d <= 0.5 / 255, "Adaptive is within 0.5/255 of Phong (max difference %g)" % d)
+
+print("%d passed, %d failed" % (18 - len(failures), len(failures)))
 sys.exit(1 if failures else 0)
