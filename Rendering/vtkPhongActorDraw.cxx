@@ -357,6 +357,83 @@ void ActorDraw::LightFaces()
     });
 }
 
+/// ADAPTIVE: the bound for triangle t (vtkPhongAdaptiveBound.h) within the tolerance on each
+/// side that can be seen: 1, else 0.
+std::uint8_t ActorDraw::TriangleWithin(
+  std::size_t t, const adaptive::Evaluator& bound, double tolerance) const
+{
+  if (!this->Lighting.Lighting)
+  {
+    return 1; // the unlit colour is constant
+  }
+  const std::vector<Triangle>& triangles = this->Shared ? this->Mesh.Shared : this->In.Triangles;
+  const Vec3* P = this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data();
+  const Vec3* N = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
+  const glm::dmat4 toLighting(this->T.ToLighting);
+  const glm::dmat3 normalMatrix(this->T.Normal);
+  const Triangle& tri = triangles[t];
+  glm::dvec3 p[3], m[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    p[k] = glm::dvec3(toLighting * glm::dvec4(glm::dvec3(P[tri.Index[k]]), 1.0));
+    m[k] = normalMatrix * glm::dvec3(N[tri.Index[k]]);
+  }
+  adaptive::Patch patch;
+  if (!adaptive::makePatch(p, m, patch))
+  {
+    return 0;
+  }
+  double error = bound(this->Lighting.Front, patch);
+  if (this->BackFaces() && error <= tolerance)
+  {
+    if (this->Lighting.TwoSided)
+    {
+      patch.N = patch.N.flipped();
+    }
+    error = std::max(error, bound(this->Lighting.Back, patch));
+  }
+  return error <= tolerance ? 1 : 0;
+}
+
+/// ADAPTIVE, before deciding: the share of the drawn triangles' screen area (a sample of at
+/// most ~1K, every 8th or sparser, of the drawn blocks' triangles, weighted by its projected area;
+/// back faces only when they are drawn) within the tolerance. Occlusion is not known here: hidden
+/// triangles count too.
+double ActorDraw::InterpolatedShare(double tolerance) const
+{
+  const std::vector<Triangle>& triangles = this->Shared ? this->Mesh.Shared : this->In.Triangles;
+  const Vec3* P = this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data();
+  adaptive::Evaluator bound{ this->Lighting.Scene, this->Lighting.VTKCompatible, tolerance };
+  double within = 0, all = 0;
+  const std::size_t stride = std::max<std::size_t>(8, triangles.size() / 1024); // ≤ ~1K samples
+  for (std::size_t t = 0; t < triangles.size(); t += stride)
+  {
+    if (this->Raster.SkipBlocks && this->Raster.SkipBlocks[t >> Options::BlockShift])
+    {
+      continue;
+    }
+    glm::vec2 s[3];
+    bool front = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      const glm::vec4 c = this->T.ToClip * glm::vec4(P[triangles[t].Index[k]], 1.f);
+      front = front && c.w > 0.f;
+      s[k] = glm::vec2(c) / c.w;
+    }
+    // Counter-clockwise on screen: front-facing. Culled back faces cover nothing.
+    const double signedArea =
+      front ? double(glm::determinant(glm::mat2(s[1] - s[0], s[2] - s[0]))) : 0.0;
+    const double area = this->Raster.CullBackFaces ? signedArea : std::fabs(signedArea);
+    if (!(area > 0) || !std::isfinite(area))
+    {
+      continue;
+    }
+    all += area;
+    within += this->TriangleWithin(t, bound, tolerance) ? area : 0.0;
+  }
+  return all > 0 ? within / all : 0.0;
+}
+
 /// ADAPTIVE: which faces Gouraud's colours may draw. A triangle qualifies when the bound of
 /// vtkPhongAdaptiveBound.h for each side that can be seen is within the tolerance; a face when
 /// all its triangles do. Triangles of skipped blocks are not examined (never drawn).
@@ -366,48 +443,13 @@ void ActorDraw::Decide(double tolerance, vtkPhongSoftwareRenderer::Report& repor
   const std::size_t nt = triangles.size();
   std::vector<std::uint8_t>& ok = this->In.TriangleOK;
   ok.assign(nt, 0);
-  const Vec3* P = this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data();
-  const Vec3* N = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
-  const glm::dmat4 toLighting(this->T.ToLighting);
-  const glm::dmat3 normalMatrix(this->T.Normal);
   adaptive::Evaluator bound{ this->Lighting.Scene, this->Lighting.VTKCompatible, tolerance };
-  const bool back = this->BackFaces();
-  const bool lit = this->Lighting.Lighting;
   ParallelFor(nt,
     [&](std::size_t t)
     {
-      if (this->Raster.SkipBlocks && this->Raster.SkipBlocks[t >> Options::BlockShift])
-      {
-        ok[t] = 2; // not drawn
-        return;
-      }
-      if (!lit)
-      {
-        ok[t] = 1; // the unlit colour is constant
-        return;
-      }
-      const Triangle& tri = triangles[t];
-      glm::dvec3 p[3], m[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        p[k] = glm::dvec3(toLighting * glm::dvec4(glm::dvec3(P[tri.Index[k]]), 1.0));
-        m[k] = normalMatrix * glm::dvec3(N[tri.Index[k]]);
-      }
-      adaptive::Patch patch;
-      if (!adaptive::makePatch(p, m, patch))
-      {
-        return;
-      }
-      double error = bound(this->Lighting.Front, patch);
-      if (back && error <= tolerance)
-      {
-        if (this->Lighting.TwoSided)
-        {
-          patch.N = patch.N.flipped();
-        }
-        error = std::max(error, bound(this->Lighting.Back, patch));
-      }
-      ok[t] = error <= tolerance ? 1 : 0;
+      const bool skipped =
+        this->Raster.SkipBlocks && this->Raster.SkipBlocks[t >> Options::BlockShift];
+      ok[t] = skipped ? 2 : this->TriangleWithin(t, bound, tolerance); // 2: not drawn
     });
   std::vector<std::uint8_t>& face = this->In.FaceOK;
   face.assign(this->Mesh.CellOf.size(), 1);

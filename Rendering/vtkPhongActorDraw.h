@@ -101,6 +101,11 @@ struct ScalarColors
 };
 
 /// The per-draw buffers, kept between draws (no reallocation per frame).
+namespace adaptive
+{
+struct Evaluator; // vtkPhongAdaptiveBound.h
+}
+
 struct DrawBuffers
 {
   VertexOutputs Out;
@@ -171,6 +176,9 @@ struct ActorDraw
   void LightVertices(vtkDataArray* pointNormals);
   void LightFaces();
   void Decide(double tolerance, vtkPhongSoftwareRenderer::Report& report);
+  double InterpolatedShare(double tolerance) const;
+  std::uint8_t TriangleWithin(
+    std::size_t t, const adaptive::Evaluator& bound, double tolerance) const;
   PassShader Shader() const;
 };
 

@@ -255,10 +255,21 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   report.TrianglesInSkippedBlocks += skipped;
   if (mode == ADAPTIVE)
   {
-    // Decide only where it can pay: many triangles per pixel → per pixel, no decision.
+    // Decide only where it can pay: many triangles per pixel, or too little of the screen area
+    // within the tolerance in a sample → per pixel, no decision.
     const std::size_t drawn = nt - skipped;
-    if (double(drawn) > settings.AdaptiveMaxTrianglesPerPixel * double(this->Target->Width) *
-        double(this->Target->Height))
+    const bool dense = double(drawn) > settings.AdaptiveMaxTrianglesPerPixel *
+        double(this->Target->Width) * double(this->Target->Height);
+    bool sparse = false;
+    if (!dense && shared && settings.AdaptiveMinInterpolatedShare > 0)
+    {
+      const auto s0 = Clock::now();
+      sparse =
+        draw.InterpolatedShare(settings.AdaptiveTolerance) < settings.AdaptiveMinInterpolatedShare;
+      report.AdaptiveDecisionMs +=
+        std::chrono::duration<double, std::milli>(Clock::now() - s0).count();
+    }
+    if (dense || sparse)
     {
       mode = draw.Mode = PHONG;
       report.AdaptivePhongTriangles += drawn;

@@ -74,6 +74,11 @@ public:
     /// (its triangles cover a few pixels each, and Gouraud's vertex lighting would cost more
     /// than it saves). Either choice is within the tolerance; this only trades time.
     double AdaptiveMaxTrianglesPerPixel = 0.125;
+    /// ADAPTIVE decides per triangle only where that can pay: when a sample (≤ ~1K triangles,
+    /// weighted by their projected areas) finds less than this share of the draw's screen area
+    /// within the tolerance, the draw is per pixel without deciding (a decision costs about as
+    /// much as shading half the pixels it could spare). Either choice is within the tolerance.
+    double AdaptiveMinInterpolatedShare = 0.5;
     /// PHONG: leave out of each block of 64 triangles the lights that provably add nothing to
     /// it (spot cone missed, facing away, zero colour); the image is the same bit for bit.
     bool CullLights = true;

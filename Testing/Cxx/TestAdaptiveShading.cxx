@@ -57,6 +57,7 @@ Result Draw(vtkRenderer* renderer, int shading, double tolerance, bool vtkCompat
                         // PHONG)
   {
     s.AdaptiveMaxTrianglesPerPixel = 1e30;
+    s.AdaptiveMinInterpolatedShare = 0;
   }
   s.Bytes = false;
   Result r;
@@ -240,6 +241,43 @@ TEST(AdaptiveShading, DenseMeshSkipsTheDecision)
   EXPECT_GT(a.Report.AdaptivePhongTriangles, 0u);
   EXPECT_EQ(a.Report.AdaptiveDecisionMs, 0.0);
   EXPECT_EQ(0, std::memcmp(p.Color.data(), a.Color.data(), p.Color.size() * sizeof(float)));
+}
+
+/// With the default settings a sample decides whether the decision can pay: a coarse, shiny
+/// sphere (little of it within the tolerance) is drawn per pixel without deciding, PHONG's image
+/// bit for bit; a finer diffuse one is decided, and partly interpolated.
+TEST(AdaptiveShading, ASampleDecidesWhetherToDecide)
+{
+  for (bool shiny : { true, false })
+  {
+    vtkNew<vtkRenderer> renderer;
+    const double c[3] = { 0, 0, 0 };
+    vtkSmartPointer<vtkActor> actor = SphereActor(shiny ? 24 : 56, shiny ? 12 : 28, c, 1.0);
+    const double tolerance = (shiny ? 2.0 : 8.0) / 255;
+    actor->GetProperty()->SetSpecular(shiny ? 0.6 : 0.0);
+    actor->GetProperty()->SetSpecularPower(40);
+    renderer->AddActor(actor);
+    renderer->GetActiveCamera()->SetPosition(0, 0, 4);
+    renderer->GetActiveCamera()->SetClippingRange(1, 8);
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPosition(1, 1, 3);
+    renderer->AddLight(light);
+    const Result p = Draw(renderer, Renderer::PHONG, tolerance, true, false, false);
+    const Result a = Draw(renderer, Renderer::ADAPTIVE, tolerance, true, false, false);
+    EXPECT_GT(a.Report.AdaptiveDecisionMs, 0.0) << "the sample ran";
+    EXPECT_LE(MaxDifference(a, p), tolerance);
+    if (shiny)
+    {
+      EXPECT_EQ(a.Report.AdaptiveGouraudTriangles, 0u);
+      EXPECT_EQ(0, std::memcmp(p.Color.data(), a.Color.data(), p.Color.size() * sizeof(float)));
+    }
+    else
+    {
+      EXPECT_GT(a.Report.AdaptiveGouraudTriangles, 0u);
+      EXPECT_GT(a.Report.AdaptiveGouraudPixels, 0u);
+    }
+  }
 }
 
 /// A finely tessellated cap lit from outside by a directional and a positional light, no
