@@ -483,6 +483,7 @@ PassShader ActorDraw::Shader() const
       : nullptr;
     shader.Normals = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
     shader.TriangleNormals = this->TriangleNormals;
+    shader.Edges = this->EdgesOn ? &this->In.Edges : nullptr;
     if (this->LightsCulled)
     {
       shader.BlockScenes = this->In.Lights.Scenes.data();

@@ -16,6 +16,7 @@
 #include "vtkPhongMeshCache.h"
 #include "vtkPhongPassShading.h"
 #include "vtkPhongSoftwareRenderer.h"
+#include "vtkPhongSurfaceEdges.h"
 
 #include "vtkType.h"
 
@@ -116,6 +117,7 @@ struct DrawBuffers
   std::vector<std::uint8_t> TriangleOK,
     FaceOK;           ///< ADAPTIVE: within the tolerance (per triangle, per face)
   BlockLights Lights; ///< PHONG: the lights of each block's fragments
+  SurfaceEdges Edges; ///< EdgeVisibility: the widened triangles' edges
 };
 
 template <typename F>
@@ -150,7 +152,12 @@ struct ActorDraw
   bool LightsCulled = false;
   /// The draw's triangles carry their own index as face id (Mesh.SharedByTriangle(), or the
   /// corners' triangles): per-triangle normals and per-block lights are looked up by it.
-  bool FaceIsTriangle() const { return this->TriangleNormals || this->LightsCulled; }
+  /// EdgeVisibility: drawn per corner, widened (In.Edges).
+  bool EdgesOn = false;
+  bool FaceIsTriangle() const
+  {
+    return this->TriangleNormals || this->LightsCulled || this->EdgesOn;
+  }
   /// Leaves out of each block the lights that cannot reach it (call after Cull()).
   void CullLights(vtkDataArray* pointNormals);
 

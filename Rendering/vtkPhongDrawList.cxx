@@ -112,10 +112,6 @@ void DrawList::NoteUnsupported(vtkActor* actor)
 {
   vtkProperty* p = actor->GetProperty();
   const std::string name = actor->GetClassName();
-  if (p->GetEdgeVisibility() && p->GetRepresentation() == VTK_SURFACE)
-  {
-    this->Skips.push_back(name + "'s EdgeVisibility (the surface is drawn without edges)");
-  }
   if (actor->GetTexture() || p->GetNumberOfTextures() > 0)
   {
     this->Skips.push_back(name + "'s textures (drawn untextured)");

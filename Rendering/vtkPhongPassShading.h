@@ -13,6 +13,7 @@
 
 #include "PhongLighting.h"
 #include "Rasterizer.h"
+#include "vtkPhongSurfaceEdges.h"
 
 #include <tbb/enumerable_thread_specific.h>
 
@@ -100,6 +101,22 @@ struct ActorLighting
     return this->Evaluate(m, p, n, front, scene);
   }
 
+  /// A surface with edges (vtkPhongSurfaceEdges.h): VTK's mix towards the edge colour by emix,
+  /// ambient colour → edge colour, diffuse colour → 0, specular kept (emix 0: Shade()'s bits).
+  Vec3 ShadeEdged(const Vec3& p, const Vec3& n, bool front, const Vec3& color,
+    const phong::Scene<float>& scene, float emix, const Vec3& edgeColor) const
+  {
+    phong::Material<float> m = front ? this->Front : this->Back;
+    if (this->ScalarColors)
+    {
+      m.AmbientColor = m.DiffuseColor = color;
+    }
+    m.AmbientColor = (1.f - emix) * (m.Ambient * m.AmbientColor) + emix * edgeColor;
+    m.DiffuseColor = (1.f - emix) * (m.Diffuse * m.DiffuseColor);
+    m.Ambient = m.Diffuse = 1.f;
+    return this->Evaluate(m, p, n, front, scene);
+  }
+
   Vec3 Evaluate(const phong::Material<float>& m, const Vec3& p, Vec3 n, bool front) const
   {
     return this->Evaluate(m, p, n, front, *this->Scene);
@@ -176,6 +193,9 @@ struct PassShader
   /// PHONG with lights culled per block (vtkPhongBlockLights.h): per block, the scene of its
   /// front and back fragments (a fragment's Face is then its triangle), and per thread the
   /// light evaluations so left out.
+  /// A surface with edges: the widened corners' edge equations (a fragment's Face is then its
+  /// triangle).
+  const SurfaceEdges* Edges = nullptr;
   const phong::Scene<float>* BlockScenes = nullptr;
   const std::uint16_t* SceneOfBlock = nullptr;
   using Counts = tbb::enumerable_thread_specific<std::size_t>;
@@ -220,6 +240,22 @@ struct PassShader
     if (this->Mode == ADAPTIVE)
     {
       this->ShadeAdaptive(f, count, colors);
+      return;
+    }
+    if (this->Edges)
+    {
+      std::size_t culled = 0;
+      for (int j = 0; j < count; ++j)
+      {
+        colors[j] = this->EdgedColor(f[j]);
+        culled += this->SceneOfBlock
+          ? this->Lighting->Scene->NumberOfLights - this->SceneAt(f[j]).NumberOfLights
+          : 0;
+      }
+      if (culled)
+      {
+        this->CulledLightEvaluations->local() += culled;
+      }
       return;
     }
     if (this->SceneOfBlock)
@@ -358,6 +394,13 @@ struct PassShader
     return this->Texture ? (*this->Texture)(c) : c;
   }
 
+  Vec3 EdgedColor(const Fragment& f) const
+  {
+    return this->Lighting->ShadeEdged(this->WorldPoint(f), this->WorldNormal(f), f.Front,
+      this->ScalarColor(f), this->SceneOfBlock ? this->SceneAt(f) : *this->Lighting->Scene,
+      this->Edges->Mix(f), this->Edges->Color);
+  }
+
   const phong::Scene<float>& SceneAt(const Fragment& f) const
   {
     const std::size_t block = static_cast<std::size_t>(f.Face) >> raster::Options::BlockShift;
@@ -379,6 +422,10 @@ struct PassShader
         }
         [[fallthrough]];
       default:
+        if (this->Edges)
+        {
+          return this->EdgedColor(f);
+        }
         return this->Lighting->Shade(this->WorldPoint(f), this->WorldNormal(f), f.Front,
           this->ScalarColor(f), this->SceneOfBlock ? this->SceneAt(f) : *this->Lighting->Scene);
     }

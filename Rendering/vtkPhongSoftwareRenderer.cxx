@@ -217,10 +217,16 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
     mode = PHONG;
     report.AdaptivePhongTriangles += mesh.FaceOf.size();
   }
+  // EdgeVisibility: VTK 9.2 mixes the edges into the surface per fragment
+  // (vtkPhongSurfaceEdges.h), so per pixel, on widened corner triangles; flat then lights with
+  // each triangle's plane, as VTK's flat shading does.
+  const bool edges = property->GetEdgeVisibility() != 0;
+  const bool flatEdges = edges && mode == FLAT;
+  mode = edges ? PHONG : mode;
   // VTK's flat shading interpolates point colours per fragment (only the normal is the
   // face's): per pixel with face normals, as Phong without point normals draws.
   const bool flatNormalsOnly =
-    mode == FLAT && settings.VTKCompatible && colors.Any() && colors.CellFlag == 0;
+    flatEdges || (mode == FLAT && settings.VTKCompatible && colors.Any() && colors.CellFlag == 0);
   mode = flatNormalsOnly ? PHONG : mode;
   vtkDataArray* pointNormals =
     mode != FLAT && !flatNormalsOnly ? pd->GetPointData()->GetNormals() : nullptr;
@@ -228,8 +234,8 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   // per face; Phong without point normals reads its triangles' own normals); else one vertex
   // per triangle corner.
   const bool ownPlanes = mode == PHONG && !pointNormals;
-  const bool shared =
-    mode == FLAT || ((pointNormals || ownPlanes) && (!colors.Any() || colors.CellFlag == 0));
+  const bool shared = !edges &&
+    (mode == FLAT || ((pointNormals || ownPlanes) && (!colors.Any() || colors.CellFlag == 0)));
   colors.PerPixel = mode == PHONG; // texture colours: looked up per pixel, else per vertex
   ActorDraw draw{ this->Buffers, mesh, transforms, lighting, colors, mode, shared,
     shared ? mesh.Points.size() : 3 * mesh.FaceOf.size(), this->RasterOptions() };
@@ -237,6 +243,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   {
     draw.TriangleNormals = mesh.TriangleNormals().data();
   }
+  draw.EdgesOn = edges;
   draw.Cull(frame, settings, property);
   if (settings.CullLights)
   {
@@ -291,6 +298,11 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   if (mode == FLAT)
   {
     draw.LightFaces();
+  }
+  if (edges)
+  {
+    this->Buffers.Edges.Widen(this->Buffers.Out.Clip, mesh.FaceOf, this->Target->Width,
+      this->Target->Height, property->GetLineWidth(), ToVec(property->GetEdgeColor()));
   }
   if (mode == ADAPTIVE && !shared)
   {

@@ -19,6 +19,7 @@
 #include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkOutlineFilter.h"
+#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPointSource.h"
 #include "vtkPolyDataMapper.h"
@@ -307,6 +308,37 @@ TEST_F(RenderTest, PassDraws_WireframeAndPointsRepresentations)
       r->AddActor(dots);
     },
     vtkSoftwarePhongPass::PHONG, 0.01);
+}
+
+TEST_F(RenderTest, PassDraws_SurfaceWithEdges)
+{
+  // EdgeVisibility as VTK 9.2 draws it in one pass: a Phong sphere with red edges of width 1, a
+  // flat grid of quads (their diagonals not drawn) with thick yellow edges.
+  ExpectMatchesVTK(
+    "surface with edges",
+    [](vtkRenderer* r)
+    {
+      vtkSmartPointer<vtkActor> sphere = SphereActor(-0.5, 0, 0.45, 16);
+      sphere->GetProperty()->EdgeVisibilityOn();
+      sphere->GetProperty()->SetEdgeColor(1, 0.2, 0.1);
+      r->AddActor(sphere);
+      vtkNew<vtkPlaneSource> grid;
+      grid->SetResolution(5, 4);
+      grid->SetOrigin(0.1, -0.4, 0);
+      grid->SetPoint1(0.9, -0.35, -0.2);
+      grid->SetPoint2(0.05, 0.4, 0.1);
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(grid->GetOutputPort());
+      vtkNew<vtkActor> quads;
+      quads->SetMapper(mapper);
+      quads->GetProperty()->SetInterpolationToFlat();
+      quads->GetProperty()->EdgeVisibilityOn();
+      quads->GetProperty()->SetEdgeColor(1, 1, 0);
+      quads->GetProperty()->SetLineWidth(3);
+      quads->GetProperty()->SetSpecular(0.3);
+      r->AddActor(quads);
+    },
+    vtkSoftwarePhongPass::FROM_PROPERTY, 0.05);
 }
 
 TEST_F(RenderTest, PassDraws_TranslucencyAsVTKsOrderIndependentPass)

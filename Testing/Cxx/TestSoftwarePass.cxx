@@ -383,8 +383,8 @@ TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
   auto scene = [](vtkRenderer* r)
   {
     AddSphereAndTorus(r, VTK_PHONG);
-    // The torus asks for edges: drawn without, and named.
-    r->GetActors()->GetLastActor()->GetProperty()->EdgeVisibilityOn();
+    // The torus asks for its lines as tubes: drawn flat, and named.
+    r->GetActors()->GetLastActor()->GetProperty()->RenderLinesAsTubesOn();
     vtkNew<vtkImageData> image; // an image slice: left to VTK, named in the warning
     image->SetDimensions(4, 4, 1);
     image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
@@ -398,7 +398,7 @@ TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("vtkImageActor (image slices are left to VTK)"), std::string::npos)
     << warnings[0];
-  EXPECT_NE(warnings[0].find("EdgeVisibility"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("spheres/tubes"), std::string::npos) << warnings[0];
   EXPECT_EQ(pass->GetNumberOfRenderedProps(), 2);
 }
 
