@@ -38,7 +38,7 @@ gtest_discover_tests(TestPassDraws TEST_PREFIX "pass.draws." DISCOVERY_TIMEOUT 6
 
 # The pass far from the origin and at extreme scales, VTK's per-fragment "Gouraud", non-finite
 # points (the renderer on a window-less vtkRenderer; the pass's warning when there is X).
-add_executable(TestPassPrecision Cxx/TestPassPrecision.cxx)
+add_executable(TestPassPrecision Cxx/TestPassPrecision.cxx Cxx/TestLinePixels.cxx)
 target_link_libraries(TestPassPrecision PRIVATE PhongShading::Rendering VTK::RenderingOpenGL2
   VTK::FiltersSources VTK::FiltersCore VTK::InteractionStyle TBB::tbb GTest::gtest_main)
 vtk_module_autoinit(TARGETS TestPassPrecision MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
