@@ -265,6 +265,8 @@ void ActorDraw::LightVertices(vtkDataArray* pointNormals)
   out.CornerNormals.resize(perPixel && !this->Shared ? this->Vertices : 0);
   out.FrontColors.resize(this->PerVertexColor() ? this->Vertices : 0);
   out.BackColors.resize(this->Mode == GOURAUD || this->Mode == ADAPTIVE ? this->Vertices : 0);
+  out.Alpha.resize(
+    this->AlphaPass && this->Mode != FLAT && this->Colors.Any() ? this->Vertices : 0);
   this->In.Triangles.resize(this->Shared ? 0 : nTriangles);
   const Vec3* P = this->Mesh.Points.data();
   const Vec3* N = this->Mesh.Normals.data();
@@ -278,6 +280,10 @@ void ActorDraw::LightVertices(vtkDataArray* pointNormals)
           MakeVertex(*this, i, i,
             this->Mode == GOURAUD || this->Mode == ADAPTIVE ? N[i] : Vec3(0.f),
             this->Colors(static_cast<vtkIdType>(i)));
+          if (!out.Alpha.empty())
+          {
+            out.Alpha[i] = this->Colors.Alpha(static_cast<vtkIdType>(i));
+          }
         }
       });
     return;
@@ -306,8 +312,13 @@ void ActorDraw::LightVertices(vtkDataArray* pointNormals)
       {
         const std::size_t point = c[k];
         const Vec3 n = pointNormals ? N[point] : own;
-        const Vec3 color = this->Colors(
-          this->Colors.CellFlag == 1 ? this->Mesh.CellOf[face] : static_cast<vtkIdType>(point));
+        const vtkIdType colorId =
+          this->Colors.CellFlag == 1 ? this->Mesh.CellOf[face] : static_cast<vtkIdType>(point);
+        const Vec3 color = this->Colors(colorId);
+        if (!out.Alpha.empty())
+        {
+          out.Alpha[3 * t + k] = this->Colors.Alpha(colorId);
+        }
         tri.Index[k] = static_cast<std::uint32_t>(3 * t + k);
         MakeVertex(*this, 3 * t + k, point, n, color);
         if (perPixel)
@@ -326,6 +337,7 @@ void ActorDraw::LightFaces()
   const std::size_t nFaces = this->Mesh.CellOf.size();
   std::vector<Vec3>& faceColors = this->In.FaceColors;
   faceColors.resize(2 * nFaces);
+  this->In.FaceAlpha.resize(this->AlphaPass ? nFaces : 0);
   const bool position = this->Lighting.ReadsPosition();
   ParallelFor(nFaces,
     [&](std::size_t f)
@@ -350,6 +362,20 @@ void ActorDraw::LightFaces()
         {
           color += this->Colors(this->Mesh.FacePoints[k]) / float(e - b);
         }
+      }
+      if (this->AlphaPass)
+      {
+        float alpha = this->Colors.CellFlag == 1 ? this->Colors.Alpha(this->Mesh.CellOf[f]) : 1.f;
+        if (this->Colors.CellFlag != 1 && this->Colors.Any())
+        {
+          const long long b = this->Mesh.FaceOffsets[f], e = this->Mesh.FaceOffsets[f + 1];
+          alpha = 0.f;
+          for (long long k = b; k < e; ++k)
+          {
+            alpha += this->Colors.Alpha(this->Mesh.FacePoints[k]) / float(e - b);
+          }
+        }
+        this->In.FaceAlpha[f] = alpha;
       }
       faceColors[2 * f] = this->Lighting.Shade(p, normal, true, color);
       faceColors[2 * f + 1] =
@@ -475,6 +501,8 @@ PassShader ActorDraw::Shader() const
 {
   PassShader shader{ this->Mode, &this->Lighting, this->In.FaceColors.data(), &this->In.Out,
     nullptr, nullptr, this->T.ToLighting, this->T.Normal };
+  shader.AlphaOnly = this->AlphaPass;
+  shader.FaceAlpha = this->AlphaPass && this->Mode == FLAT ? this->In.FaceAlpha.data() : nullptr;
   if (this->PerPixel())
   {
     shader.Interpolated = this->In.FaceOK.data();

@@ -98,6 +98,20 @@ struct ScalarColors
     const unsigned char* c =
       this->RGBA + this->Stride * (this->FieldTuple >= 0 ? this->FieldTuple : i);
     return this->Stride < 3 ? Vec3(c[0] / 255.f) : Vec3(c[0], c[1], c[2]) / 255.f;
+  } /// The colour's opacity (1 without alpha); with a texture, of the texel at the vertex (the
+  /// shader looks it up per pixel instead).
+  float Alpha(vtkIdType i) const
+  {
+    if (this->TexCoords)
+    {
+      return this->Texture.Alpha(Vec3(this->TexCoords[2 * i], this->TexCoords[2 * i + 1], 0.f));
+    }
+    if (!this->RGBA || (this->Stride != 2 && this->Stride != 4))
+    {
+      return 1.f;
+    }
+    const vtkIdType t = this->FieldTuple >= 0 ? this->FieldTuple : i;
+    return this->RGBA[this->Stride * t + this->Stride - 1] / 255.f;
   }
 };
 
@@ -115,9 +129,10 @@ struct DrawBuffers
   std::vector<std::uint8_t> SkipBlocks;
   std::vector<std::uint8_t> Needed; ///< faces (flat) or points (Gouraud) a drawn triangle uses
   std::vector<std::uint8_t> TriangleOK,
-    FaceOK;           ///< ADAPTIVE: within the tolerance (per triangle, per face)
-  BlockLights Lights; ///< PHONG: the lights of each block's fragments
-  SurfaceEdges Edges; ///< EdgeVisibility: the widened triangles' edges
+    FaceOK;                     ///< ADAPTIVE: within the tolerance (per triangle, per face)
+  BlockLights Lights;           ///< PHONG: the lights of each block's fragments
+  SurfaceEdges Edges;           ///< EdgeVisibility: the widened triangles' edges
+  std::vector<float> FaceAlpha; ///< translucent colours, flat: each face's opacity
 };
 
 template <typename F>
@@ -154,6 +169,9 @@ struct ActorDraw
   /// corners' triangles): per-triangle normals and per-block lights are looked up by it.
   /// EdgeVisibility: drawn per corner, widened (In.Edges).
   bool EdgesOn = false;
+  /// Translucent colours: this draw writes each fragment's colour opacity (Out.Alpha, or
+  /// In.FaceAlpha when flat), not its colour.
+  bool AlphaPass = false;
   bool FaceIsTriangle() const
   {
     return this->TriangleNormals || this->LightsCulled || this->EdgesOn;

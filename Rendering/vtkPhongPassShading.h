@@ -154,6 +154,21 @@ struct ColorTexture
       this->Texels + static_cast<std::size_t>(this->Components) * std::size_t(j * this->Width + i);
     return this->Components < 3 ? Vec3(c[0] / 255.f) : Vec3(c[0], c[1], c[2]) / 255.f;
   }
+  /// The texel's opacity (1 without alpha), looked up as operator() looks up its colour.
+  float Alpha(const Vec3& st) const
+  {
+    if (this->Components != 2 && this->Components != 4)
+    {
+      return 1.f;
+    }
+    const float s = std::isfinite(st.x) ? std::clamp(st.x, 0.f, 1.f) : 0.f;
+    const int i = std::min(static_cast<int>(s * float(this->Width)), this->Width - 1);
+    const int j = st.y >= 0.5f ? 1 : 0;
+    return this->Texels[static_cast<std::size_t>(this->Components) *
+               std::size_t(j * this->Width + i) +
+             std::size_t(this->Components - 1)] /
+      255.f;
+  }
 };
 
 /// The vertex stage's outputs, one entry per vertex, each filled only when the mode reads it.
@@ -166,6 +181,7 @@ struct VertexOutputs
   std::vector<Vec3> CornerPoints, CornerNormals;
   std::vector<Vec3> FrontColors; ///< Gouraud: lit front colour; Phong: scalar colour
   std::vector<Vec3> BackColors;  ///< Gouraud: lit back colour
+  std::vector<float> Alpha;      ///< translucent colours' opacity (the alpha pass)
 };
 
 /// Fragment shader of one draw: picks the face colour (flat), interpolates the vertex colour
@@ -193,6 +209,10 @@ struct PassShader
   /// PHONG with lights culled per block (vtkPhongBlockLights.h): per block, the scene of its
   /// front and back fragments (a fragment's Face is then its triangle), and per thread the
   /// light evaluations so left out.
+  /// The alpha pass of translucent colours: each fragment's colour opacity, in all three
+  /// channels (from the faces when flat, else the vertices, or the texture per pixel).
+  bool AlphaOnly = false;
+  const float* FaceAlpha = nullptr;
   /// A surface with edges: the widened corners' edge equations (a fragment's Face is then its
   /// triangle).
   const SurfaceEdges* Edges = nullptr;
@@ -240,6 +260,14 @@ struct PassShader
     if (this->Mode == ADAPTIVE)
     {
       this->ShadeAdaptive(f, count, colors);
+      return;
+    }
+    if (this->AlphaOnly)
+    {
+      for (int j = 0; j < count; ++j)
+      {
+        colors[j] = Vec3(this->FragmentAlpha(f[j]));
+      }
       return;
     }
     if (this->Edges)
@@ -394,6 +422,19 @@ struct PassShader
     return this->Texture ? (*this->Texture)(c) : c;
   }
 
+  float FragmentAlpha(const Fragment& f) const
+  {
+    if (this->FaceAlpha)
+    {
+      return this->FaceAlpha[static_cast<std::size_t>(f.Face)];
+    }
+    if (this->Texture)
+    {
+      return this->Texture->Alpha(interpolate(this->Out->FrontColors.data(), f));
+    }
+    return this->Out->Alpha.empty() ? 1.f : interpolate(this->Out->Alpha.data(), f);
+  }
+
   Vec3 EdgedColor(const Fragment& f) const
   {
     return this->Lighting->ShadeEdged(this->WorldPoint(f), this->WorldNormal(f), f.Front,
@@ -409,6 +450,10 @@ struct PassShader
 
   Vec3 operator()(const Fragment& f) const
   {
+    if (this->AlphaOnly)
+    {
+      return Vec3(this->FragmentAlpha(f));
+    }
     switch (this->Mode)
     {
       case FLAT:

@@ -13,12 +13,14 @@ struct End
 {
   glm::vec4 Clip;
   Vec3 Point, Normal, Color;
+  float Alpha;
 };
 
 End Lerp(const End& a, const End& b, float t)
 {
   return { a.Clip + t * (b.Clip - a.Clip), a.Point + t * (b.Point - a.Point),
-    a.Normal + t * (b.Normal - a.Normal), a.Color + t * (b.Color - a.Color) };
+    a.Normal + t * (b.Normal - a.Normal), a.Color + t * (b.Color - a.Color),
+    a.Alpha + t * (b.Alpha - a.Alpha) };
 }
 
 /// OpenGL's near plane z = −w: false when the segment lies wholly in front of it (nearer the
@@ -51,6 +53,7 @@ void PrimitiveDraw::Build()
   out.CornerNormals.clear();
   out.FrontColors.clear();
   out.BackColors.clear();
+  out.Alpha.clear();
   this->In.Triangles.clear();
   out.Clip.reserve(corners);
   out.CornerPoints.reserve(corners);
@@ -81,7 +84,9 @@ void PrimitiveDraw::Build()
       e[k].Clip = this->T.ToClip * glm::vec4(p, 1.f);
       e[k].Point = p;
       e[k].Normal = this->Normals == POINT_NORMALS ? this->Mesh.Normals[id] : Vec3(0.f, 0.f, 1.f);
-      e[k].Color = this->Colors(this->Colors.CellFlag == 1 ? cell : static_cast<vtkIdType>(id));
+      const vtkIdType colorId = this->Colors.CellFlag == 1 ? cell : static_cast<vtkIdType>(id);
+      e[k].Color = this->Colors(colorId);
+      e[k].Alpha = this->AlphaPass ? this->Colors.Alpha(colorId) : 1.f;
     }
     if (this->What == POINTS)
     {
@@ -140,6 +145,10 @@ void PrimitiveDraw::Build()
       if (this->Colors.Any())
       {
         out.FrontColors.push_back(end.Color);
+      }
+      if (this->AlphaPass && this->Colors.Any())
+      {
+        out.Alpha.push_back(end.Alpha);
       }
     };
     // Corners 0..3: start −, end −, end +, start + (points: the square's corners).

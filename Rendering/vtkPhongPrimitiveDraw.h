@@ -65,6 +65,7 @@ struct PrimitiveDraw
   float DepthOffset = 0.f; ///< added to window depth (VTK's polygon offset units / 65000)
   int Width = 1, Height = 1;
   glm::dmat3 ViewRotation{ 1.0 }; ///< world → view (VIEW_FACING normals)
+  bool AlphaPass = false; ///< also each corner's colour opacity (Out.Alpha), for translucency
 
   /// Fills In.Out (clip, corner points, normals, colours) and In.Triangles: two triangles per
   /// segment or point that survives near-plane clipping.

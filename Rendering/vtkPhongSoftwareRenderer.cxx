@@ -121,6 +121,7 @@ struct vtkPhongSoftwareRenderer::Internals
   }
   Framebuffer* Target = &FB;   ///< what the draws write: FB, or a translucent layer
   const float* Peel = nullptr; ///< the layer's peel depth (translucent draws)
+  bool AlphaPass = false;      ///< the draws write their colours' opacity (translucent colours)
   Options RasterOptions() const
   {
     Options o;
@@ -190,11 +191,6 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   lighting.TwoSided = twoSided;
   ScalarColors colors(item.Mapper, pd, item.Opacity);
   lighting.ScalarColors = colors.Any();
-  if (item.Opacity >= 1.0 && this->TranslucentColors(colors, pd))
-  {
-    report.Skipped.push_back(std::string(item.Actor->GetClassName()) +
-      "'s scalar opacity (lookup-table alpha below 1: drawn opaque)");
-  }
   if (lighting.ScalarColors && settings.VTKCompatible)
   {
     lighting.Back = lighting.Front; // VTK 9.2's shader ignores the back property with scalars
@@ -244,6 +240,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
     draw.TriangleNormals = mesh.TriangleNormals().data();
   }
   draw.EdgesOn = edges;
+  draw.AlphaPass = this->AlphaPass;
   draw.Cull(frame, settings, property);
   if (settings.CullLights)
   {
@@ -382,6 +379,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawPrimitives(const DrawItem& item,
     draw.Width = this->Target->Width;
     draw.Height = this->Target->Height;
     draw.ViewRotation = frame.ViewRotation;
+    draw.AlphaPass = this->AlphaPass;
     // Lit: faces drawn as lines always, the rest only with normals (and not flat).
     const bool lit = normals || (faceEdges && !points);
     draw.Normals = !lit ? PrimitiveDraw::NO_NORMALS
@@ -440,6 +438,7 @@ void vtkPhongSoftwareRenderer::Internals::Rasterize(
     lighting.ReadsPosition() ? out.CornerPoints.data() : nullptr, out.CornerNormals.data(),
     draw.T.ToLighting, draw.T.Normal };
   shader.Texture = draw.Colors.TexCoords ? &draw.Colors.Texture : nullptr;
+  shader.AlphaOnly = this->AlphaPass;
   const Statistics stats = this->Raster.draw(*this->Target, Vertices::FromClip(out.Clip),
     this->Buffers.Triangles, shader, this->RasterOptions());
   report.Fragments += stats.Fragments;
@@ -463,6 +462,9 @@ void vtkPhongSoftwareRenderer::Internals::DrawTranslucent(const std::vector<cons
   this->Layers.Begin(this->FB);
   for (const DrawItem* item : items)
   {
+    // Colours with alpha below 1: each fragment's opacity from a second draw of each layer.
+    const bool perFragment =
+      this->TranslucentColors(ScalarColors(item->Mapper, item->Data, item->Opacity), item->Data);
     this->Layers.BeginDraw();
     int layer = 0;
     for (; layer < maxLayers; ++layer)
@@ -471,8 +473,16 @@ void vtkPhongSoftwareRenderer::Internals::DrawTranslucent(const std::vector<cons
       this->Peel = this->Layers.Peel();
       const int rendered = report.RenderedActors;
       this->DrawActor(*item, frame, scene, twoSided, settings, report);
+      if (perFragment)
+      {
+        this->Target = &this->Layers.AlphaLayer();
+        this->AlphaPass = true;
+        Report ignored; // (the same fragments, counted once)
+        this->DrawActor(*item, frame, scene, twoSided, settings, ignored);
+        this->AlphaPass = false;
+      }
       report.RenderedActors = rendered;
-      if (!this->Layers.Accumulate(float(std::max(item->Opacity, 0.0))))
+      if (!this->Layers.Accumulate(float(std::max(item->Opacity, 0.0)), perFragment))
       {
         break;
       }
@@ -561,7 +571,10 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   const bool twoSided = renderer->GetTwoSidedLighting() != 0;
   for (const DrawItem& item : in.Draws.Items())
   {
-    if (item.Opacity < 1.0)
+    // Translucent: the actor's (or block's) opacity, or its colours' (VTK then draws the
+    // actor in the translucent pass too).
+    if (item.Opacity < 1.0 ||
+      in.TranslucentColors(ScalarColors(item.Mapper, item.Data, item.Opacity), item.Data))
     {
       translucent.push_back(&item);
       continue;

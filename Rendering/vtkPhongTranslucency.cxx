@@ -10,18 +10,40 @@ namespace phong
 {
 namespace pass
 {
+namespace
+{
+/// Undoes what the last layer drew in `s`: the opaque depth, no colour (NaN).
+void Restore(raster::Framebuffer& s, const raster::Framebuffer& opaque)
+{
+  for (int y = std::max(s.MinY, 0); y <= s.MaxY; ++y)
+  {
+    const std::size_t row = static_cast<std::size_t>(y) * s.Width;
+    const int x0 = std::max(s.MinX, 0), n = s.MaxX - x0 + 1;
+    std::copy_n(&opaque.Depth[row + x0], n, &s.Depth[row + x0]);
+    std::fill_n(&s.Color[3 * (row + x0)], 3 * n, std::numeric_limits<float>::quiet_NaN());
+  }
+  s.MinX = s.MinY = 0;
+  s.MaxX = s.MaxY = -1;
+}
+
+void Start(raster::Framebuffer& s, const raster::Framebuffer& opaque)
+{
+  s.resize(opaque.Width, opaque.Height);
+  std::copy(opaque.Depth.begin(), opaque.Depth.end(), s.Depth.begin());
+  std::fill(s.Color.begin(), s.Color.end(), std::numeric_limits<float>::quiet_NaN());
+  s.MinX = s.MinY = 0;
+  s.MaxX = s.MaxY = -1;
+}
+} // namespace
+
 void TranslucentLayers::Begin(const raster::Framebuffer& opaque)
 {
   this->Opaque = &opaque;
   const std::size_t n = static_cast<std::size_t>(opaque.Width) * opaque.Height;
-  this->Scratch.resize(opaque.Width, opaque.Height);
   // The scratch starts as "no fragment" everywhere; each layer then restores only what the
-  // previous one touched (Layer()), not the whole framebuffer.
-  std::copy(opaque.Depth.begin(), opaque.Depth.end(), this->Scratch.Depth.begin());
-  std::fill(this->Scratch.Color.begin(), this->Scratch.Color.end(),
-    std::numeric_limits<float>::quiet_NaN());
-  this->Scratch.MinX = this->Scratch.MinY = 0;
-  this->Scratch.MaxX = this->Scratch.MaxY = -1;
+  // previous one touched (Layer()), not the whole framebuffer. The alpha scratch on first use.
+  Start(this->Scratch, opaque);
+  this->AlphaStarted = false;
   this->Sum.assign(3 * n, 0.f);
   this->Alpha.assign(n, 0.f);
   this->Transmit.assign(n, 1.f);
@@ -35,22 +57,24 @@ void TranslucentLayers::BeginDraw()
   std::fill(this->PeelDepth.begin(), this->PeelDepth.end(), -1.f);
 }
 
-raster::Framebuffer& TranslucentLayers::Layer()
+raster::Framebuffer& TranslucentLayers::AlphaLayer()
 {
-  raster::Framebuffer& s = this->Scratch;
-  for (int y = std::max(s.MinY, 0); y <= s.MaxY; ++y) // what the last layer drew, undone
+  if (!this->AlphaStarted)
   {
-    const std::size_t row = static_cast<std::size_t>(y) * s.Width;
-    const int x0 = std::max(s.MinX, 0), n = s.MaxX - x0 + 1;
-    std::copy_n(&this->Opaque->Depth[row + x0], n, &s.Depth[row + x0]);
-    std::fill_n(&s.Color[3 * (row + x0)], 3 * n, std::numeric_limits<float>::quiet_NaN());
+    Start(this->AlphaScratch, *this->Opaque);
+    this->AlphaStarted = true;
   }
-  s.MinX = s.MinY = 0;
-  s.MaxX = s.MaxY = -1;
-  return s;
+  Restore(this->AlphaScratch, *this->Opaque);
+  return this->AlphaScratch;
 }
 
-bool TranslucentLayers::Accumulate(float alpha)
+raster::Framebuffer& TranslucentLayers::Layer()
+{
+  Restore(this->Scratch, *this->Opaque);
+  return this->Scratch;
+}
+
+bool TranslucentLayers::Accumulate(float opacity, bool perFragment)
 {
   const raster::Framebuffer& s = this->Scratch;
   bool any = false;
@@ -63,6 +87,9 @@ bool TranslucentLayers::Accumulate(float alpha)
       {
         continue; // no fragment of this layer here
       }
+      // (The alpha layer drew the same fragments: the same geometry, depth and peel.)
+      const float a = perFragment ? this->AlphaScratch.Color[3 * i] : 1.f;
+      const float alpha = opacity * (std::isnan(a) ? 1.f : std::clamp(a, 0.f, 1.f));
       for (int k = 0; k < 3; ++k)
       {
         this->Sum[3 * i + k] += alpha * s.Color[3 * i + k];

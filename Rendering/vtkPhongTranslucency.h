@@ -11,7 +11,9 @@
  * as the 8-bit framebuffer holds it. The rasteriser keeps one fragment per pixel, so each
  * translucent draw is peeled: drawn once per depth layer into a scratch framebuffer, each
  * layer the nearest fragments behind the previous one (Options::PeelDepth), until a layer is
- * empty. Coincident fragments of one draw (equal depth) count once.
+ * empty. Coincident fragments of one draw (equal depth) count once. Colours with alpha below 1
+ * (a lookup table's opacity) give each fragment its own αᵢ: the same layer is drawn a second
+ * time with a shader that writes the fragment's colour opacity (AlphaLayer()).
  */
 #ifndef vtkPhongTranslucency_h
 #define vtkPhongTranslucency_h
@@ -35,14 +37,19 @@ public:
   raster::Framebuffer& Layer();
   /// Options::PeelDepth for the next layer.
   const float* Peel() const { return this->PeelDepth.data(); }
-  /// Adds the layer just drawn with opacity `alpha` and peels it; false when it was empty.
-  bool Accumulate(float alpha);
+  /// For translucent colours: the scratch framebuffer the same layer's opacities are drawn
+  /// into (their value in every channel), with the same depth and peel.
+  raster::Framebuffer& AlphaLayer();
+  /// Adds the layer just drawn with opacity `alpha` (times the alpha layer's, per pixel, when
+  /// `perFragment`) and peels it; false when it was empty.
+  bool Accumulate(float alpha, bool perFragment = false);
   /// Blends the sums over `fb` (Color and Bytes); its depth is left as it is.
   void Composite(raster::Framebuffer& fb) const;
 
 private:
   const raster::Framebuffer* Opaque = nullptr;
-  raster::Framebuffer Scratch;
+  raster::Framebuffer Scratch, AlphaScratch;
+  bool AlphaStarted = false;
   std::vector<float> Sum, Alpha, Transmit, PeelDepth; ///< Σαc (3 per pixel), Σα, Π(1−α)
   int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;       ///< pixels with a fragment
 };

@@ -358,6 +358,42 @@ TEST_F(RenderTest, PassDraws_TranslucencyAsVTKsOrderIndependentPass)
     });
 }
 
+TEST_F(RenderTest, PassDraws_LookupTableAlphaPerFragment)
+{
+  // Colours with alpha below 1 make the actor translucent, each fragment with its colour's
+  // opacity: point scalars through a lookup table whose alpha runs 0.15 → 1 (interpolated per
+  // fragment, and looked up per pixel with InterpolateScalarsBeforeMapping), in front of an
+  // opaque sphere.
+  for (bool texture : { false, true })
+  {
+    ExpectMatchesVTK(texture ? "lookup-table alpha, by texture" : "lookup-table alpha",
+      [texture](vtkRenderer* r)
+      {
+        r->AddActor(SphereActor(0.3, 0, 0.45));
+        vtkNew<vtkSphereSource> s;
+        s->SetCenter(-0.2, 0.05, 0.3);
+        s->SetRadius(0.5);
+        s->SetThetaResolution(32);
+        s->SetPhiResolution(16);
+        vtkNew<vtkElevationFilter> e;
+        e->SetInputConnection(s->GetOutputPort());
+        e->SetLowPoint(-0.7, 0, 0);
+        e->SetHighPoint(0.3, 0, 0);
+        vtkNew<vtkLookupTable> lut;
+        lut->SetHueRange(0.6, 0.0);
+        lut->SetAlphaRange(0.15, 1.0);
+        lut->Build();
+        vtkNew<vtkPolyDataMapper> m;
+        m->SetInputConnection(e->GetOutputPort());
+        m->SetLookupTable(lut);
+        m->SetInterpolateScalarsBeforeMapping(texture);
+        vtkNew<vtkActor> a;
+        a->SetMapper(m);
+        r->AddActor(a);
+      });
+  }
+}
+
 TEST_F(RenderTest, PassDraws_StatisticsSayWhatWasLeftOut)
 {
   vtkNew<vtkSoftwarePhongPass> pass;
