@@ -41,10 +41,10 @@ Transforms::Transforms(const glm::dmat4& model, const MeshCache& mesh, const Fra
 {
 }
 
-ScalarColors::ScalarColors(vtkMapper* mapper, vtkPolyData* pd, double opacity)
+ScalarColors::ScalarColors(vtkMapper* mapper, vtkPolyData* pd)
 {
   vtkUnsignedCharArray* colors =
-    mapper->GetScalarVisibility() ? mapper->MapScalars(pd, opacity, this->CellFlag) : nullptr;
+    mapper->GetScalarVisibility() ? mapper->MapScalars(pd, 1.0, this->CellFlag) : nullptr;
   vtkImageData* texture = mapper->GetScalarVisibility() ? mapper->GetColorTextureMap() : nullptr;
   vtkFloatArray* coords = mapper->GetColorCoordinates();
   if (!colors && texture && coords && coords->GetNumberOfTuples() >= pd->GetNumberOfPoints())

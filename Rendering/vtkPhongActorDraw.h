@@ -80,7 +80,9 @@ struct ScalarColors
   /// pixel (as VTK does), else the texel at the vertex.
   bool PerPixel = true;
 
-  ScalarColors(vtkMapper* mapper, vtkPolyData* pd, double opacity);
+  /// Maps as vtkOpenGLPolyDataMapper does (MapScalars(1.0)): the colours' own alpha, which the
+  /// actor's opacity then multiplies.
+  ScalarColors(vtkMapper* mapper, vtkPolyData* pd);
   bool Any() const { return this->RGBA || this->TexCoords; }
   /// Some colour of `pd`'s has alpha below 1 (VTK would then draw the actor translucent).
   bool Translucent(vtkPolyData* pd) const;

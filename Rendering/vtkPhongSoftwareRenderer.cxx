@@ -189,7 +189,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   lighting.Lighting = property->GetLighting() && scene.NumberOfLights > 0;
   lighting.VTKCompatible = settings.VTKCompatible;
   lighting.TwoSided = twoSided;
-  ScalarColors colors(item.Mapper, pd, item.Opacity);
+  ScalarColors colors(item.Mapper, pd);
   lighting.ScalarColors = colors.Any();
   if (lighting.ScalarColors && settings.VTKCompatible)
   {
@@ -464,7 +464,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawTranslucent(const std::vector<cons
   {
     // Colours with alpha below 1: each fragment's opacity from a second draw of each layer.
     const bool perFragment =
-      this->TranslucentColors(ScalarColors(item->Mapper, item->Data, item->Opacity), item->Data);
+      this->TranslucentColors(ScalarColors(item->Mapper, item->Data), item->Data);
     this->Layers.BeginDraw();
     int layer = 0;
     for (; layer < maxLayers; ++layer)
@@ -573,8 +573,7 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   {
     // Translucent: the actor's (or block's) opacity, or its colours' (VTK then draws the
     // actor in the translucent pass too).
-    if (item.Opacity < 1.0 ||
-      in.TranslucentColors(ScalarColors(item.Mapper, item.Data, item.Opacity), item.Data))
+    if (item.Opacity < 1.0 || in.TranslucentColors(ScalarColors(item.Mapper, item.Data), item.Data))
     {
       translucent.push_back(&item);
       continue;

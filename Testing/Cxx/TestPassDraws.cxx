@@ -364,10 +364,14 @@ TEST_F(RenderTest, PassDraws_LookupTableAlphaPerFragment)
   // opacity: point scalars through a lookup table whose alpha runs 0.15 → 1 (interpolated per
   // fragment, and looked up per pixel with InterpolateScalarsBeforeMapping), in front of an
   // opaque sphere.
-  for (bool texture : { false, true })
+  // The actor's opacity multiplies the colours' (VTK maps them with alpha 1).
+  const char* names[3] = { "lookup-table alpha", "lookup-table alpha, by texture",
+    "lookup-table alpha, actor opacity 0.6" };
+  for (int variant = 0; variant < 3; ++variant)
   {
-    ExpectMatchesVTK(texture ? "lookup-table alpha, by texture" : "lookup-table alpha",
-      [texture](vtkRenderer* r)
+    const bool texture = variant == 1;
+    ExpectMatchesVTK(names[variant],
+      [texture, variant](vtkRenderer* r)
       {
         r->AddActor(SphereActor(0.3, 0, 0.45));
         vtkNew<vtkSphereSource> s;
@@ -389,6 +393,7 @@ TEST_F(RenderTest, PassDraws_LookupTableAlphaPerFragment)
         m->SetInterpolateScalarsBeforeMapping(texture);
         vtkNew<vtkActor> a;
         a->SetMapper(m);
+        a->GetProperty()->SetOpacity(variant == 2 ? 0.6 : 1.0);
         r->AddActor(a);
       });
   }
