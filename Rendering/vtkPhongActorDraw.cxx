@@ -502,6 +502,7 @@ PassShader ActorDraw::Shader() const
   PassShader shader{ this->Mode, &this->Lighting, this->In.FaceColors.data(), &this->In.Out,
     nullptr, nullptr, this->T.ToLighting, this->T.Normal };
   shader.AlphaOnly = this->AlphaPass;
+  shader.AlphaScale = this->AlphaScale;
   shader.FaceAlpha = this->AlphaPass && this->Mode == FLAT ? this->In.FaceAlpha.data() : nullptr;
   if (this->PerPixel())
   {

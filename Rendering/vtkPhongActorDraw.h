@@ -174,6 +174,7 @@ struct ActorDraw
   /// Translucent colours: this draw writes each fragment's colour opacity (Out.Alpha, or
   /// In.FaceAlpha when flat), not its colour.
   bool AlphaPass = false;
+  float AlphaScale = 1.f; ///< the alpha pass: the actor's opacity
   bool FaceIsTriangle() const
   {
     return this->TriangleNormals || this->LightsCulled || this->EdgesOn;

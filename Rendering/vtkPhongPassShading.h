@@ -212,6 +212,7 @@ struct PassShader
   /// The alpha pass of translucent colours: each fragment's colour opacity, in all three
   /// channels (from the faces when flat, else the vertices, or the texture per pixel).
   bool AlphaOnly = false;
+  float AlphaScale = 1.f; ///< the actor's opacity, multiplying the colours' (the alpha pass)
   const float* FaceAlpha = nullptr;
   /// A surface with edges: the widened corners' edge equations (a fragment's Face is then its
   /// triangle).
@@ -266,7 +267,7 @@ struct PassShader
     {
       for (int j = 0; j < count; ++j)
       {
-        colors[j] = Vec3(this->FragmentAlpha(f[j]));
+        colors[j] = Vec3(this->AlphaScale * this->FragmentAlpha(f[j]));
       }
       return;
     }
@@ -452,7 +453,7 @@ struct PassShader
   {
     if (this->AlphaOnly)
     {
-      return Vec3(this->FragmentAlpha(f));
+      return Vec3(this->AlphaScale * this->FragmentAlpha(f));
     }
     switch (this->Mode)
     {

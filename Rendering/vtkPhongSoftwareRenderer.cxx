@@ -121,7 +121,8 @@ struct vtkPhongSoftwareRenderer::Internals
   }
   Framebuffer* Target = &FB;   ///< what the draws write: FB, or a translucent layer
   const float* Peel = nullptr; ///< the layer's peel depth (translucent draws)
-  bool AlphaPass = false;      ///< the draws write their colours' opacity (translucent colours)
+  bool AlphaPass = false;      ///< the draws write their fragments' opacity (translucency)
+  float AlphaScale = 1.f;      ///< the alpha pass's actor opacity
   Options RasterOptions() const
   {
     Options o;
@@ -129,7 +130,8 @@ struct vtkPhongSoftwareRenderer::Internals
     return o;
   }
   void DrawTranslucent(const std::vector<const DrawItem*>& items, const Frame& frame,
-    const phong::Scene<float>& scene, bool twoSided, Settings settings, Report& report);
+    const phong::Scene<float>& scene, bool twoSided, Settings settings, bool sorted,
+    Report& report);
   std::vector<vtkIdType> PointCells; ///< cell of each segment end, drawn as points
 
   const MeshCache& Mesh(vtkPolyData* pd, double& prepareMs)
@@ -241,6 +243,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   }
   draw.EdgesOn = edges;
   draw.AlphaPass = this->AlphaPass;
+  draw.AlphaScale = this->AlphaScale;
   draw.Cull(frame, settings, property);
   if (settings.CullLights)
   {
@@ -439,6 +442,7 @@ void vtkPhongSoftwareRenderer::Internals::Rasterize(
     draw.T.ToLighting, draw.T.Normal };
   shader.Texture = draw.Colors.TexCoords ? &draw.Colors.Texture : nullptr;
   shader.AlphaOnly = this->AlphaPass;
+  shader.AlphaScale = this->AlphaScale;
   const Statistics stats = this->Raster.draw(*this->Target, Vertices::FromClip(out.Clip),
     this->Buffers.Triangles, shader, this->RasterOptions());
   report.Fragments += stats.Fragments;
@@ -446,11 +450,12 @@ void vtkPhongSoftwareRenderer::Internals::Rasterize(
 }
 
 //------------------------------------------------------------------------------
-/// Each translucent draw peeled layer by layer into the order-independent sums, then blended
-/// over the opaque image (vtkPhongTranslucency.h). Back faces show through: none is skipped.
+/// The translucent draws peeled into the layers' sums, order-independently or sorted (the
+/// renderer's depth peeling), then blended over the opaque image (vtkPhongTranslucency.h).
+/// Back faces show through: none is skipped.
 void vtkPhongSoftwareRenderer::Internals::DrawTranslucent(const std::vector<const DrawItem*>& items,
   const Frame& frame, const phong::Scene<float>& scene, bool twoSided, Settings settings,
-  Report& report)
+  bool sorted, Report& report)
 {
   if (items.empty())
   {
@@ -458,46 +463,36 @@ void vtkPhongSoftwareRenderer::Internals::DrawTranslucent(const std::vector<cons
   }
   constexpr int maxLayers = 64;
   settings.SkipHiddenBackFaces = false;
-  this->FB.finishClear(); // the opaque image and depth, complete
-  this->Layers.Begin(this->FB);
-  for (const DrawItem* item : items)
+  std::vector<TranslucentLayers::Item> layered(items.size());
+  for (std::size_t k = 0; k < items.size(); ++k)
   {
+    layered[k].Opacity = float(std::max(items[k]->Opacity, 0.0));
     // Colours with alpha below 1: each fragment's opacity from a second draw of each layer.
-    const bool perFragment =
-      this->TranslucentColors(ScalarColors(item->Mapper, item->Data), item->Data);
-    this->Layers.BeginDraw();
-    int layer = 0;
-    for (; layer < maxLayers; ++layer)
-    {
-      this->Target = &this->Layers.Layer();
-      this->Peel = this->Layers.Peel();
-      const int rendered = report.RenderedActors;
-      this->DrawActor(*item, frame, scene, twoSided, settings, report);
-      if (perFragment)
-      {
-        this->Target = &this->Layers.AlphaLayer();
-        this->AlphaPass = true;
-        Report ignored; // (the same fragments, counted once)
-        this->DrawActor(*item, frame, scene, twoSided, settings, ignored);
-        this->AlphaPass = false;
-      }
-      report.RenderedActors = rendered;
-      if (!this->Layers.Accumulate(float(std::max(item->Opacity, 0.0)), perFragment))
-      {
-        break;
-      }
-      ++report.TranslucentLayers;
-    }
-    ++report.RenderedActors;
-    if (layer == maxLayers)
-    {
-      report.Skipped.push_back(std::string(item->Actor->GetClassName()) +
-        " (translucent with more than 64 depth layers: the layers beyond are left out)");
-    }
+    layered[k].PerFragment =
+      this->TranslucentColors(ScalarColors(items[k]->Mapper, items[k]->Data), items[k]->Data);
   }
+  const int rendered = report.RenderedActors;
+  Report ignored; // (an alpha pass draws the same fragments again: counted once)
+  const int layers = this->Layers.DrawAll(this->FB, layered, sorted, maxLayers,
+    [&](std::size_t k, Framebuffer& target, const float* peel, bool alpha, float opacity)
+    {
+      this->Target = &target;
+      this->Peel = peel;
+      this->AlphaPass = alpha;
+      this->AlphaScale = opacity;
+      this->DrawActor(*items[k], frame, scene, twoSided, settings, alpha ? ignored : report);
+    });
   this->Target = &this->FB;
   this->Peel = nullptr;
-  this->Layers.Composite(this->FB);
+  this->AlphaPass = false;
+  this->AlphaScale = 1.f;
+  report.RenderedActors = rendered + static_cast<int>(items.size());
+  report.TranslucentLayers += layers;
+  if (this->Layers.Capped())
+  {
+    report.Skipped.push_back("translucent geometry with more than 64 depth layers (the layers "
+                             "beyond are left out)");
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -580,12 +575,8 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
     }
     in.DrawActor(item, frame, scene, twoSided, settings, report);
   }
-  in.DrawTranslucent(translucent, frame, scene, twoSided, settings, report);
-  if (renderer->GetUseDepthPeeling() && !translucent.empty())
-  {
-    report.Skipped.push_back("the renderer's depth peeling (translucency is blended as VTK's "
-                             "default order-independent pass blends it)");
-  }
+  in.DrawTranslucent(
+    translucent, frame, scene, twoSided, settings, renderer->GetUseDepthPeeling() != 0, report);
   JoinReasons(report);
   in.FB.finishClear(); // when nothing was drawn, the first draw having done it otherwise
   if (in.MayOverflow)

@@ -36,9 +36,62 @@ void Start(raster::Framebuffer& s, const raster::Framebuffer& opaque)
 }
 } // namespace
 
-void TranslucentLayers::Begin(const raster::Framebuffer& opaque)
+int TranslucentLayers::DrawAll(raster::Framebuffer& fb, const std::vector<Item>& items, bool sorted,
+  int maxLayers, const Draw& draw)
+{
+  fb.finishClear(); // the opaque image and depth, complete
+  this->Begin(fb, sorted);
+  this->WasCapped = false;
+  int layers = 0;
+  if (sorted)
+  {
+    this->BeginDraw();
+    for (; layers < maxLayers; ++layers)
+    {
+      raster::Framebuffer& colour = this->Layer();
+      for (std::size_t k = 0; k < items.size(); ++k)
+      {
+        draw(k, colour, this->Peel(), false, 1.f);
+      }
+      raster::Framebuffer& alpha = this->AlphaLayer(); // the same winners, their opacities
+      for (std::size_t k = 0; k < items.size(); ++k)
+      {
+        draw(k, alpha, this->Peel(), true, items[k].Opacity);
+      }
+      if (!this->Accumulate(1.f, true))
+      {
+        break;
+      }
+    }
+    this->WasCapped = layers == maxLayers;
+  }
+  for (std::size_t k = 0; !sorted && k < items.size(); ++k)
+  {
+    this->BeginDraw();
+    const float opacity = std::max(items[k].Opacity, 0.f);
+    int layer = 0;
+    for (; layer < maxLayers; ++layer, ++layers)
+    {
+      draw(k, this->Layer(), this->Peel(), false, 1.f);
+      if (items[k].PerFragment)
+      {
+        draw(k, this->AlphaLayer(), this->Peel(), true, 1.f);
+      }
+      if (!this->Accumulate(opacity, items[k].PerFragment))
+      {
+        break;
+      }
+    }
+    this->WasCapped = this->WasCapped || layer == maxLayers;
+  }
+  this->Composite(fb);
+  return layers;
+}
+
+void TranslucentLayers::Begin(const raster::Framebuffer& opaque, bool sorted)
 {
   this->Opaque = &opaque;
+  this->Sorted = sorted;
   const std::size_t n = static_cast<std::size_t>(opaque.Width) * opaque.Height;
   // The scratch starts as "no fragment" everywhere; each layer then restores only what the
   // previous one touched (Layer()), not the whole framebuffer. The alpha scratch on first use.
@@ -90,9 +143,11 @@ bool TranslucentLayers::Accumulate(float opacity, bool perFragment)
       // (The alpha layer drew the same fragments: the same geometry, depth and peel.)
       const float a = perFragment ? this->AlphaScratch.Color[3 * i] : 1.f;
       const float alpha = opacity * (std::isnan(a) ? 1.f : std::clamp(a, 0.f, 1.f));
+      // Order-independent: Σαc, Σα, Π(1 − α). Sorted (front to back): Σ T·α·c, Π(1 − α).
+      const float weight = this->Sorted ? this->Transmit[i] * alpha : alpha;
       for (int k = 0; k < 3; ++k)
       {
-        this->Sum[3 * i + k] += alpha * s.Color[3 * i + k];
+        this->Sum[3 * i + k] += weight * s.Color[3 * i + k];
       }
       this->Alpha[i] += alpha;
       this->Transmit[i] *= 1.f - alpha;
@@ -128,7 +183,8 @@ void TranslucentLayers::Composite(raster::Framebuffer& fb) const
         // The opaque colour as the 8-bit framebuffer the final blend reads holds it.
         const float dst = fb.Bytes.empty() ? std::clamp(fb.Color[3 * i + k], 0.f, 1.f)
                                            : fb.Bytes[4 * i + k] / 255.f;
-        const float c = this->Sum[3 * i + k] * norm * (1.f - t) + dst * t;
+        const float c = this->Sorted ? this->Sum[3 * i + k] + dst * t
+                                     : this->Sum[3 * i + k] * norm * (1.f - t) + dst * t;
         fb.Color[3 * i + k] = c;
         if (!fb.Bytes.empty())
         {

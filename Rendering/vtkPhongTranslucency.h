@@ -20,6 +20,7 @@
 
 #include "Rasterizer.h"
 
+#include <functional>
 #include <vector>
 
 namespace phong
@@ -29,8 +30,28 @@ namespace pass
 class TranslucentLayers
 {
 public:
+  /// Draws item k into `target` with the peel depth `peel`: its colours, or with `alphaPass`
+  /// its fragments' opacities (the colours' alpha times `opacity`) in every channel.
+  using Draw = std::function<void(
+    std::size_t k, raster::Framebuffer& target, const float* peel, bool alphaPass, float opacity)>;
+  struct Item
+  {
+    float Opacity = 1.f;
+    bool PerFragment = false; ///< colours with alpha below 1
+  };
+  /// A frame's translucent items over `fb`, then blended into it. Order-independent (VTK's
+  /// default): each item peeled layer by layer into the sums. Sorted (the renderer's depth
+  /// peeling, vtkDualDepthPeelingPass): every item drawn per layer, the nearest fragment behind
+  /// the last layer winning, each fragment blended front to back: C += T·α·c, T ·= 1 − α,
+  /// pixel = C + T·opaque (exact; VTK's is exact up to twice MaximumNumberOfPeels layers).
+  /// Returns the layers drawn; at most maxLayers per item (order-independent) or in all.
+  int DrawAll(raster::Framebuffer& fb, const std::vector<Item>& items, bool sorted, int maxLayers,
+    const Draw& draw);
+  /// Whether the last DrawAll() stopped at maxLayers with fragments left.
+  bool Capped() const { return this->WasCapped; }
+
   /// Starts a frame's translucent draws over `opaque` (sizes and clears the sums).
-  void Begin(const raster::Framebuffer& opaque);
+  void Begin(const raster::Framebuffer& opaque, bool sorted = false);
   /// Starts peeling one draw: nothing is peeled yet.
   void BeginDraw();
   /// The scratch framebuffer for the next layer: the opaque depth, no colour.
@@ -49,7 +70,7 @@ public:
 private:
   const raster::Framebuffer* Opaque = nullptr;
   raster::Framebuffer Scratch, AlphaScratch;
-  bool AlphaStarted = false;
+  bool AlphaStarted = false, Sorted = false, WasCapped = false;
   std::vector<float> Sum, Alpha, Transmit, PeelDepth; ///< Σαc (3 per pixel), Σα, Π(1−α)
   int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;       ///< pixels with a fragment
 };

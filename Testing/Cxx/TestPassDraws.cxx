@@ -358,6 +358,26 @@ TEST_F(RenderTest, PassDraws_TranslucencyAsVTKsOrderIndependentPass)
     });
 }
 
+TEST_F(RenderTest, PassDraws_DepthPeelingBlendsSorted)
+{
+  // The renderer's depth peeling (VTK 9.2: vtkDualDepthPeelingPass): every translucent
+  // fragment blended front to back, across actors, within the default 4 peels.
+  ExpectMatchesVTK("depth peeling",
+    [](vtkRenderer* r)
+    {
+      r->UseDepthPeelingOn();
+      r->AddActor(SphereActor(0.3, 0, 0.45));
+      vtkSmartPointer<vtkActor> a = SphereActor(-0.2, 0.1, 0.5);
+      a->GetProperty()->SetOpacity(0.4);
+      a->GetProperty()->SetColor(0.2, 0.6, 1.0);
+      r->AddActor(a);
+      vtkSmartPointer<vtkActor> b = SphereActor(-0.45, -0.2, 0.35);
+      b->GetProperty()->SetOpacity(0.7);
+      b->GetProperty()->SetColor(1.0, 0.5, 0.2);
+      r->AddActor(b);
+    });
+}
+
 TEST_F(RenderTest, PassDraws_LookupTableAlphaPerFragment)
 {
   // Colours with alpha below 1 make the actor translucent, each fragment with its colour's
