@@ -1,13 +1,12 @@
 // Benchmark: whole Render() of a 1920x1080 window with VTK's built-in Phong (MultiSamples 0,
 // and the default MSAA) and with vtkSoftwarePhongPass (1 and 2 threads), plus the pass's own
 // CPU time, on spheres of ~20K, ~180K and ~1M triangles. Median of N frames after warm-up.
+#include "TerrainScene.h"
 #include "vtkPhongOffscreenWindows.h"
 #include "vtkSoftwarePhongPass.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
-#include "vtkFloatArray.h"
-#include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
@@ -154,59 +153,24 @@ void CullingRows(bool quick, int height, int frames)
     static_cast<long long>(bare->GetNumberOfPolys()), width, height, o.CPU, n.CPU, o.CPU / n.CPU,
     o.CPUMin / n.CPUMin);
 }
+
 /// Lights left out per block: a 1M-triangle terrain (an elevation-warped plane, whose
 /// 64-triangle blocks are patches) lit by four lights, two of them from below, with CullLights
 /// on and off (the same image).
 void LightRows(bool quick, int width, int height, int frames)
 {
-  const int res = quick ? 100 : 708;
-  vtkNew<vtkPlaneSource> plane;
-  plane->SetResolution(res, res);
-  plane->SetOrigin(-1, -1, 0);
-  plane->SetPoint1(1, -1, 0);
-  plane->SetPoint2(-1, 1, 0);
-  plane->Update();
-  vtkNew<vtkPolyData> terrain;
-  terrain->DeepCopy(plane->GetOutput());
-  vtkNew<vtkFloatArray> normals;
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(terrain->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < terrain->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    terrain->GetPoint(i, p);
-    const double a = 0.25;
-    terrain->GetPoints()->SetPoint(i, p[0], p[1], a * std::sin(4 * p[0]) * std::cos(3 * p[1]));
-    normals->SetTuple3(i, -4 * a * std::cos(4 * p[0]) * std::cos(3 * p[1]),
-      3 * a * std::sin(4 * p[0]) * std::sin(3 * p[1]), 1);
-  }
-  terrain->GetPointData()->SetNormals(normals);
+  vtkSmartPointer<vtkPolyData> mesh = terrain::Terrain(quick ? 100 : 708, true);
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(terrain);
-  auto lights = [](vtkRenderer* renderer)
-  {
-    const double positions[4][3] = { { 2, 1, 3 }, { 0.3, 0.2, -3 }, { 0, 0, -1 }, { 3, 0, 1 } };
-    for (int i = 0; i < 4; ++i)
-    {
-      vtkNew<vtkLight> light;
-      light->SetLightTypeToSceneLight();
-      light->SetPosition(positions[i][0], positions[i][1], positions[i][2]);
-      light->SetFocalPoint(i == 3 ? 3 : 0, i == 3 ? 2 : 0, 0);
-      light->SetPositional(i >= 2);
-      light->SetConeAngle(i == 3 ? 15 : 180);
-      renderer->AddLight(light);
-    }
-  };
+  mapper->SetInputData(mesh);
   vtkNew<vtkSoftwarePhongPass> on, off;
   off->CullLightsOff();
-  const Timing a = Measure(mapper, width, height, 0, on, frames, 1.0, 0.0, lights);
-  const Timing b = Measure(mapper, width, height, 0, off, frames, 1.0, 0.0, lights);
+  const Timing a = Measure(mapper, width, height, 0, on, frames, 1.0, 0.0, terrain::AddLights);
+  const Timing b = Measure(mapper, width, height, 0, off, frames, 1.0, 0.0, terrain::AddLights);
   std::printf("%lld-triangle terrain, 4 lights, %dx%d: pass CPU %.1f ms with lights left out "
               "per block vs %.1f ms without (ratio %.2f; fastest frames %.2f); %lld of %lld "
               "light evaluations left out\n",
-    static_cast<long long>(terrain->GetNumberOfPolys() * 2), width, height, a.CPU, b.CPU,
-    a.CPU / b.CPU, a.CPUMin / b.CPUMin,
-    static_cast<long long>(on->GetLastNumberOfCulledLightEvaluations()),
+    static_cast<long long>(mesh->GetNumberOfPolys()), width, height, a.CPU, b.CPU, a.CPU / b.CPU,
+    a.CPUMin / b.CPUMin, static_cast<long long>(on->GetLastNumberOfCulledLightEvaluations()),
     4 * static_cast<long long>(on->GetLastNumberOfFragments()));
 }
 } // namespace

@@ -5,8 +5,9 @@ target_link_libraries(BenchNormals PRIVATE PhongShading::Filters VTK::FiltersCor
 add_test(NAME benchmark.normals.smoke COMMAND BenchNormals --quick)
 
 add_executable(BenchRender BenchRender.cxx)
+target_include_directories(BenchRender PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Cxx) # TerrainScene.h
 target_link_libraries(BenchRender PRIVATE PhongShading::Rendering VTK::RenderingOpenGL2
-  VTK::FiltersSources VTK::InteractionStyle TBB::tbb)
+  VTK::FiltersSources VTK::FiltersCore VTK::InteractionStyle TBB::tbb)
 vtk_module_autoinit(TARGETS BenchRender MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 add_test(NAME benchmark.render.smoke COMMAND BenchRender --quick)
 

@@ -2,6 +2,7 @@
 // VTK's per-fragment "Gouraud" under VTKCompatible, and meshes with non-finite points. Runs
 // vtkPhongSoftwareRenderer on a window-less vtkRenderer (no X needed), as
 // vtkPhongSoftwareImageFilter does; the pass's warning needs a window (skipped without X).
+#include "TerrainScene.h"
 #include "vtkPhongOffscreenWindows.h"
 #include "vtkPhongSoftwareRenderer.h"
 #include "vtkSoftwarePhongPass.h"
@@ -382,38 +383,6 @@ TEST(PassPrecision, WithoutPointNormalsSharedVerticesGiveTheCornerPathsImage)
   EXPECT_GT(step, 0.02) << "the facets differ from the smooth sphere";
 }
 
-namespace
-{
-/// A wavy terrain (ParaView's elevation-warped plane) seen from above: its blocks of 64
-/// consecutive triangles are patches, unlike vtkSphereSource's pole-to-pole meridians.
-vtkSmartPointer<vtkPolyData> Terrain(bool normals)
-{
-  vtkNew<vtkPlaneSource> plane;
-  plane->SetResolution(64, 64);
-  plane->SetOrigin(-1, -1, 0);
-  plane->SetPoint1(1, -1, 0);
-  plane->SetPoint2(-1, 1, 0);
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(plane->GetOutputPort());
-  triangles->Update();
-  vtkSmartPointer<vtkPolyData> pd = triangles->GetOutput();
-  vtkNew<vtkFloatArray> n;
-  n->SetNumberOfComponents(3);
-  n->SetNumberOfTuples(pd->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    pd->GetPoint(i, p);
-    const double a = 0.25, z = a * std::sin(4 * p[0]) * std::cos(3 * p[1]);
-    pd->GetPoints()->SetPoint(i, p[0], p[1], z);
-    n->SetTuple3(i, -4 * a * std::cos(4 * p[0]) * std::cos(3 * p[1]),
-      3 * a * std::sin(4 * p[0]) * std::sin(3 * p[1]), 1);
-  }
-  pd->GetPointData()->SetNormals(normals ? n.Get() : nullptr);
-  return pd;
-}
-} // namespace
-
 TEST(PassPrecision, LeavingOutLightsPerBlockChangesNoBit)
 {
   // Each scene twice, CullLights on and off: the same colours and depths, bit for bit, and
@@ -431,7 +400,7 @@ TEST(PassPrecision, LeavingOutLightsPerBlockChangesNoBit)
     { "point normals, textbook, scaled", true, false, false, true, { 0.8, 1.3, 1 } } };
   for (const Case& c : cases)
   {
-    vtkSmartPointer<vtkPolyData> pd = Terrain(c.Normals);
+    vtkSmartPointer<vtkPolyData> pd = terrain::Terrain(64, c.Normals);
     vtkNew<vtkUnsignedCharArray> colours;
     colours->SetNumberOfComponents(3);
     colours->SetNumberOfTuples(pd->GetNumberOfCells());
@@ -457,18 +426,7 @@ TEST(PassPrecision, LeavingOutLightsPerBlockChangesNoBit)
     actor->GetProperty()->SetSpecularPower(20);
     renderer->AddActor(actor);
     renderer->SetTwoSidedLighting(c.TwoSided);
-    const double positions[4][3] = { { 2, 1, 3 }, { 0.3, 0.2, -3 }, { 0, 0, -1 }, { 3, 0, 1 } };
-    for (int i = 0; i < 4; ++i)
-    {
-      vtkNew<vtkLight> light;
-      light->SetLightTypeToSceneLight();
-      light->SetPosition(positions[i][0], positions[i][1], positions[i][2]);
-      light->SetFocalPoint(i == 3 ? 3 : 0, i == 3 ? 2 : 0, 0);
-      light->SetPositional(i >= 2);
-      light->SetConeAngle(i == 3 ? 15 : 180);
-      light->SetDiffuseColor(1, 0.9 - 0.2 * i, 0.7 + 0.1 * i);
-      renderer->AddLight(light);
-    }
+    terrain::AddLights(renderer);
     renderer->GetActiveCamera()->SetPosition(0.3, -2, 2.5);
     renderer->GetActiveCamera()->SetFocalPoint(0, 0, 0);
     renderer->ResetCameraClippingRange();
