@@ -148,8 +148,8 @@ case "$cmd" in
     done
     # libFuzzer targets (Testing/Fuzz/README.md): the project's own code built with clang-14,
     # ASan and UBSan (VTK's libraries as they are). The test command replays each seed corpus,
-    # input by input (deterministic: a random 5 s run here found new inputs some runs and not
-    # others, which made the command flaky); fuzzing itself is Testing/Fuzz/README.md's command.
+    # input by input, then fuzzes each target briefly from it with a fixed seed (in a scratch
+    # copy: the repository's corpus is not written). Long campaigns: Testing/Fuzz/README.md.
     packages=(clang-14 libclang-rt-14-dev)
     install_missing
     cmake -S "$here" -B "$build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
@@ -165,6 +165,18 @@ case "$cmd" in
         exit 1
       fi
       grep -c '^Executed ' "$build-fuzz/$t.log"
+      case $t in FuzzShade) runs=200000 ;; FuzzRasterizer) runs=3000 ;; *) runs=2000 ;; esac
+      scratch=$(mktemp -d)
+      cp "$here/Testing/Fuzz/corpus/$t"/* "$scratch/"
+      echo "short fuzz run: $t, -seed=1 -runs=$runs (at most 20 s)"
+      if ! "$build-fuzz/bin/$t" -seed=1 -runs="$runs" -max_total_time=20 -print_final_stats=1 \
+        "$scratch" >"$build-fuzz/$t.fuzz.log" 2>&1; then
+        tail -40 "$build-fuzz/$t.fuzz.log"
+        rm -rf "$scratch"
+        exit 1
+      fi
+      grep -E '^stat::number_of_executed_units' "$build-fuzz/$t.fuzz.log" || true
+      rm -rf "$scratch"
     done
     # Its install: Examples/Consumer configured against it (CTest's install.tree; the install
     # needs phongshade and the modules' wrapping hierarchies too).
