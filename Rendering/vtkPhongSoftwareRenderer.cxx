@@ -245,10 +245,6 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   draw.AlphaPass = this->AlphaPass;
   draw.AlphaScale = this->AlphaScale;
   draw.Cull(frame, settings, property);
-  if (settings.CullLights)
-  {
-    draw.CullLights(pointNormals);
-  }
   // Triangles of blocks skipped whole (facing away, outside the view): not even read.
   const std::size_t nt = mesh.FaceOf.size();
   std::size_t skipped = 0;
@@ -281,6 +277,10 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
       mode = draw.Mode = PHONG;
       report.AdaptivePhongTriangles += drawn;
     }
+  }
+  if (settings.CullLights) // (after ADAPTIVE's choice: PHONG culls, ADAPTIVE does not)
+  {
+    draw.CullLights(pointNormals);
   }
   auto decide = [&]()
   {
