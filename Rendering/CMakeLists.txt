@@ -17,6 +17,7 @@ set(private_headers
   vtkPhongPassShading.h
   vtkPhongPrimitiveDraw.h
   vtkPhongSurfaceEdges.h
+  vtkPhongSurfaceSetup.h
   vtkPhongTranslucency.h)
 
 vtk_module_add_module(PhongShading::Rendering
@@ -24,7 +25,7 @@ vtk_module_add_module(PhongShading::Rendering
   NOWRAP_CLASSES ${nowrap_classes}
   SOURCES vtkPhongActorDraw.cxx vtkPhongDrawList.cxx vtkPhongMeshCache.cxx
     vtkPhongPrimitiveDraw.cxx vtkPhongTranslucency.cxx vtkPhongBlockLights.cxx
-    vtkPhongSurfaceEdges.cxx
+    vtkPhongSurfaceEdges.cxx vtkPhongSurfaceSetup.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(PhongShading::Rendering PUBLIC PhongShading::Raster PRIVATE TBB::tbb)
 # Installed next to libphongshadingFilters, which it needs: VTK >= 9.2 gives module libraries the

@@ -141,6 +141,17 @@ void ActorDraw::MarkBlocksOutsideTheView()
   }
 }
 
+std::size_t ActorDraw::TrianglesInSkippedBlocks() const
+{
+  const std::size_t nt = this->Mesh.FaceOf.size(), block = std::size_t(1) << Options::BlockShift;
+  std::size_t skipped = 0;
+  for (std::size_t b = 0; this->Raster.SkipBlocks && b * block < nt; ++b)
+  {
+    skipped += this->Raster.SkipBlocks[b] ? std::min(block, nt - b * block) : 0;
+  }
+  return skipped;
+}
+
 void ActorDraw::MarkBackFacingBlocks(const Frame& frame)
 {
   // In the cones' frame: object space relative to the mesh centre. Exactness at the

@@ -190,6 +190,8 @@ struct ActorDraw
   /// triangle outside the skipped blocks uses (a hidden face's colour is never read).
   void MarkNeeded();
   void MarkBackFacingBlocks(const Frame& frame);
+  /// Triangles in the blocks Cull() skips whole (not even read).
+  std::size_t TrianglesInSkippedBlocks() const;
   void MarkBlocksOutsideTheView();
   bool IsNeeded(std::size_t i) const { return this->In.Needed.empty() || this->In.Needed[i]; }
 

@@ -7,6 +7,7 @@
 #include "vtkPhongPassShading.h"
 #include "vtkPhongPrimitiveDraw.h"
 #include "vtkPhongScene.h"
+#include "vtkPhongSurfaceSetup.h"
 #include "vtkPhongTranslucency.h"
 
 #include "vtkActor.h"
@@ -149,6 +150,10 @@ struct vtkPhongSoftwareRenderer::Internals
 
   void DrawActor(const DrawItem& item, const Frame& frame, const phong::Scene<float>& scene,
     bool twoSided, const Settings& settings, Report& report);
+  bool AdaptiveFallsBack(
+    const ActorDraw& draw, std::size_t drawn, const Settings& settings, Report& report);
+  void ShadeAndRasterize(ActorDraw& draw, const SurfaceChoice& choice, vtkProperty* property,
+    const Settings& settings, Clock::time_point t0, Report& report);
   void DrawPrimitives(const DrawItem& item, const MeshCache& mesh, const Transforms& transforms,
     const ActorLighting& lighting, const ScalarColors& colors, const Frame& frame, Report& report);
   void Rasterize(PrimitiveDraw& draw, const ActorLighting& lighting, Report& report);
@@ -181,23 +186,10 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
     return;
   }
   vtkProperty* property = item.Property;
-  ActorLighting lighting;
-  lighting.Front = MaterialOf(property);
-  this->MayOverflow = this->MayOverflow || Overflows(lighting.Front);
-  lighting.Back = item.Actor->GetBackfaceProperty() ? MaterialOf(item.Actor->GetBackfaceProperty())
-                                                    : lighting.Front;
-  lighting.Scene = &scene;
-  // No light switched on: VTK's light complexity 0, the unlit colour (ka·Ca + kd·Cd).
-  lighting.Lighting = property->GetLighting() && scene.NumberOfLights > 0;
-  lighting.VTKCompatible = settings.VTKCompatible;
-  lighting.TwoSided = twoSided;
   ScalarColors colors(item.Mapper, pd);
-  lighting.ScalarColors = colors.Any();
-  if (lighting.ScalarColors && settings.VTKCompatible)
-  {
-    lighting.Back = lighting.Front; // VTK 9.2's shader ignores the back property with scalars
-  }
-  lighting.Prepare();
+  const ActorLighting lighting = LightingOf(property, item.Actor->GetBackfaceProperty(),
+    colors.Any(), scene, twoSided, settings.VTKCompatible);
+  this->MayOverflow = this->MayOverflow || Overflows(lighting.Front);
   const Transforms transforms(item.Model, mesh, frame);
   // VTK's order: vertex cells, line cells, then the faces (as surface, lines or points).
   this->DrawPrimitives(item, mesh, transforms, lighting, colors, frame, report);
@@ -207,81 +199,61 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
     ++report.RenderedActors;
     return; // no faces (or every face touches a non-finite point), or drawn as lines/points
   }
-  int mode = ShadingOf(property, settings);
-  if (mode == ADAPTIVE && (colors.Any() || !(settings.AdaptiveTolerance > 0)))
-  {
-    // Scalar colours (Phong interpolates them and lights per pixel) and a zero tolerance:
-    // per pixel everywhere, PHONG's image bit for bit.
-    mode = PHONG;
-    report.AdaptivePhongTriangles += mesh.FaceOf.size();
-  }
-  // EdgeVisibility: VTK 9.2 mixes the edges into the surface per fragment
-  // (vtkPhongSurfaceEdges.h), so per pixel, on widened corner triangles; flat then lights with
-  // each triangle's plane, as VTK's flat shading does.
-  const bool edges = property->GetEdgeVisibility() != 0;
-  const bool flatEdges = edges && mode == FLAT;
-  mode = edges ? PHONG : mode;
-  // VTK's flat shading interpolates point colours per fragment (only the normal is the
-  // face's): per pixel with face normals, as Phong without point normals draws.
-  const bool flatNormalsOnly =
-    flatEdges || (mode == FLAT && settings.VTKCompatible && colors.Any() && colors.CellFlag == 0);
-  mode = flatNormalsOnly ? PHONG : mode;
-  vtkDataArray* pointNormals =
-    mode != FLAT && !flatNormalsOnly ? pd->GetPointData()->GetNormals() : nullptr;
-  // Shared vertices when every attribute is per point (flat shading reads none: its colours are
-  // per face; Phong without point normals reads its triangles' own normals); else one vertex
-  // per triangle corner.
-  const bool ownPlanes = mode == PHONG && !pointNormals;
-  const bool shared = !edges &&
-    (mode == FLAT || ((pointNormals || ownPlanes) && (!colors.Any() || colors.CellFlag == 0)));
-  colors.PerPixel = mode == PHONG; // texture colours: looked up per pixel, else per vertex
-  ActorDraw draw{ this->Buffers, mesh, transforms, lighting, colors, mode, shared,
-    shared ? mesh.Points.size() : 3 * mesh.FaceOf.size(), this->RasterOptions() };
-  if (shared && ownPlanes)
+  const SurfaceChoice choice = ChooseSurface(property, pd, colors, settings);
+  report.AdaptivePhongTriangles += choice.FromAdaptive ? mesh.FaceOf.size() : 0;
+  ActorDraw draw{ this->Buffers, mesh, transforms, lighting, colors, choice.Mode, choice.Shared,
+    choice.Shared ? mesh.Points.size() : 3 * mesh.FaceOf.size(), this->RasterOptions() };
+  if (choice.Shared && choice.OwnPlanes)
   {
     draw.TriangleNormals = mesh.TriangleNormals().data();
   }
-  draw.EdgesOn = edges;
+  draw.EdgesOn = choice.Edges;
   draw.AlphaPass = this->AlphaPass;
   draw.AlphaScale = this->AlphaScale;
   draw.Cull(frame, settings, property);
   // Triangles of blocks skipped whole (facing away, outside the view): not even read.
-  const std::size_t nt = mesh.FaceOf.size();
-  std::size_t skipped = 0;
-  for (std::size_t b = 0; draw.Raster.SkipBlocks && b << Options::BlockShift < nt; ++b)
-  {
-    skipped += draw.Raster.SkipBlocks[b]
-      ? std::min<std::size_t>(
-          std::size_t(1) << Options::BlockShift, nt - (b << Options::BlockShift))
-      : 0;
-  }
+  const std::size_t skipped = draw.TrianglesInSkippedBlocks();
   report.TrianglesInSkippedBlocks += skipped;
-  if (mode == ADAPTIVE)
+  if (draw.Mode == ADAPTIVE &&
+    this->AdaptiveFallsBack(draw, mesh.FaceOf.size() - skipped, settings, report))
   {
-    // Decide only where it can pay: many triangles per pixel, or too little of the screen area
-    // within the tolerance in a sample → per pixel, no decision.
-    const std::size_t drawn = nt - skipped;
-    const bool dense = double(drawn) > settings.AdaptiveMaxTrianglesPerPixel *
-        double(this->Target->Width) * double(this->Target->Height);
-    bool sparse = false;
-    if (!dense && shared && settings.AdaptiveMinInterpolatedShare > 0)
-    {
-      const auto s0 = Clock::now();
-      sparse =
-        draw.InterpolatedShare(settings.AdaptiveTolerance) < settings.AdaptiveMinInterpolatedShare;
-      report.AdaptiveDecisionMs +=
-        std::chrono::duration<double, std::milli>(Clock::now() - s0).count();
-    }
-    if (dense || sparse)
-    {
-      mode = draw.Mode = PHONG;
-      report.AdaptivePhongTriangles += drawn;
-    }
+    draw.Mode = PHONG;
   }
   if (settings.CullLights) // (after ADAPTIVE's choice: PHONG culls, ADAPTIVE does not)
   {
-    draw.CullLights(pointNormals);
+    draw.CullLights(choice.PointNormals);
   }
+  this->ShadeAndRasterize(draw, choice, property, settings, t0, report);
+}
+
+/// ADAPTIVE decides only where it can pay: not with many triangles per pixel, nor where a
+/// sample finds too little of the screen area within the tolerance (then per pixel).
+bool vtkPhongSoftwareRenderer::Internals::AdaptiveFallsBack(
+  const ActorDraw& draw, std::size_t drawn, const Settings& settings, Report& report)
+{
+  const bool dense = double(drawn) > settings.AdaptiveMaxTrianglesPerPixel *
+      double(this->Target->Width) * double(this->Target->Height);
+  bool sparse = false;
+  if (!dense && draw.Shared && settings.AdaptiveMinInterpolatedShare > 0)
+  {
+    const auto s0 = Clock::now();
+    sparse =
+      draw.InterpolatedShare(settings.AdaptiveTolerance) < settings.AdaptiveMinInterpolatedShare;
+    report.AdaptiveDecisionMs +=
+      std::chrono::duration<double, std::milli>(Clock::now() - s0).count();
+  }
+  report.AdaptivePhongTriangles += dense || sparse ? drawn : 0;
+  return dense || sparse;
+}
+
+/// The vertex stage the mode reads (ADAPTIVE's decision before or after it), then the draw and
+/// its counts.
+void vtkPhongSoftwareRenderer::Internals::ShadeAndRasterize(ActorDraw& draw,
+  const SurfaceChoice& choice, vtkProperty* property, const Settings& settings,
+  Clock::time_point t0, Report& report)
+{
+  const MeshCache& mesh = draw.Mesh;
+  const int mode = draw.Mode;
   auto decide = [&]()
   {
     const auto d0 = Clock::now();
@@ -289,41 +261,38 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
     report.AdaptiveDecisionMs +=
       std::chrono::duration<double, std::milli>(Clock::now() - d0).count();
   };
-  if (mode == ADAPTIVE && shared)
+  if (mode == ADAPTIVE && draw.Shared)
   {
     decide(); // before lighting: only the points Gouraud's triangles use are lit
   }
   draw.MarkNeeded();
-  draw.LightVertices(pointNormals);
+  draw.LightVertices(choice.PointNormals);
   if (mode == FLAT)
   {
     draw.LightFaces();
   }
-  if (edges)
+  if (choice.Edges)
   {
     this->Buffers.Edges.Widen(this->Buffers.Out.Clip, mesh.FaceOf, this->Target->Width,
       this->Target->Height, property->GetLineWidth(), ToVec(property->GetEdgeColor()));
   }
-  if (mode == ADAPTIVE && !shared)
+  if (mode == ADAPTIVE && !draw.Shared)
   {
     decide(); // reads the corners LightVertices() wrote
   }
   const auto t1 = Clock::now();
-  const Vertices vertices = shared
-    ? Vertices::FromPoints(mesh.Points.data(), draw.Vertices, transforms.ToClip)
+  const Vertices vertices = draw.Shared
+    ? Vertices::FromPoints(mesh.Points.data(), draw.Vertices, draw.T.ToClip)
     : Vertices::FromClip(this->Buffers.Out.Clip);
   PassShader shader = draw.Shader();
-  shader.Texture = colors.TexCoords && colors.PerPixel ? &colors.Texture : nullptr;
+  shader.Texture = draw.Colors.TexCoords && draw.Colors.PerPixel ? &draw.Colors.Texture : nullptr;
   PassShader::PixelCounts adaptivePixels(std::array<std::size_t, 2>{ 0, 0 });
   PassShader::Counts culledLights(std::size_t(0));
   shader.CulledLightEvaluations = &culledLights;
-  if (mode == ADAPTIVE)
-  {
-    shader.AdaptivePixels = &adaptivePixels;
-  }
+  shader.AdaptivePixels = mode == ADAPTIVE ? &adaptivePixels : nullptr;
   const Statistics stats = this->Raster.draw(*this->Target, vertices,
-    !shared ? this->Buffers.Triangles
-            : (draw.FaceIsTriangle() ? mesh.SharedByTriangle() : mesh.Shared),
+    !draw.Shared ? this->Buffers.Triangles
+                 : (draw.FaceIsTriangle() ? mesh.SharedByTriangle() : mesh.Shared),
     shader, draw.Raster);
   for (std::size_t culled : culledLights)
   {
