@@ -148,6 +148,11 @@ struct vtkPhongSoftwareRenderer::Internals
     return c;
   }
 
+  /// The frame's lights (into `lights`) and eye, as vtkRenderer places them, relative to the
+  /// frame's origin (in double, before float): a light 1e9 away or a scene 1e8 from the world
+  /// origin keep float's relative precision.
+  phong::Scene<float> SceneOf(vtkRenderer* renderer, const Frame& frame, const Settings& settings,
+    std::vector<phong::Light<float>>& lights);
   void DrawActor(const DrawItem& item, const Frame& frame, const phong::Scene<float>& scene,
     bool twoSided, const Settings& settings, Report& report);
   bool AdaptiveFallsBack(
@@ -465,6 +470,51 @@ void vtkPhongSoftwareRenderer::Internals::DrawTranslucent(const std::vector<cons
 }
 
 //------------------------------------------------------------------------------
+phong::Scene<float> vtkPhongSoftwareRenderer::Internals::SceneOf(vtkRenderer* renderer,
+  const Frame& frame, const Settings& settings, std::vector<phong::Light<float>>& lights)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  std::vector<vtkLight*> on;
+  vtkCollectionSimpleIterator lit;
+  renderer->GetLights()->InitTraversal(lit);
+  while (vtkLight* light = renderer->GetLights()->GetNextLight(lit))
+  {
+    if (light->GetSwitch())
+    {
+      on.push_back(light);
+    }
+  }
+  lights.clear();
+  for (vtkLight* light : on)
+  {
+    const phong::Light<double> l = vtkPhongScene::ConvertLight(light, camera);
+    phong::Light<float> f;
+    f.Positional = l.Positional;
+    f.Position = Vec3(l.Position - frame.Origin);
+    f.Direction = Vec3(l.Direction);
+    f.Color = Vec3(l.Color);
+    f.Attenuation = Vec3(l.Attenuation);
+    f.ConeAngle = float(l.ConeAngle);
+    f.Exponent = float(l.Exponent);
+    lights.push_back(f);
+    this->MayOverflow = this->MayOverflow || Overflows(l);
+  }
+  phong::Scene<float> scene;
+  scene.Lights = lights.data();
+  scene.NumberOfLights = lights.size();
+  scene.AmbientLight = ToVec(renderer->GetAmbient());
+  const phong::Viewer<double> eye = vtkPhongScene::ConvertCamera(camera, true);
+  scene.Eye.Local = true;
+  scene.Eye.Position = Vec3(eye.Position - frame.Origin);
+  scene.Eye.Direction = Vec3(eye.Direction);
+  scene.Model =
+    settings.BlinnPhong ? phong::SpecularModel::BlinnPhong : phong::SpecularModel::Phong;
+  scene.VTKHeadlightOnly =
+    settings.VTKCompatible && vtkPhongScene::IsHeadlightOnly(on.data(), int(on.size()));
+  return scene;
+}
+
+//------------------------------------------------------------------------------
 vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   vtkRenderer* renderer, int width, int height, const Settings& settings)
 {
@@ -487,46 +537,8 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   frame.Direction = glm::dvec3(dop[0], dop[1], dop[2]);
   frame.ViewRotation = glm::dmat3(ToGlm(camera->GetViewTransformMatrix()));
 
-  // Lights once per frame, as vtkRenderer places them, relative to the frame's origin (in
-  // double, before float): a light 1e9 away or a scene 1e8 from the world origin keep float's
-  // relative precision.
-  std::vector<vtkLight*> on;
-  vtkCollectionSimpleIterator lit;
-  renderer->GetLights()->InitTraversal(lit);
-  while (vtkLight* light = renderer->GetLights()->GetNextLight(lit))
-  {
-    if (light->GetSwitch())
-    {
-      on.push_back(light);
-    }
-  }
   std::vector<phong::Light<float>> lights;
-  for (vtkLight* light : on)
-  {
-    const phong::Light<double> l = vtkPhongScene::ConvertLight(light, camera);
-    phong::Light<float> f;
-    f.Positional = l.Positional;
-    f.Position = Vec3(l.Position - frame.Origin);
-    f.Direction = Vec3(l.Direction);
-    f.Color = Vec3(l.Color);
-    f.Attenuation = Vec3(l.Attenuation);
-    f.ConeAngle = float(l.ConeAngle);
-    f.Exponent = float(l.Exponent);
-    lights.push_back(f);
-    in.MayOverflow = in.MayOverflow || Overflows(l);
-  }
-  phong::Scene<float> scene;
-  scene.Lights = lights.data();
-  scene.NumberOfLights = lights.size();
-  scene.AmbientLight = ToVec(renderer->GetAmbient());
-  const phong::Viewer<double> eye = vtkPhongScene::ConvertCamera(camera, true);
-  scene.Eye.Local = true;
-  scene.Eye.Position = Vec3(eye.Position - frame.Origin);
-  scene.Eye.Direction = Vec3(eye.Direction);
-  scene.Model =
-    settings.BlinnPhong ? phong::SpecularModel::BlinnPhong : phong::SpecularModel::Phong;
-  scene.VTKHeadlightOnly =
-    settings.VTKCompatible && vtkPhongScene::IsHeadlightOnly(on.data(), int(on.size()));
+  const phong::Scene<float> scene = in.SceneOf(renderer, frame, settings, lights);
 
   in.Draws.Gather(renderer);
   report.Skipped = in.Draws.Skipped();
