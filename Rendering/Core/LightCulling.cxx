@@ -107,12 +107,61 @@ std::vector<ShadingCone> buildShadingCones(const glm::vec3* points, const glm::v
   return cones;
 }
 
+namespace
+{
+Prepared PrepareLight(const Light<float>& l, const glm::dmat3& inverse, const glm::dvec3& shift)
+{
+  Prepared p;
+  p.Dark = l.Color == glm::vec3(0.f);
+  p.Positional = l.Positional;
+  p.Position = glm::dvec3(l.Position);
+  p.Object = l.Positional ? inverse * (p.Position - shift)
+                          : glm::normalize(inverse * -glm::dvec3(l.Direction));
+  p.Spot = l.Positional && l.ConeAngle < 90 && glm::length(glm::dvec3(l.Direction)) > 0;
+  p.SpotAxis = p.Spot ? glm::normalize(glm::dvec3(l.Direction)) : glm::dvec3(0.0);
+  p.SpotLength = glm::length(glm::dvec3(l.Direction));
+  p.CosCone = std::cos(double(l.ConeAngle) * HalfPi / 90);
+  return p;
+}
+
+/// Whether the spot cone misses the sphere (centre, radius in the lighting frame): spotFactor()
+/// compares (p − L)/|p − L| · Direction (not renormalised) with cos(ConeAngle); its largest
+/// value over the sphere against that, with a margin.
+bool SpotMisses(const Prepared& l, const glm::dvec3& centre, double radius, double margin)
+{
+  const glm::dvec3 w = centre - l.Position;
+  const double d = glm::length(w);
+  const double closest =
+    d > radius ? std::max(0.0, angle(w / d, l.SpotAxis) - std::asin(radius / d) - margin) : 0.0;
+  return l.SpotLength * std::cos(closest) < l.CosCone - 1e-4;
+}
+
+/// Whether every normal of the cone faces away from the light at every point of its sphere
+/// (object space), for the cone's axis `axis` (−Axis: back fragments under two-sided lighting).
+bool FacesAway(const Prepared& l, const ShadingCone& c, const glm::dvec3& axis, double margin)
+{
+  glm::dvec3 toLight = l.Object;
+  double beta = 0;
+  if (l.Positional)
+  {
+    const glm::dvec3 v = l.Object - c.Center;
+    const double d = glm::length(v);
+    if (!(d > c.Radius))
+    {
+      return false; // the light is in the block's sphere
+    }
+    toLight = v / d;
+    beta = std::asin(c.Radius / d);
+  }
+  return angle(axis, toLight) > HalfPi + c.HalfAngle + beta + margin;
+}
+} // namespace
+
 bool cullLights(const std::vector<ShadingCone>& cones, const LightCullingInput& in,
   const std::uint8_t* skip, std::vector<std::uint32_t>& masks)
 {
   masks.assign(2 * cones.size(), 0);
   const glm::dmat3 a(in.ToLighting);
-  const glm::dvec3 shift(in.ToLighting[3]);
   const double det = glm::determinant(a);
   if (!(std::fabs(det) > 0) || !std::isfinite(det))
   {
@@ -128,17 +177,7 @@ bool cullLights(const std::vector<ShadingCone>& cones, const LightCullingInput& 
   std::vector<Prepared> lights(n);
   for (std::size_t i = 0; i < n; ++i)
   {
-    const Light<float>& l = in.Lights[i];
-    Prepared& p = lights[i];
-    p.Dark = l.Color == glm::vec3(0.f);
-    p.Positional = l.Positional;
-    p.Position = glm::dvec3(l.Position);
-    p.Object = l.Positional ? inverse * (p.Position - shift)
-                            : glm::normalize(inverse * -glm::dvec3(l.Direction));
-    p.Spot = l.Positional && l.ConeAngle < 90 && glm::length(glm::dvec3(l.Direction)) > 0;
-    p.SpotAxis = p.Spot ? glm::normalize(glm::dvec3(l.Direction)) : glm::dvec3(0.0);
-    p.SpotLength = glm::length(glm::dvec3(l.Direction));
-    p.CosCone = std::cos(double(l.ConeAngle) * HalfPi / 90);
+    lights[i] = PrepareLight(in.Lights[i], inverse, glm::dvec3(in.ToLighting[3]));
   }
   const double margin = in.Margin;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cones.size(), 256),
@@ -152,43 +191,16 @@ bool cullLights(const std::vector<ShadingCone>& cones, const LightCullingInput& 
         }
         const ShadingCone& c = cones[b];
         const glm::dvec3 centre = glm::dvec3(in.ToLighting * glm::dvec4(c.Center, 1.0));
-        const double radius = c.Radius * stretch;
+        const bool bounded = c.HalfAngle < HalfPi;
         std::uint32_t front = 0, back = 0;
         for (std::size_t i = 0; i < n; ++i)
         {
           const Prepared& l = lights[i];
-          bool bothSides = l.Dark;
-          if (l.Spot) // the cone misses the block's sphere: spotFactor() is 0 everywhere
-          {
-            // spotFactor() compares (p − L)/|p − L| · Direction (not renormalised) with
-            // cos(ConeAngle): its largest value over the sphere, against that with a margin.
-            const glm::dvec3 w = centre - l.Position;
-            const double d = glm::length(w);
-            const double closest = d > radius
-              ? std::max(0.0, angle(w / d, l.SpotAxis) - std::asin(radius / d) - margin)
-              : 0.0;
-            bothSides = bothSides || l.SpotLength * std::cos(closest) < l.CosCone - 1e-4;
-          }
-          bool frontAway = false, backAway = false;
-          if (!bothSides && c.HalfAngle < HalfPi)
-          {
-            glm::dvec3 toLight = l.Object;
-            double beta = 0;
-            bool known = true;
-            if (l.Positional)
-            {
-              const glm::dvec3 v = l.Object - c.Center;
-              const double d = glm::length(v);
-              known = d > c.Radius;
-              toLight = known ? v / d : v;
-              beta = known ? std::asin(c.Radius / d) : 0;
-            }
-            const double limit = HalfPi + c.HalfAngle + beta + margin;
-            frontAway = known && angle(c.Axis, toLight) > limit;
-            backAway = known && angle(in.TwoSided ? -c.Axis : c.Axis, toLight) > limit;
-          }
-          front |= std::uint32_t(bothSides || frontAway) << i;
-          back |= std::uint32_t(bothSides || backAway) << i;
+          const bool both = l.Dark || (l.Spot && SpotMisses(l, centre, c.Radius * stretch, margin));
+          front |= std::uint32_t(both || (bounded && FacesAway(l, c, c.Axis, margin))) << i;
+          back |= std::uint32_t(
+                    both || (bounded && FacesAway(l, c, in.TwoSided ? -c.Axis : c.Axis, margin)))
+            << i;
         }
         masks[2 * b] = front;
         masks[2 * b + 1] = back;
