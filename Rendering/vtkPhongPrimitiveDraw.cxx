@@ -44,6 +44,96 @@ bool ClipNear(End& a, End& b)
 }
 } // namespace
 
+namespace
+{
+/// The ends of primitive i of `d` (a point's twice), clipped to the near plane; false when
+/// nothing of it is drawn.
+bool MakeEnds(const PrimitiveDraw& d, std::size_t i, End e[2])
+{
+  const int per = d.What == PrimitiveDraw::SEGMENTS ? 2 : 1;
+  const vtkIdType cell = d.CellIds ? d.CellIds[i]
+    : d.FaceIds                    ? d.Mesh.CellOf[static_cast<std::size_t>(d.FaceIds[i])]
+                                   : -1;
+  for (int k = 0; k < per; ++k)
+  {
+    const std::uint32_t id = d.Ids[per * i + k];
+    const Vec3& p = d.Mesh.Points[id];
+    e[k].Clip = d.T.ToClip * glm::vec4(p, 1.f);
+    e[k].Point = p;
+    e[k].Normal =
+      d.Normals == PrimitiveDraw::POINT_NORMALS ? d.Mesh.Normals[id] : Vec3(0.f, 0.f, 1.f);
+    const vtkIdType colorId = d.Colors.CellFlag == 1 ? cell : static_cast<vtkIdType>(id);
+    e[k].Color = d.Colors(colorId);
+    e[k].Alpha = d.AlphaPass ? d.Colors.Alpha(colorId) : 1.f;
+  }
+  if (d.What == PrimitiveDraw::POINTS)
+  {
+    e[1] = e[0];
+    // OpenGL clips a point whose centre is outside the near plane.
+    return e[0].Clip.z + e[0].Clip.w >= 0.f && e[0].Clip.w > 0.f;
+  }
+  return ClipNear(e[0], e[1]);
+}
+
+/// VTK's wireframe normal (vtkOpenGLPolyDataMapper, no normals): with the line's view direction
+/// l, cross((l.y, −l.x, 0), l): perpendicular to l, facing the viewer (object space).
+Vec3 ViewFacingNormal(const PrimitiveDraw& d, const End e[2])
+{
+  const glm::dmat3 model(d.T.Model);
+  const glm::dvec3 l = d.ViewRotation * (model * glm::dvec3(e[1].Point - e[0].Point));
+  glm::dvec3 n(-l.x * l.z, -l.y * l.z, l.x * l.x + l.y * l.y);
+  n = glm::length(n) > 0.0 ? glm::normalize(n) : glm::dvec3(0, 0, 1);
+  return Vec3(glm::transpose(model) * (glm::transpose(d.ViewRotation) * n));
+}
+
+/// Appends the quad of ends e (corners 0..3: start −, end −, end +, start +; points: the
+/// square's corners), its sides offset by a (across) and b (along) in NDC, y moved by `tie`,
+/// depth by `depth`, as two triangles counter-clockwise on screen (front facing, as OpenGL
+/// treats lines and points).
+void AppendQuad(DrawBuffers& in, bool colors, bool alpha, const End e[2], const glm::vec2& a,
+  const glm::vec2& b, float tie, float depth, std::int32_t face)
+{
+  VertexOutputs& out = in.Out;
+  auto corner = [&](const End& end, float s, float t)
+  {
+    glm::vec4 c = end.Clip;
+    c.x += (s * a.x + t * b.x) * end.Clip.w;
+    c.y += (s * a.y + t * b.y + tie) * end.Clip.w;
+    c.z += depth * end.Clip.w;
+    out.Clip.push_back(c);
+    out.CornerPoints.push_back(end.Point);
+    out.CornerNormals.push_back(end.Normal);
+    if (colors)
+    {
+      out.FrontColors.push_back(end.Color);
+    }
+    if (alpha && colors)
+    {
+      out.Alpha.push_back(end.Alpha);
+    }
+  };
+  const std::uint32_t base = static_cast<std::uint32_t>(out.Clip.size());
+  corner(e[0], -1.f, -1.f);
+  corner(e[1], -1.f, 1.f);
+  corner(e[1], 1.f, 1.f);
+  corner(e[0], 1.f, -1.f);
+  const glm::vec2 p0 = glm::vec2(out.Clip[base]) / out.Clip[base].w;
+  const glm::vec2 p1 = glm::vec2(out.Clip[base + 1]) / out.Clip[base + 1].w;
+  const glm::vec2 p2 = glm::vec2(out.Clip[base + 2]) / out.Clip[base + 2].w;
+  const bool ccw = (p1.x - p0.x) * (p2.y - p0.y) - (p1.y - p0.y) * (p2.x - p0.x) > 0.f;
+  if (ccw)
+  {
+    in.Triangles.push_back({ { base, base + 1, base + 2 }, face });
+    in.Triangles.push_back({ { base, base + 2, base + 3 }, face });
+  }
+  else
+  {
+    in.Triangles.push_back({ { base, base + 2, base + 1 }, face });
+    in.Triangles.push_back({ { base, base + 3, base + 2 }, face });
+  }
+}
+} // namespace
+
 void PrimitiveDraw::Build()
 {
   VertexOutputs& out = this->In.Out;
@@ -60,7 +150,6 @@ void PrimitiveDraw::Build()
   out.CornerNormals.reserve(corners);
   out.FrontColors.reserve(this->Colors.Any() ? corners : 0);
   this->In.Triangles.reserve(2 * this->Count);
-  const int per = this->What == SEGMENTS ? 2 : 1;
   // Pixels → NDC: 2/W per pixel; the offsets are scaled by w to stay constant on screen.
   const glm::vec2 ndcPerPixel(2.f / float(this->Width), 2.f / float(this->Height));
   const float depth = 2.f * this->DepthOffset; // window depth → NDC
@@ -69,36 +158,12 @@ void PrimitiveDraw::Build()
   // opposite. One sub-pixel step down makes its choice Mesa's and moves nothing else there
   // (their edges are horizontal or vertical: every centre is a whole number of steps from them).
   const float step = -ndcPerPixel.y / float(1 << raster::Rasterizer::SubPixelBits);
-  const glm::dmat3 model(this->T.Model);
-  const glm::dmat3 toObjectNormal = glm::transpose(model); // inverse of the normal matrix
   for (std::size_t i = 0; i < this->Count; ++i)
   {
-    const vtkIdType cell = this->CellIds ? this->CellIds[i]
-      : this->FaceIds ? this->Mesh.CellOf[static_cast<std::size_t>(this->FaceIds[i])]
-                      : -1;
     End e[2];
-    for (int k = 0; k < per; ++k)
-    {
-      const std::uint32_t id = this->Ids[per * i + k];
-      const Vec3& p = this->Mesh.Points[id];
-      e[k].Clip = this->T.ToClip * glm::vec4(p, 1.f);
-      e[k].Point = p;
-      e[k].Normal = this->Normals == POINT_NORMALS ? this->Mesh.Normals[id] : Vec3(0.f, 0.f, 1.f);
-      const vtkIdType colorId = this->Colors.CellFlag == 1 ? cell : static_cast<vtkIdType>(id);
-      e[k].Color = this->Colors(colorId);
-      e[k].Alpha = this->AlphaPass ? this->Colors.Alpha(colorId) : 1.f;
-    }
-    if (this->What == POINTS)
-    {
-      e[1] = e[0];
-    }
-    else if (!ClipNear(e[0], e[1]))
+    if (!MakeEnds(*this, i, e))
     {
       continue;
-    }
-    if (this->What == POINTS && !(e[0].Clip.z + e[0].Clip.w >= 0.f && e[0].Clip.w > 0.f))
-    {
-      continue; // OpenGL clips a point whose centre is outside the near plane
     }
     // Screen direction, and the offset of the quad's sides (pixels, then NDC).
     const glm::vec2 sa = glm::vec2(e[0].Clip) / e[0].Clip.w / ndcPerPixel;
@@ -121,58 +186,13 @@ void PrimitiveDraw::Build()
     }
     if (this->Normals == VIEW_FACING && this->What == SEGMENTS)
     {
-      // VTK's wireframe normal (vtkOpenGLPolyDataMapper, no normals): with the line's view
-      // direction l, cross((l.y, −l.x, 0), l): perpendicular to l, facing the viewer.
-      const glm::dvec3 l = this->ViewRotation * (model * glm::dvec3(e[1].Point - e[0].Point));
-      glm::dvec3 n(-l.x * l.z, -l.y * l.z, l.x * l.x + l.y * l.y);
-      n = glm::length(n) > 0.0 ? glm::normalize(n) : glm::dvec3(0, 0, 1);
-      const Vec3 object(toObjectNormal * (glm::transpose(this->ViewRotation) * n));
-      e[0].Normal = e[1].Normal = object;
+      e[0].Normal = e[1].Normal = ViewFacingNormal(*this, e);
     }
-    const glm::vec2 a = side * ndcPerPixel, b = along * ndcPerPixel;
     const float grid = float(1 << raster::Rasterizer::SubPixelBits); // horizontal when snapped:
     const bool flat = std::nearbyint(sa.y * grid) == std::nearbyint(sb.y * grid);
     const float tie = this->What == POINTS || flat ? step : 0.f;
-    auto corner = [&](const End& end, float s, float t)
-    {
-      glm::vec4 c = end.Clip;
-      c.x += (s * a.x + t * b.x) * end.Clip.w;
-      c.y += (s * a.y + t * b.y + tie) * end.Clip.w;
-      c.z += depth * end.Clip.w;
-      out.Clip.push_back(c);
-      out.CornerPoints.push_back(end.Point);
-      out.CornerNormals.push_back(end.Normal);
-      if (this->Colors.Any())
-      {
-        out.FrontColors.push_back(end.Color);
-      }
-      if (this->AlphaPass && this->Colors.Any())
-      {
-        out.Alpha.push_back(end.Alpha);
-      }
-    };
-    // Corners 0..3: start −, end −, end +, start + (points: the square's corners).
-    const std::uint32_t base = static_cast<std::uint32_t>(out.Clip.size());
-    corner(e[0], -1.f, -1.f);
-    corner(e[1], -1.f, 1.f);
-    corner(e[1], 1.f, 1.f);
-    corner(e[0], 1.f, -1.f);
-    // Counter-clockwise on screen: front facing, as OpenGL treats lines and points.
-    const glm::vec2 p0 = glm::vec2(out.Clip[base]) / out.Clip[base].w;
-    const glm::vec2 p1 = glm::vec2(out.Clip[base + 1]) / out.Clip[base + 1].w;
-    const glm::vec2 p2 = glm::vec2(out.Clip[base + 2]) / out.Clip[base + 2].w;
-    const bool ccw = (p1.x - p0.x) * (p2.y - p0.y) - (p1.y - p0.y) * (p2.x - p0.x) > 0.f;
-    const std::int32_t face = static_cast<std::int32_t>(i);
-    if (ccw)
-    {
-      this->In.Triangles.push_back({ { base, base + 1, base + 2 }, face });
-      this->In.Triangles.push_back({ { base, base + 2, base + 3 }, face });
-    }
-    else
-    {
-      this->In.Triangles.push_back({ { base, base + 2, base + 1 }, face });
-      this->In.Triangles.push_back({ { base, base + 3, base + 2 }, face });
-    }
+    AppendQuad(this->In, this->Colors.Any(), this->AlphaPass, e, side * ndcPerPixel,
+      along * ndcPerPixel, tie, depth, static_cast<std::int32_t>(i));
   }
 }
 
