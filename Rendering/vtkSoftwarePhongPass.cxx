@@ -60,6 +60,10 @@ struct vtkSoftwarePhongPass::vtkInternals
   std::size_t WarnedSkippedFaces = 0; ///< the count the last warning gave
   std::size_t WarnedNaNPixels = 0;
 
+  void KeepStatistics(vtkSoftwarePhongPass& pass, const vtkPhongSoftwareRenderer::Report& report);
+  void WarnOnce(vtkSoftwarePhongPass& pass, const vtkPhongSoftwareRenderer::Report& report);
+  bool Present(vtkSoftwarePhongPass& pass, vtkRenderer* ren, int x, int y, int width, int height);
+
   /// The full-screen quad: colour from one texture, gl_FragDepth from the other.
   void InitQuad(vtkOpenGLRenderWindow* window)
   {
@@ -161,49 +165,79 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   // Everything the CPU does for the image (clear, vertex stage, rasterise, shade), not the upload.
   this->LastCPUTime =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  this->LastPreparationTime = report.PrepareMs;
-  this->LastNumberOfTriangles = static_cast<vtkIdType>(report.Triangles);
-  this->LastNumberOfTrianglesInSkippedBlocks =
-    static_cast<vtkIdType>(report.TrianglesInSkippedBlocks);
-  this->LastNumberOfRasterizedTriangles = static_cast<vtkIdType>(report.TrianglesRasterized);
-  this->LastNumberOfFragments = static_cast<vtkIdType>(report.Fragments);
-  this->LastNumberOfSegments = static_cast<vtkIdType>(report.Segments);
-  this->LastNumberOfPoints = static_cast<vtkIdType>(report.Points);
-  this->LastNumberOfTranslucentLayers = report.TranslucentLayers;
-  this->LastNumberOfCulledLightEvaluations = static_cast<vtkIdType>(report.LightEvaluationsCulled);
-  this->LastNumberOfAdaptiveGouraudTriangles =
-    static_cast<vtkIdType>(report.AdaptiveGouraudTriangles);
-  this->LastNumberOfAdaptivePhongTriangles = static_cast<vtkIdType>(report.AdaptivePhongTriangles);
-  this->LastNumberOfAdaptiveGouraudPixels = static_cast<vtkIdType>(report.AdaptiveGouraudPixels);
-  this->LastNumberOfAdaptivePhongPixels = static_cast<vtkIdType>(report.AdaptivePhongPixels);
-  this->LastAdaptiveDecisionTime = report.AdaptiveDecisionMs;
+  in.KeepStatistics(*this, report);
   in.Delegate->SetRenderedProps(report.RenderedActors);
+  in.WarnOnce(*this, report);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  if (in.Present(*this, ren, x, y, width, height))
+  {
+    this->LastUploadTime =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+  Prepare2DProps(ren);
+}
+
+void vtkSoftwarePhongPass::vtkInternals::KeepStatistics(
+  vtkSoftwarePhongPass& pass, const vtkPhongSoftwareRenderer::Report& report)
+{
+  pass.LastPreparationTime = report.PrepareMs;
+  pass.LastNumberOfTriangles = static_cast<vtkIdType>(report.Triangles);
+  pass.LastNumberOfTrianglesInSkippedBlocks =
+    static_cast<vtkIdType>(report.TrianglesInSkippedBlocks);
+  pass.LastNumberOfRasterizedTriangles = static_cast<vtkIdType>(report.TrianglesRasterized);
+  pass.LastNumberOfFragments = static_cast<vtkIdType>(report.Fragments);
+  pass.LastNumberOfSegments = static_cast<vtkIdType>(report.Segments);
+  pass.LastNumberOfPoints = static_cast<vtkIdType>(report.Points);
+  pass.LastNumberOfTranslucentLayers = report.TranslucentLayers;
+  pass.LastNumberOfCulledLightEvaluations = static_cast<vtkIdType>(report.LightEvaluationsCulled);
+  pass.LastNumberOfAdaptiveGouraudTriangles =
+    static_cast<vtkIdType>(report.AdaptiveGouraudTriangles);
+  pass.LastNumberOfAdaptivePhongTriangles = static_cast<vtkIdType>(report.AdaptivePhongTriangles);
+  pass.LastNumberOfAdaptiveGouraudPixels = static_cast<vtkIdType>(report.AdaptiveGouraudPixels);
+  pass.LastNumberOfAdaptivePhongPixels = static_cast<vtkIdType>(report.AdaptivePhongPixels);
+  pass.LastAdaptiveDecisionTime = report.AdaptiveDecisionMs;
+}
+
+/// One warning naming every prop left out and why, one for faces at non-finite points, one for
+/// NaN pixels: each again only when what it says changes (an interactive render would
+/// otherwise repeat them every frame).
+void vtkSoftwarePhongPass::vtkInternals::WarnOnce(
+  vtkSoftwarePhongPass& pass, const vtkPhongSoftwareRenderer::Report& report)
+{
+  vtkInternals& in = *this;
   if (report.SkippedProps && report.SkipReason != in.WarnedSkips)
   {
     // One warning naming every prop left out and why; again only when that list changes
     // (an interactive render would otherwise repeat it every frame).
-    vtkWarningMacro(
+    vtkWarningWithObjectMacro(&pass,
       "Left out of the image (drawn by neither the pass nor VTK): " << report.SkipReason << ".");
   }
   in.WarnedSkips = report.SkipReason;
   if (report.SkippedFaces != in.WarnedSkippedFaces && report.SkippedFaces)
   {
-    vtkWarningMacro(
+    vtkWarningWithObjectMacro(&pass,
       "Skipped " << report.SkippedFaces << " face(s) touching a non-finite (NaN or Inf) "
                  << "point; the rest is drawn. (Warned again only if the count changes.)");
   }
   in.WarnedSkippedFaces = report.SkippedFaces;
   if (report.NaNPixels && report.NaNPixels != in.WarnedNaNPixels)
   {
-    vtkWarningMacro(<< report.NaNPixels << " pixel(s) came out NaN and are drawn black: the "
-                    << "lighting overflows float (a light's intensity or attenuation, or a "
-                    << "material's coefficient × colour, beyond ~1e12); use smaller values.");
+    vtkWarningWithObjectMacro(
+      &pass, << report.NaNPixels << " pixel(s) came out NaN and are drawn black: the "
+             << "lighting overflows float (a light's intensity or attenuation, or a "
+             << "material's coefficient × colour, beyond ~1e12); use smaller values.");
   }
   in.WarnedNaNPixels = report.NaNPixels;
+}
 
-  // Upload: the colour bytes (rounded as an 8-bit framebuffer stores them, so the window holds
-  // exactly our bytes) and the depth as float.
-  const auto t0 = std::chrono::steady_clock::now();
+/// Upload: the colour bytes (rounded as an 8-bit framebuffer stores them, so the window holds
+/// exactly our bytes) and the depth as float, drawn by the quad into the viewport; false when
+/// nothing was drawn or it cannot be shown.
+bool vtkSoftwarePhongPass::vtkInternals::Present(
+  vtkSoftwarePhongPass& pass, vtkRenderer* ren, int x, int y, int width, int height)
+{
+  vtkInternals& in = *this;
   const phong::raster::Framebuffer& fb = in.Software.GetFramebuffer();
   // Only the rectangle the draws touched differs from the background vtkCameraPass already
   // cleared to (same colour, depth 1): upload and draw just that. The bytes were written by the
@@ -212,15 +246,15 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   const int rx0 = fb.MinX, ry0 = fb.MinY, rw = fb.MaxX - fb.MinX + 1, rh = fb.MaxY - fb.MinY + 1;
   if (rw <= 0 || rh <= 0)
   {
-    this->LastUploadTime = 0.0;
-    Prepare2DProps(ren);
-    return; // nothing drawn: the background vtkCameraPass cleared to is the image
+    pass.LastUploadTime = 0.0;
+    return false; // nothing drawn: the background vtkCameraPass cleared to is the image
   }
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!window)
   {
-    vtkErrorMacro("vtkSoftwarePhongPass needs an OpenGL render window to show its image.");
-    return;
+    vtkErrorWithObjectMacro(
+      &pass, "vtkSoftwarePhongPass needs an OpenGL render window to show its image.");
+    return false;
   }
   if (!in.Quad)
   {
@@ -232,8 +266,9 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   }
   if (!in.Quad->Program || !in.Quad->Program->GetCompiled())
   {
-    vtkErrorMacro("Could not build the shader program that shows the software image.");
-    return;
+    vtkErrorWithObjectMacro(
+      &pass, "Could not build the shader program that shows the software image.");
+    return false;
   }
   if (in.ColorTexture->GetHandle() && static_cast<int>(in.ColorTexture->GetWidth()) == width &&
     static_cast<int>(in.ColorTexture->GetHeight()) == height)
@@ -278,10 +313,7 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   in.Quad->Render();
   in.DepthTexture->Deactivate();
   in.ColorTexture->Deactivate();
-  this->LastUploadTime =
-    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-
-  Prepare2DProps(ren);
+  return true;
 }
 
 namespace
