@@ -258,26 +258,15 @@ struct PassShader
   /// A batch: the mode's branch once; VTK's headlight then four fragments at a time.
   void shade(const Fragment* f, int count, Vec3* colors) const
   {
-    if (this->Mode == ADAPTIVE)
+    if (this->AlphaOnly || this->Edges || this->SceneOfBlock)
     {
-      this->ShadeAdaptive(f, count, colors);
-      return;
-    }
-    if (this->AlphaOnly)
-    {
-      for (int j = 0; j < count; ++j)
-      {
-        colors[j] = Vec3(this->AlphaScale * this->FragmentAlpha(f[j]));
-      }
-      return;
-    }
-    if (this->Edges)
-    {
+      // One fragment at a time through operator() (opacities, edges, the block's lights, in
+      // that order), counting the light evaluations left out.
       std::size_t culled = 0;
       for (int j = 0; j < count; ++j)
       {
-        colors[j] = this->EdgedColor(f[j]);
-        culled += this->SceneOfBlock
+        colors[j] = (*this)(f[j]);
+        culled += this->SceneOfBlock && !this->AlphaOnly
           ? this->Lighting->Scene->NumberOfLights - this->SceneAt(f[j]).NumberOfLights
           : 0;
       }
@@ -287,17 +276,9 @@ struct PassShader
       }
       return;
     }
-    if (this->SceneOfBlock)
+    if (this->Mode == ADAPTIVE)
     {
-      std::size_t culled = 0;
-      for (int j = 0; j < count; ++j)
-      {
-        const phong::Scene<float>& scene = this->SceneAt(f[j]);
-        culled += this->Lighting->Scene->NumberOfLights - scene.NumberOfLights;
-        colors[j] = this->Lighting->Shade(this->WorldPoint(f[j]), this->WorldNormal(f[j]),
-          f[j].Front, this->ScalarColor(f[j]), scene);
-      }
-      this->CulledLightEvaluations->local() += culled;
+      this->ShadeAdaptive(f, count, colors);
       return;
     }
     if (this->Mode != PHONG || !this->Lighting->FrontHeadlight)

@@ -358,24 +358,38 @@ TEST_F(RenderTest, PassDraws_TranslucencyAsVTKsOrderIndependentPass)
     });
 }
 
+namespace
+{
+void DepthPeelingScene(vtkRenderer* r, int theta)
+{
+  r->UseDepthPeelingOn();
+  r->AddActor(SphereActor(0.3, 0, 0.45, theta));
+  vtkSmartPointer<vtkActor> a = SphereActor(-0.2, 0.1, 0.5, theta);
+  a->GetProperty()->SetOpacity(0.4);
+  a->GetProperty()->SetColor(0.2, 0.6, 1.0);
+  r->AddActor(a);
+  vtkSmartPointer<vtkActor> b = SphereActor(-0.45, -0.2, 0.35, theta);
+  b->GetProperty()->SetOpacity(0.7);
+  b->GetProperty()->SetColor(1.0, 0.5, 0.2);
+  r->AddActor(b);
+}
+} // namespace
+
 TEST_F(RenderTest, PassDraws_DepthPeelingBlendsSorted)
 {
   // The renderer's depth peeling (VTK 9.2: vtkDualDepthPeelingPass): every translucent
-  // fragment blended front to back, across actors, within the default 4 peels.
-  ExpectMatchesVTK("depth peeling",
-    [](vtkRenderer* r)
-    {
-      r->UseDepthPeelingOn();
-      r->AddActor(SphereActor(0.3, 0, 0.45));
-      vtkSmartPointer<vtkActor> a = SphereActor(-0.2, 0.1, 0.5);
-      a->GetProperty()->SetOpacity(0.4);
-      a->GetProperty()->SetColor(0.2, 0.6, 1.0);
-      r->AddActor(a);
-      vtkSmartPointer<vtkActor> b = SphereActor(-0.45, -0.2, 0.35);
-      b->GetProperty()->SetOpacity(0.7);
-      b->GetProperty()->SetColor(1.0, 0.5, 0.2);
-      r->AddActor(b);
-    });
+  // fragment blended front to back, across actors, within the default 4 peels. ADAPTIVE too
+  // (its opacities are written by the same alpha pass; its colours within 0.5/255 of PHONG's).
+  ExpectMatchesVTK("depth peeling", [](vtkRenderer* r) { DepthPeelingScene(r, 32); });
+  // Finer spheres: ADAPTIVE interpolates some faces (asserted), so its draws are ADAPTIVE's.
+  vtkNew<vtkSoftwarePhongPass> adaptive;
+  adaptive->SetShadingOverride(vtkSoftwarePhongPass::ADAPTIVE);
+  adaptive->SetAdaptiveTolerance(8.0 / 255);
+  ExpectMatchesVTK(
+    "depth peeling, adaptive", [](vtkRenderer* r) { DepthPeelingScene(r, 64); },
+    vtkSoftwarePhongPass::ADAPTIVE, 0.1, 1.3, adaptive);
+  EXPECT_GT(adaptive->GetLastNumberOfAdaptiveGouraudTriangles(), 0)
+    << adaptive->GetLastStatistics();
 }
 
 TEST_F(RenderTest, PassDraws_LookupTableAlphaPerFragment)
