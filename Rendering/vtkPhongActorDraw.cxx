@@ -394,43 +394,61 @@ void ActorDraw::LightFaces()
     });
 }
 
+namespace
+{
+/// What ADAPTIVE's bound reads of a draw: its triangles, their points and normals, and the
+/// maps to the lighting frame in double (converted once, not per triangle).
+struct DecisionInputs
+{
+  const std::vector<Triangle>& Triangles;
+  const Vec3* P;
+  const Vec3* N;
+  glm::dmat4 ToLighting;
+  glm::dmat3 NormalMatrix;
+
+  explicit DecisionInputs(const ActorDraw& d)
+    : Triangles(d.Shared ? d.Mesh.Shared : d.In.Triangles)
+    , P(d.Shared ? d.Mesh.Points.data() : d.In.Out.CornerPoints.data())
+    , N(d.Shared ? d.Mesh.Normals.data() : d.In.Out.CornerNormals.data())
+    , ToLighting(d.T.ToLighting)
+    , NormalMatrix(d.T.Normal)
+  {
+  }
+};
+
 /// ADAPTIVE: the bound for triangle t (vtkPhongAdaptiveBound.h) within the tolerance on each
 /// side that can be seen: 1, else 0.
-std::uint8_t ActorDraw::TriangleWithin(
-  std::size_t t, const adaptive::Evaluator& bound, double tolerance) const
+std::uint8_t TriangleWithin(const ActorDraw& d, const DecisionInputs& in, std::size_t t,
+  const adaptive::Evaluator& bound, double tolerance)
 {
-  if (!this->Lighting.Lighting)
+  if (!d.Lighting.Lighting)
   {
     return 1; // the unlit colour is constant
   }
-  const std::vector<Triangle>& triangles = this->Shared ? this->Mesh.Shared : this->In.Triangles;
-  const Vec3* P = this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data();
-  const Vec3* N = this->Shared ? this->Mesh.Normals.data() : this->In.Out.CornerNormals.data();
-  const glm::dmat4 toLighting(this->T.ToLighting);
-  const glm::dmat3 normalMatrix(this->T.Normal);
-  const Triangle& tri = triangles[t];
+  const Triangle& tri = in.Triangles[t];
   glm::dvec3 p[3], m[3];
   for (int k = 0; k < 3; ++k)
   {
-    p[k] = glm::dvec3(toLighting * glm::dvec4(glm::dvec3(P[tri.Index[k]]), 1.0));
-    m[k] = normalMatrix * glm::dvec3(N[tri.Index[k]]);
+    p[k] = glm::dvec3(in.ToLighting * glm::dvec4(glm::dvec3(in.P[tri.Index[k]]), 1.0));
+    m[k] = in.NormalMatrix * glm::dvec3(in.N[tri.Index[k]]);
   }
   adaptive::Patch patch;
   if (!adaptive::makePatch(p, m, patch))
   {
     return 0;
   }
-  double error = bound(this->Lighting.Front, patch);
-  if (this->BackFaces() && error <= tolerance)
+  double error = bound(d.Lighting.Front, patch);
+  if (d.BackFaces() && error <= tolerance)
   {
-    if (this->Lighting.TwoSided)
+    if (d.Lighting.TwoSided)
     {
       patch.N = patch.N.flipped();
     }
-    error = std::max(error, bound(this->Lighting.Back, patch));
+    error = std::max(error, bound(d.Lighting.Back, patch));
   }
   return error <= tolerance ? 1 : 0;
 }
+} // namespace
 
 /// ADAPTIVE, before deciding: the share of the drawn triangles' screen area (a sample of at
 /// most ~1K, every 8th or sparser, of the drawn blocks' triangles, weighted by its projected area;
@@ -438,8 +456,8 @@ std::uint8_t ActorDraw::TriangleWithin(
 /// triangles count too.
 double ActorDraw::InterpolatedShare(double tolerance) const
 {
-  const std::vector<Triangle>& triangles = this->Shared ? this->Mesh.Shared : this->In.Triangles;
-  const Vec3* P = this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data();
+  const DecisionInputs in(*this);
+  const std::vector<Triangle>& triangles = in.Triangles;
   adaptive::Evaluator bound{ this->Lighting.Scene, this->Lighting.VTKCompatible, tolerance };
   double within = 0, all = 0;
   const std::size_t stride = std::max<std::size_t>(8, triangles.size() / 1024); // ≤ ~1K samples
@@ -453,7 +471,7 @@ double ActorDraw::InterpolatedShare(double tolerance) const
     bool front = true;
     for (int k = 0; k < 3; ++k)
     {
-      const glm::vec4 c = this->T.ToClip * glm::vec4(P[triangles[t].Index[k]], 1.f);
+      const glm::vec4 c = this->T.ToClip * glm::vec4(in.P[triangles[t].Index[k]], 1.f);
       front = front && c.w > 0.f;
       s[k] = glm::vec2(c) / c.w;
     }
@@ -466,7 +484,7 @@ double ActorDraw::InterpolatedShare(double tolerance) const
       continue;
     }
     all += area;
-    within += this->TriangleWithin(t, bound, tolerance) ? area : 0.0;
+    within += TriangleWithin(*this, in, t, bound, tolerance) ? area : 0.0;
   }
   return all > 0 ? within / all : 0.0;
 }
@@ -476,7 +494,8 @@ double ActorDraw::InterpolatedShare(double tolerance) const
 /// all its triangles do. Triangles of skipped blocks are not examined (never drawn).
 void ActorDraw::Decide(double tolerance, vtkPhongSoftwareRenderer::Report& report)
 {
-  const std::vector<Triangle>& triangles = this->Shared ? this->Mesh.Shared : this->In.Triangles;
+  const DecisionInputs in(*this);
+  const std::vector<Triangle>& triangles = in.Triangles;
   const std::size_t nt = triangles.size();
   std::vector<std::uint8_t>& ok = this->In.TriangleOK;
   ok.assign(nt, 0);
@@ -486,7 +505,7 @@ void ActorDraw::Decide(double tolerance, vtkPhongSoftwareRenderer::Report& repor
     {
       const bool skipped =
         this->Raster.SkipBlocks && this->Raster.SkipBlocks[t >> Options::BlockShift];
-      ok[t] = skipped ? 2 : this->TriangleWithin(t, bound, tolerance); // 2: not drawn
+      ok[t] = skipped ? 2 : TriangleWithin(*this, in, t, bound, tolerance); // 2: not drawn
     });
   std::vector<std::uint8_t>& face = this->In.FaceOK;
   face.assign(this->Mesh.CellOf.size(), 1);

@@ -118,11 +118,6 @@ struct ScalarColors
 };
 
 /// The per-draw buffers, kept between draws (no reallocation per frame).
-namespace adaptive
-{
-struct Evaluator; // vtkPhongAdaptiveBound.h
-}
-
 struct DrawBuffers
 {
   VertexOutputs Out;
@@ -207,8 +202,6 @@ struct ActorDraw
   void LightFaces();
   void Decide(double tolerance, vtkPhongSoftwareRenderer::Report& report);
   double InterpolatedShare(double tolerance) const;
-  std::uint8_t TriangleWithin(
-    std::size_t t, const adaptive::Evaluator& bound, double tolerance) const;
   PassShader Shader() const;
 };
 
