@@ -357,37 +357,35 @@ void ActorDraw::LightFaces()
       {
         return;
       }
+      Vec3 color = this->Colors.CellFlag == 1 ? this->Colors(this->Mesh.CellOf[f])
+                                              : Vec3(this->Colors.Any() ? 0.f : 1.f);
+      float alpha = this->AlphaPass && this->Colors.CellFlag == 1
+        ? this->Colors.Alpha(this->Mesh.CellOf[f])
+        : 1.f;
+      if (this->Colors.CellFlag != 1 && this->Colors.Any())
+      {
+        // Point colours (and, for the alpha pass, opacities): their mean over the face (one
+        // colour per face, like its lighting).
+        const long long b = this->Mesh.FaceOffsets[f], e = this->Mesh.FaceOffsets[f + 1];
+        alpha = this->AlphaPass ? 0.f : alpha;
+        for (long long k = b; k < e; ++k)
+        {
+          color += this->Colors(this->Mesh.FacePoints[k]) / float(e - b);
+          alpha +=
+            this->AlphaPass ? this->Colors.Alpha(this->Mesh.FacePoints[k]) / float(e - b) : 0.f;
+        }
+      }
+      if (this->AlphaPass)
+      {
+        this->In.FaceAlpha[f] = alpha;
+        return; // the alpha pass reads no colour
+      }
       const double* c = &this->Mesh.Faces.Centroids[3 * f];
       const double* n = &this->Mesh.Faces.Normals[3 * f];
       const glm::vec3 centred(glm::dvec3(c[0], c[1], c[2]) - this->Mesh.Centre);
       const Vec3 p = position ? Vec3(this->T.ToLighting * glm::vec4(centred, 1.f)) : Vec3(0.f);
       const Vec3 normal =
         phong::safeNormalize(this->T.Normal * Vec3(float(n[0]), float(n[1]), float(n[2])));
-      Vec3 color = this->Colors.CellFlag == 1 ? this->Colors(this->Mesh.CellOf[f])
-                                              : Vec3(this->Colors.Any() ? 0.f : 1.f);
-      if (this->Colors.CellFlag != 1 && this->Colors.Any())
-      {
-        // Point colours: their mean over the face (one colour per face, like its lighting).
-        const long long b = this->Mesh.FaceOffsets[f], e = this->Mesh.FaceOffsets[f + 1];
-        for (long long k = b; k < e; ++k)
-        {
-          color += this->Colors(this->Mesh.FacePoints[k]) / float(e - b);
-        }
-      }
-      if (this->AlphaPass)
-      {
-        float alpha = this->Colors.CellFlag == 1 ? this->Colors.Alpha(this->Mesh.CellOf[f]) : 1.f;
-        if (this->Colors.CellFlag != 1 && this->Colors.Any())
-        {
-          const long long b = this->Mesh.FaceOffsets[f], e = this->Mesh.FaceOffsets[f + 1];
-          alpha = 0.f;
-          for (long long k = b; k < e; ++k)
-          {
-            alpha += this->Colors.Alpha(this->Mesh.FacePoints[k]) / float(e - b);
-          }
-        }
-        this->In.FaceAlpha[f] = alpha;
-      }
       faceColors[2 * f] = this->Lighting.Shade(p, normal, true, color);
       faceColors[2 * f + 1] =
         this->BackFaces() ? this->Lighting.Shade(p, normal, false, color) : Vec3(0.f);

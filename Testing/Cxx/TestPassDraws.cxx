@@ -21,6 +21,7 @@
 #include "vtkOutlineFilter.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
+#include "vtkPointDataToCellData.h"
 #include "vtkPointSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPropAssembly.h"
@@ -398,10 +399,11 @@ TEST_F(RenderTest, PassDraws_LookupTableAlphaPerFragment)
   // opacity: point scalars through a lookup table whose alpha runs 0.15 → 1 (interpolated per
   // fragment, and looked up per pixel with InterpolateScalarsBeforeMapping), in front of an
   // opaque sphere.
-  // The actor's opacity multiplies the colours' (VTK maps them with alpha 1).
-  const char* names[3] = { "lookup-table alpha", "lookup-table alpha, by texture",
-    "lookup-table alpha, actor opacity 0.6" };
-  for (int variant = 0; variant < 3; ++variant)
+  // The actor's opacity multiplies the colours' (VTK maps them with alpha 1). Flat shading with
+  // cell scalars takes each face's opacity.
+  const char* names[4] = { "lookup-table alpha", "lookup-table alpha, by texture",
+    "lookup-table alpha, actor opacity 0.6", "lookup-table alpha, flat, cell scalars" };
+  for (int variant = 0; variant < 4; ++variant)
   {
     const bool texture = variant == 1;
     ExpectMatchesVTK(names[variant],
@@ -421,13 +423,21 @@ TEST_F(RenderTest, PassDraws_LookupTableAlphaPerFragment)
         lut->SetHueRange(0.6, 0.0);
         lut->SetAlphaRange(0.15, 1.0);
         lut->Build();
+        vtkNew<vtkPointDataToCellData> cells; // the scalars only: no cell normals
+        cells->SetInputConnection(e->GetOutputPort());
+        cells->ProcessAllArraysOff();
+        cells->AddPointDataArray("Elevation");
         vtkNew<vtkPolyDataMapper> m;
-        m->SetInputConnection(e->GetOutputPort());
+        m->SetInputConnection(variant == 3 ? cells->GetOutputPort() : e->GetOutputPort());
         m->SetLookupTable(lut);
         m->SetInterpolateScalarsBeforeMapping(texture);
         vtkNew<vtkActor> a;
         a->SetMapper(m);
         a->GetProperty()->SetOpacity(variant == 2 ? 0.6 : 1.0);
+        if (variant == 3)
+        {
+          a->GetProperty()->SetInterpolationToFlat();
+        }
         r->AddActor(a);
       });
   }
