@@ -131,8 +131,8 @@ struct vtkPhongSoftwareRenderer::Internals
     return o;
   }
   void DrawTranslucent(const std::vector<const DrawItem*>& items, const Frame& frame,
-    const phong::Scene<float>& scene, bool twoSided, Settings settings, bool sorted,
-    Report& report);
+    const std::vector<bool>& colourAlpha, const phong::Scene<float>& scene, bool twoSided,
+    Settings settings, bool sorted, Report& report);
   std::vector<vtkIdType> PointCells; ///< cell of each segment end, drawn as points
 
   const MeshCache& Mesh(vtkPolyData* pd, double& prepareMs)
@@ -428,8 +428,8 @@ void vtkPhongSoftwareRenderer::Internals::Rasterize(
 /// renderer's depth peeling), then blended over the opaque image (vtkPhongTranslucency.h).
 /// Back faces show through: none is skipped.
 void vtkPhongSoftwareRenderer::Internals::DrawTranslucent(const std::vector<const DrawItem*>& items,
-  const Frame& frame, const phong::Scene<float>& scene, bool twoSided, Settings settings,
-  bool sorted, Report& report)
+  const Frame& frame, const std::vector<bool>& colourAlpha, const phong::Scene<float>& scene,
+  bool twoSided, Settings settings, bool sorted, Report& report)
 {
   if (items.empty())
   {
@@ -442,8 +442,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawTranslucent(const std::vector<cons
   {
     layered[k].Opacity = float(std::max(items[k]->Opacity, 0.0));
     // Colours with alpha below 1: each fragment's opacity from a second draw of each layer.
-    layered[k].PerFragment =
-      this->TranslucentColors(ScalarColors(items[k]->Mapper, items[k]->Data), items[k]->Data);
+    layered[k].PerFragment = colourAlpha[k];
   }
   const int rendered = report.RenderedActors;
   Report ignored; // (an alpha pass draws the same fragments again: counted once)
@@ -462,10 +461,10 @@ void vtkPhongSoftwareRenderer::Internals::DrawTranslucent(const std::vector<cons
   this->AlphaScale = 1.f;
   report.RenderedActors = rendered + static_cast<int>(items.size());
   report.TranslucentLayers += layers;
-  if (this->Layers.Capped())
+  for (std::size_t k : this->Layers.Capped())
   {
-    report.Skipped.push_back("translucent geometry with more than 64 depth layers (the layers "
-                             "beyond are left out)");
+    report.Skipped.push_back(std::string(items[k]->Actor->GetClassName()) +
+      " (translucent with more than 64 depth layers: the layers beyond are left out)");
   }
 }
 
@@ -544,20 +543,23 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   report.Skipped = in.Draws.Skipped();
   // VTK's order: the opaque draws, then the translucent ones over them.
   std::vector<const DrawItem*> translucent;
+  std::vector<bool> colourAlpha; ///< of each translucent item: its colours have alpha below 1
   const bool twoSided = renderer->GetTwoSidedLighting() != 0;
   for (const DrawItem& item : in.Draws.Items())
   {
     // Translucent: the actor's (or block's) opacity, or its colours' (VTK then draws the
     // actor in the translucent pass too).
-    if (item.Opacity < 1.0 || in.TranslucentColors(ScalarColors(item.Mapper, item.Data), item.Data))
+    const bool alpha = in.TranslucentColors(ScalarColors(item.Mapper, item.Data), item.Data);
+    if (item.Opacity < 1.0 || alpha)
     {
       translucent.push_back(&item);
+      colourAlpha.push_back(alpha);
       continue;
     }
     in.DrawActor(item, frame, scene, twoSided, settings, report);
   }
-  in.DrawTranslucent(
-    translucent, frame, scene, twoSided, settings, renderer->GetUseDepthPeeling() != 0, report);
+  in.DrawTranslucent(translucent, frame, colourAlpha, scene, twoSided, settings,
+    renderer->GetUseDepthPeeling() != 0, report);
   JoinReasons(report);
   in.FB.finishClear(); // when nothing was drawn, the first draw having done it otherwise
   if (in.MayOverflow)

@@ -41,7 +41,7 @@ int TranslucentLayers::DrawAll(raster::Framebuffer& fb, const std::vector<Item>&
 {
   fb.finishClear(); // the opaque image and depth, complete
   this->Begin(fb, sorted);
-  this->WasCapped = false;
+  this->CappedItems.clear();
   int layers = 0;
   if (sorted)
   {
@@ -63,7 +63,10 @@ int TranslucentLayers::DrawAll(raster::Framebuffer& fb, const std::vector<Item>&
         break;
       }
     }
-    this->WasCapped = layers == maxLayers;
+    for (std::size_t k = 0; layers == maxLayers && k < items.size(); ++k)
+    {
+      this->CappedItems.push_back(k);
+    }
   }
   for (std::size_t k = 0; !sorted && k < items.size(); ++k)
   {
@@ -82,7 +85,10 @@ int TranslucentLayers::DrawAll(raster::Framebuffer& fb, const std::vector<Item>&
         break;
       }
     }
-    this->WasCapped = this->WasCapped || layer == maxLayers;
+    if (layer == maxLayers)
+    {
+      this->CappedItems.push_back(k);
+    }
   }
   this->Composite(fb);
   return layers;

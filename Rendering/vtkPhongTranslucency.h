@@ -47,11 +47,14 @@ public:
   /// Returns the layers drawn; at most maxLayers per item (order-independent) or in all.
   int DrawAll(raster::Framebuffer& fb, const std::vector<Item>& items, bool sorted, int maxLayers,
     const Draw& draw);
-  /// Whether the last DrawAll() stopped at maxLayers with fragments left.
-  bool Capped() const { return this->WasCapped; }
+  /// The items the last DrawAll() stopped peeling at maxLayers with fragments left (sorted:
+  /// all of them).
+  const std::vector<std::size_t>& Capped() const { return this->CappedItems; }
 
+private:
+  // The steps DrawAll() takes.
   /// Starts a frame's translucent draws over `opaque` (sizes and clears the sums).
-  void Begin(const raster::Framebuffer& opaque, bool sorted = false);
+  void Begin(const raster::Framebuffer& opaque, bool sorted);
   /// Starts peeling one draw: nothing is peeled yet.
   void BeginDraw();
   /// The scratch framebuffer for the next layer: the opaque depth, no colour.
@@ -63,14 +66,14 @@ public:
   raster::Framebuffer& AlphaLayer();
   /// Adds the layer just drawn with opacity `alpha` (times the alpha layer's, per pixel, when
   /// `perFragment`) and peels it; false when it was empty.
-  bool Accumulate(float alpha, bool perFragment = false);
+  bool Accumulate(float alpha, bool perFragment);
   /// Blends the sums over `fb` (Color and Bytes); its depth is left as it is.
   void Composite(raster::Framebuffer& fb) const;
 
-private:
   const raster::Framebuffer* Opaque = nullptr;
   raster::Framebuffer Scratch, AlphaScratch;
-  bool AlphaStarted = false, Sorted = false, WasCapped = false;
+  bool AlphaStarted = false, Sorted = false;
+  std::vector<std::size_t> CappedItems;
   std::vector<float> Sum, Alpha, Transmit, PeelDepth; ///< Σαc (3 per pixel), Σα, Π(1−α)
   int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1;       ///< pixels with a fragment
 };
