@@ -303,6 +303,9 @@ void ActorDraw::LightVertices(vtkDataArray* pointNormals)
   {
     return;
   }
+  // Without point normals VTK's shader takes each triangle's own plane (dFdx × dFdy), not the
+  // polygon's: they differ on non-planar polygons (the mesh cache keeps them, built once).
+  const Vec3* own = pointNormals ? nullptr : this->Mesh.TriangleNormals().data();
   ParallelFor(nTriangles,
     [&](std::size_t t)
     {
@@ -310,19 +313,10 @@ void ActorDraw::LightVertices(vtkDataArray* pointNormals)
       Triangle& tri = this->In.Triangles[t];
       tri.Face = this->FaceIsTriangle() ? static_cast<std::int32_t>(t) : face;
       const std::uint32_t* c = &this->Mesh.Corners[3 * t];
-      // Without point normals VTK's shader takes each triangle's own plane (dFdx × dFdy), not
-      // the polygon's: they differ on non-planar polygons. The face's normal stands in for a
-      // degenerate triangle.
-      Vec3 own = glm::cross(P[c[1]] - P[c[0]], P[c[2]] - P[c[0]]);
-      if (!pointNormals && !(glm::dot(own, own) > 0.f))
-      {
-        const double* fn = &this->Mesh.Faces.Normals[3 * static_cast<std::size_t>(face)];
-        own = Vec3(float(fn[0]), float(fn[1]), float(fn[2]));
-      }
       for (int k = 0; k < 3; ++k)
       {
         const std::size_t point = c[k];
-        const Vec3 n = pointNormals ? N[point] : own;
+        const Vec3 n = pointNormals ? N[point] : own[t];
         const vtkIdType colorId =
           this->Colors.CellFlag == 1 ? this->Mesh.CellOf[face] : static_cast<vtkIdType>(point);
         const Vec3 color = this->Colors(colorId);
