@@ -10,7 +10,6 @@ bool BlockLights::Build(const std::vector<raster::ShadingCone>& cones,
   const phong::Scene<float>& scene, const glm::mat4& toLighting, bool twoSided,
   const std::uint8_t* skip)
 {
-  this->CulledPairs = 0;
   raster::LightCullingInput in;
   in.Lights = scene.Lights;
   in.NumberOfLights = scene.NumberOfLights;
@@ -46,13 +45,6 @@ bool BlockLights::Build(const std::vector<raster::ShadingCone>& cones,
       this->Lights.push_back(std::move(kept));
     }
     this->SceneOf[k] = found->second;
-    if (!skip || !skip[k / 2])
-    {
-      for (std::uint32_t m = mask; m; m &= m - 1)
-      {
-        ++this->CulledPairs;
-      }
-    }
   }
   this->Scenes.assign(this->Lights.size(), scene);
   for (std::size_t s = 0; s < this->Scenes.size(); ++s)

@@ -25,7 +25,6 @@ struct BlockLights
 {
   std::vector<phong::Scene<float>> Scenes; ///< one per distinct subset
   std::vector<std::uint16_t> SceneOf;      ///< 2 per block: front, back
-  std::size_t CulledPairs = 0;             ///< (block, side, light) triples left out
 
   /// Decides the subsets for a draw of the cones' blocks (skip: blocks not drawn, may be
   /// null); false (and nothing to use) when no light can be left out anywhere.
