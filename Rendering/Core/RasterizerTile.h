@@ -176,6 +176,10 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
     }
     n = 0;
   };
+  // Neighbouring pixels mostly show the same triangle: resolve it once per run of them.
+  Ref last = None;
+  Resolved r{};
+  float invW[3] = { 0.f, 0.f, 0.f };
   for (int y = tb.MinY; y <= tb.MaxY; ++y)
   {
     for (int x = tb.MinX; x <= tb.MaxX; ++x)
@@ -186,10 +190,18 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
       {
         continue; // no fragment of this draw is visible here
       }
-      const Resolved r = this->resolve(ref, triangles);
+      if (ref != last)
+      {
+        last = ref;
+        r = this->resolve(ref, triangles);
+        for (int k = 0; k < 3; ++k)
+        {
+          invW[k] = r.Q[k]->InvW;
+        }
+      }
       // Perspective-correct weights: screen-space barycentrics over w, renormalised.
       const float l0 = tb.L0[i], l1 = tb.L1[i], l2 = 1.0f - l0 - l1;
-      const float w0 = l0 * r.Q[0]->InvW, w1 = l1 * r.Q[1]->InvW, w2 = l2 * r.Q[2]->InvW;
+      const float w0 = l0 * invW[0], w1 = l1 * invW[1], w2 = l2 * invW[2];
       const float norm = 1.0f / (w0 + w1 + w2);
       const float p0 = w0 * norm, p1 = w1 * norm, p2 = 1.0f - p0 - p1;
       Fragment& frag = f[n];
@@ -197,7 +209,11 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
       frag.Front = r.Front;
       if (!r.ClippedIn)
       {
-        std::copy(r.Index, r.Index + 3, frag.Index);
+        // One index at a time: a copy of the three as wider words would read what resolve()
+        // just stored as 32-bit words, which the store buffer cannot forward (a stall a pixel).
+        frag.Index[0] = r.Index[0];
+        frag.Index[1] = r.Index[1];
+        frag.Index[2] = r.Index[2];
         frag.Weight[0] = p0;
         frag.Weight[1] = p1;
         frag.Weight[2] = p2;
