@@ -123,17 +123,19 @@ inline BoxLanes pixelBoxLanes(
   return b;
 }
 
-/// Up to four such triangles side by side, one per SSE lane, in submission order.
+/// Up to four (SSE2) or eight (AVX2, CoverageAVX2.h) such triangles side by side, one per
+/// lane, in submission order.
 struct QuadBatch
 {
-  static constexpr int Lanes = 4;
+  static constexpr int MaxLanes = 8;
+  int Lanes = 4; ///< the batch is full at this count: 4, or 8 with AVX2
   /// Window coordinates of the (counter-clockwise) vertices. Stale lanes keep old values.
-  alignas(16) std::int32_t X[3][Lanes] = {}, Y[3][Lanes] = {};
-  alignas(16) float Z[3][Lanes] = {};
-  Rasterizer::Ref Ref[Lanes] = {};
+  alignas(32) std::int32_t X[3][MaxLanes] = {}, Y[3][MaxLanes] = {};
+  alignas(32) float Z[3][MaxLanes] = {};
+  Rasterizer::Ref Ref[MaxLanes] = {};
   int Count = 0;
   /// Set by coverQuads(): each lane's box, [X0, X0 + W) × [Y0, Y0 + H).
-  alignas(16) std::int32_t X0[Lanes], Y0[Lanes], W[Lanes], H[Lanes];
+  alignas(32) std::int32_t X0[MaxLanes], Y0[MaxLanes], W[MaxLanes], H[MaxLanes];
 
   void add(Rasterizer::Ref ref, const Rasterizer::Screen& a, const Rasterizer::Screen& b,
     const Rasterizer::Screen& c)
@@ -150,7 +152,7 @@ struct QuadBatch
   }
 };
 
-/// The covered samples of a batch: for each lane in order, each covered centre of its box
+/// The covered samples of a four-lane batch: for each lane in order, each covered centre of its box
 /// (clamped to the tile [tx0, tx1] × [ty0, ty1]), emit(lane, x, y, l0, l1, z) with the
 /// screen-space barycentrics and depth coverBox()'s caller computes from the same exact
 /// values by the same operations. Empties the batch.

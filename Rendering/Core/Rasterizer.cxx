@@ -2,6 +2,7 @@
 #include "Rasterizer.h"
 
 #include "Coverage.h"
+#include "CoverageAVX2.h"
 #include "Projection.h"
 #include "SetupLanes.h"
 
@@ -10,6 +11,8 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cstdlib>
 
 // The per-triangle lambdas of the hot loops are called from two places each; GCC stops
 // inlining them once they grow, at a cost of a call and spills per triangle.
@@ -79,6 +82,31 @@ void clipPolygon(std::vector<Rasterizer::ClippedVertex>& poly,
   poly.swap(scratch);
 }
 } // namespace
+
+namespace
+{
+/// AVX2 where the processor has it, unless PHONG_NO_AVX2 is set (to compare, or to rule it out).
+std::atomic<bool>& AVX2Allowed()
+{
+  static std::atomic<bool> allowed(std::getenv("PHONG_NO_AVX2") == nullptr);
+  return allowed;
+}
+} // namespace
+
+bool Rasterizer::UsesAVX2()
+{
+#ifdef PHONG_RASTER_AVX2_COVERAGE
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has && AVX2Allowed().load(std::memory_order_relaxed);
+#else
+  return false;
+#endif
+}
+
+void Rasterizer::AllowAVX2(bool allow)
+{
+  AVX2Allowed().store(allow);
+}
 
 void Rasterizer::planProjection(
   const Vertices& vertices, std::size_t triangles, const Options& options)
@@ -432,12 +460,25 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
   // Tiny triangles (QuadBit) wait in a batch of four and go through coverQuads() together; any
   // other triangle first flushes the batch, so samples still reach store() in submission order.
   detail::QuadBatch quads;
+#ifdef PHONG_RASTER_AVX2_COVERAGE
+  const bool wide = UsesAVX2();
+  quads.Lanes = wide ? 8 : 4;
+#endif
   auto flushQuads = [&]()
   {
     unsigned visible = 0;
-    detail::coverQuads(quads, tx0, ty0, tx1, ty1,
-      [&](int lane, int x, int y, float l0, float l1, float z)
-      { visible |= store(quads.Ref[lane], x, y, l0, l1, z) ? 1u << lane : 0u; });
+    auto emit = [&](int lane, int x, int y, float l0, float l1, float z)
+    { visible |= store(quads.Ref[lane], x, y, l0, l1, z) ? 1u << lane : 0u; };
+#ifdef PHONG_RASTER_AVX2_COVERAGE
+    if (wide)
+    {
+      detail::coverQuadsAVX2(quads, tx0, ty0, tx1, ty1, emit);
+    }
+    else
+#endif
+    {
+      detail::coverQuads(quads, tx0, ty0, tx1, ty1, emit);
+    }
     for (; visible; visible &= visible - 1)
     {
       const int lane = __builtin_ctz(visible);
@@ -459,7 +500,7 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
         const bool back = (ref & BackBit) != 0; // counter-clockwise for the edge functions
         quads.add(
           ref, projected[v[0]], projected[back ? v[2] : v[1]], projected[back ? v[1] : v[2]]);
-        if (quads.Count == detail::QuadBatch::Lanes)
+        if (quads.Count == quads.Lanes)
         {
           flushQuads();
         }

@@ -189,6 +189,12 @@ public:
     return this->draw(fb, Vertices::FromClip(clip), triangles, shader, options);
   }
 
+  /// Whether draws cover tiny triangles eight at a time in AVX2 lanes (chosen at run time: a
+  /// processor with AVX2, unless the environment sets PHONG_NO_AVX2 or AllowAVX2(false) was
+  /// called) rather than four at a time in SSE2. The image is the same bit for bit.
+  static bool UsesAVX2();
+  static void AllowAVX2(bool allow);
+
   static constexpr int TileShift = 6, TileSize = 1 << TileShift;
   static constexpr int ShadeBatch = 64; ///< fragments per shade() call
   static constexpr int SubPixelBits = 8;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <random>
 
 using namespace phong::raster;
@@ -47,16 +48,12 @@ std::vector<Tri> RandomTriangles(int n, unsigned seed)
   }
   return tris;
 }
-} // namespace
 
-TEST(TinyTriangles, MatchABruteForceReference)
+/// The draw of `tris`, with AVX2 lanes allowed or not (Rasterizer::UsesAVX2()).
+Framebuffer DrawTiny(const std::vector<Tri>& tris, bool avx2)
 {
-  const std::vector<Tri> tris = RandomTriangles(6000, 7);
   // Clip coordinates that project exactly onto the sub-pixel positions: x / (W·256) is exact.
   const raster_reference::Draw draw = raster_reference::MakeDraw(tris, W, H);
-  const std::vector<glm::vec4>& clip = draw.Clip;
-  const std::vector<glm::vec3>& position = draw.Position;
-  const std::vector<Triangle>& triangles = draw.Triangles;
   Framebuffer fb;
   Framebuffer::Planes planes;
   planes.Hits = planes.Faces = true;
@@ -64,34 +61,64 @@ TEST(TinyTriangles, MatchABruteForceReference)
   fb.clear(glm::vec3(-1.f));
   Options o;
   o.CountHits = true;
+  const bool before = Rasterizer::UsesAVX2();
+  Rasterizer::AllowAVX2(avx2);
   Rasterizer r;
   const Statistics stats =
-    r.draw(fb, clip, triangles, raster_reference::PositionShader{ &position }, o);
+    r.draw(fb, draw.Clip, draw.Triangles, raster_reference::PositionShader{ &draw.Position }, o);
+  Rasterizer::AllowAVX2(before);
   EXPECT_EQ(stats.TrianglesIn, tris.size());
+  return fb;
+}
+} // namespace
 
-  std::size_t covered = 0, checked = 0;
-  for (int y = 0; y < H; ++y)
+TEST(TinyTriangles, MatchABruteForceReference)
+{
+  const std::vector<Tri> tris = RandomTriangles(6000, 7);
+  for (bool avx2 : { false, true }) // four SSE2 lanes, and eight AVX2 lanes where the CPU has them
   {
-    for (int x = 0; x < W; ++x)
+    SCOPED_TRACE(avx2 ? "AVX2 allowed" : "SSE2");
+    const Framebuffer fb = DrawTiny(tris, avx2);
+    std::size_t covered = 0, checked = 0;
+    for (int y = 0; y < H; ++y)
     {
-      const raster_reference::Pixel ref = raster_reference::Reference(tris, x, y);
-      const int hits = ref.Hits, winner = ref.Winner;
-      const float best = ref.Depth;
-      const std::size_t p = static_cast<std::size_t>(y) * W + x;
-      ASSERT_EQ(fb.Hits[p], hits) << "pixel " << x << "," << y;
-      ASSERT_EQ(fb.Face[p], winner) << "pixel " << x << "," << y;
-      if (winner >= 0)
+      for (int x = 0; x < W; ++x)
       {
-        ++covered;
-        // Depths of one triangle are equal at its corners: within float rounding of it.
-        EXPECT_NEAR(fb.Depth[p], best, 1e-6f);
-        // Affine (w = 1) interpolation of the window position gives the pixel centre.
-        EXPECT_NEAR(fb.Color[3 * p], x + 0.5f, 2e-3f) << x << "," << y;
-        EXPECT_NEAR(fb.Color[3 * p + 1], y + 0.5f, 2e-3f) << x << "," << y;
-        ++checked;
+        const raster_reference::Pixel ref = raster_reference::Reference(tris, x, y);
+        const std::size_t p = static_cast<std::size_t>(y) * W + x;
+        ASSERT_EQ(fb.Hits[p], ref.Hits) << "pixel " << x << "," << y;
+        ASSERT_EQ(fb.Face[p], ref.Winner) << "pixel " << x << "," << y;
+        if (ref.Winner >= 0)
+        {
+          ++covered;
+          // Depths of one triangle are equal at its corners: within float rounding of it.
+          EXPECT_NEAR(fb.Depth[p], ref.Depth, 1e-6f);
+          // Affine (w = 1) interpolation of the window position gives the pixel centre.
+          EXPECT_NEAR(fb.Color[3 * p], x + 0.5f, 2e-3f) << x << "," << y;
+          EXPECT_NEAR(fb.Color[3 * p + 1], y + 0.5f, 2e-3f) << x << "," << y;
+          ++checked;
+        }
       }
     }
+    EXPECT_GT(covered, std::size_t(W * H / 4)); // the test draws something
+    EXPECT_EQ(checked, covered);
   }
-  EXPECT_GT(covered, std::size_t(W * H / 4)); // the test draws something
-  EXPECT_EQ(checked, covered);
+}
+
+TEST(TinyTriangles, AVX2LanesGiveTheSSE2LanesBits)
+{
+  if (!Rasterizer::UsesAVX2())
+  {
+    GTEST_SKIP() << "this processor has no AVX2 (or PHONG_NO_AVX2 is set)";
+  }
+  // Dense tiny triangles, so most batches are full and many are split at larger triangles.
+  for (unsigned seed : { 3u, 11u, 29u })
+  {
+    const std::vector<Tri> tris = RandomTriangles(20000, seed);
+    const Framebuffer a = DrawTiny(tris, false), b = DrawTiny(tris, true);
+    EXPECT_EQ(a.Hits, b.Hits);
+    EXPECT_EQ(a.Face, b.Face);
+    EXPECT_EQ(0, std::memcmp(a.Depth.data(), b.Depth.data(), a.Depth.size() * sizeof(float)));
+    EXPECT_EQ(0, std::memcmp(a.Color.data(), b.Color.data(), a.Color.size() * sizeof(float)));
+  }
 }
