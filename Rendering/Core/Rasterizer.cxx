@@ -408,40 +408,39 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
     return 0;
   }
   const std::size_t n = static_cast<std::size_t>(TileSize) * TileSize;
-  tb.Depth.resize(n);
   tb.L0.resize(n);
   tb.L1.resize(n);
   tb.Triangle.resize(n);
-  for (int y = ty0; y <= ty1; ++y) // this draw starts from the frame's depth, with no fragments
+  for (int y = ty0; y <= ty1; ++y) // no fragments of this draw yet
   {
-    const std::size_t row = static_cast<std::size_t>(y - ty0) * TileSize;
-    std::copy_n(
-      &fb.Depth[static_cast<std::size_t>(y) * fb.Width + tx0], tx1 - tx0 + 1, &tb.Depth[row]);
-    std::fill_n(&tb.Triangle[row], tx1 - tx0 + 1, None);
+    std::fill_n(&tb.Triangle[static_cast<std::size_t>(y - ty0) * TileSize], tx1 - tx0 + 1, None);
   }
   constexpr std::int32_t half = 1 << (SubPixelBits - 1), one = 1 << SubPixelBits;
   std::size_t count = 0;
   int minX = tb.MinX, minY = tb.MinY, maxX = tb.MaxX, maxY = tb.MaxY; // locals: no aliasing
-  float *depth = tb.Depth.data(), *lambda0 = tb.L0.data(), *lambda1 = tb.L1.data();
+  // The depth test reads and writes the frame's depth in place: this thread owns the tile, and
+  // the visible fragment's depth is what the draw leaves there (no copy of the tile's depth).
+  float *depth = fb.Depth.data(), *lambda0 = tb.L0.data(), *lambda1 = tb.L1.data();
   Ref* visibleRef = tb.Triangle.data();
   std::uint16_t* hits = fb.Hits.data();
   // The depth test of a covered sample and, when it passes, the visibility buffer.
   auto store = [&](Ref ref, int x, int y, float l0, float l1, float z)
   {
+    const std::size_t p = static_cast<std::size_t>(y) * fb.Width + x;
     if (options.CountHits)
     {
-      ++hits[static_cast<std::size_t>(y) * fb.Width + x];
+      ++hits[p];
     }
     const std::size_t i = static_cast<std::size_t>(y - ty0) * TileSize + (x - tx0);
-    if (z < 0.0f || z > 1.0f || (options.DepthTest && z > depth[i]))
+    if (z < 0.0f || z > 1.0f || (options.DepthTest && z > depth[p]))
     {
       return false; // beyond the far plane, or hidden (LEQUAL passes ties)
     }
-    if (options.PeelDepth && z <= options.PeelDepth[static_cast<std::size_t>(y) * fb.Width + x])
+    if (options.PeelDepth && z <= options.PeelDepth[p])
     {
       return false; // a layer already peeled
     }
-    depth[i] = z;
+    depth[p] = z;
     visibleRef[i] = ref;
     lambda0[i] = l0;
     lambda1[i] = l1;

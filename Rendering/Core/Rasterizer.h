@@ -254,14 +254,14 @@ public:
     bool Front;
   };
 
-  /// One tile's visibility buffer for one draw: depth, and for each pixel the visible
-  /// fragment's triangle and screen-space barycentrics. Rasterising into it first and shading
-  /// afterwards shades each pixel once, from L1/L2-resident buffers.
+  /// One tile's visibility buffer for one draw: for each pixel the visible fragment's triangle
+  /// and screen-space barycentrics (its depth is in the framebuffer already). Rasterising into
+  /// it first and shading afterwards shades each pixel once, from L1/L2-resident buffers.
   struct TileBuffers
   {
     int X0 = 0, Y0 = 0;                           ///< the tile's first pixel
     int MinX = 0, MinY = 0, MaxX = -1, MaxY = -1; ///< pixels that may hold a fragment
-    std::vector<float> Depth, L0, L1;             ///< TileSize² each, row by row
+    std::vector<float> L0, L1;                    ///< TileSize² each, row by row
     std::vector<Ref> Triangle;
   };
 

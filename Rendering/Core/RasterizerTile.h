@@ -149,7 +149,6 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
   Fragment f[ShadeBatch];
   glm::vec3 colors[ShadeBatch];
   std::size_t pixels[ShadeBatch];
-  float depths[ShadeBatch];
   int n = 0;
   auto flush = [&]()
   {
@@ -160,8 +159,7 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
       const glm::vec3& c = colors[j];
       fb.Color[3 * pixel] = c.x;
       fb.Color[3 * pixel + 1] = c.y;
-      fb.Color[3 * pixel + 2] = c.z;
-      fb.Depth[pixel] = depths[j];
+      fb.Color[3 * pixel + 2] = c.z; // (rasterizeTile() has written the depth)
       if (faces)
       {
         fb.Face[pixel] = f[j].Face;
@@ -232,7 +230,6 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
         }
       }
       pixels[n] = static_cast<std::size_t>(y) * fb.Width + x;
-      depths[n] = tb.Depth[i];
       if (++n == ShadeBatch)
       {
         flush();
