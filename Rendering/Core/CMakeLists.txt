@@ -1,5 +1,6 @@
 # The VTK-free rasteriser: triangle set-up, clipping, binning and the templated tile loop.
-add_library(PhongShadingRaster STATIC Framebuffer.cxx Rasterizer.cxx Projection.cxx BackFaceCones.cxx
+add_library(PhongShadingRaster STATIC Framebuffer.cxx Rasterizer.cxx Projection.cxx
+  ProjectionAVX2.cxx BackFaceCones.cxx
   LightCulling.cxx)
 add_library(PhongShading::Raster ALIAS PhongShadingRaster)
 # Installed (export set PhongShading) as PhongShading::Raster.

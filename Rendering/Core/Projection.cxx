@@ -66,9 +66,25 @@ std::uint8_t projectRangeScalar(const Vertices& v, std::size_t begin, std::size_
 }
 
 #if defined(__SSE2__)
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define PHONG_PROJECTION_AVX2 1
+/// ProjectionAVX2.cxx: vertices [begin, i) eight at a time, OR-ing their flags into `any`;
+/// returns i (the first vertex left).
+std::size_t projectRangeAVX2(const Vertices& v, std::size_t begin, std::size_t end,
+  const Viewport& vp, Rasterizer::Screen* out, std::uint8_t* flags, std::uint8_t& any);
+#endif
+
 std::uint8_t projectRange(const Vertices& v, std::size_t begin, std::size_t end, const Viewport& vp,
   Rasterizer::Screen* out, std::uint8_t* flags)
 {
+  std::uint8_t wide = 0;
+  std::size_t i = begin;
+#ifdef PHONG_PROJECTION_AVX2
+  if (Rasterizer::UsesAVX2())
+  {
+    i = projectRangeAVX2(v, begin, end, vp, out, flags, wide);
+  }
+#endif
   // Lane k holds vertex i + k; each line below is the scalar code's operation on four lanes.
   const __m128 half = _mm_set1_ps(0.5f), one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
   const __m128 sign = _mm_set1_ps(-0.0f), scaleX = _mm_set1_ps(vp.W), scaleY = _mm_set1_ps(vp.H);
@@ -85,7 +101,6 @@ std::uint8_t projectRange(const Vertices& v, std::size_t begin, std::size_t end,
   auto bit = [](__m128 mask, int b)
   { return _mm_and_si128(_mm_castps_si128(mask), _mm_set1_epi32(b)); };
   __m128i any = _mm_setzero_si128();
-  std::size_t i = begin;
   for (; i + 4 <= end; i += 4)
   {
     __m128 c[4]; // x, y, z, w of the four vertices
@@ -150,7 +165,7 @@ std::uint8_t projectRange(const Vertices& v, std::size_t begin, std::size_t end,
   std::uint32_t lanes[4];
   std::memcpy(lanes, &any, sizeof(lanes));
   const std::uint8_t simd = static_cast<std::uint8_t>(lanes[0] | lanes[1] | lanes[2] | lanes[3]);
-  return static_cast<std::uint8_t>(simd | projectRangeScalar(v, i, end, vp, out, flags));
+  return static_cast<std::uint8_t>(wide | simd | projectRangeScalar(v, i, end, vp, out, flags));
 }
 #else
 std::uint8_t projectRange(const Vertices& v, std::size_t begin, std::size_t end, const Viewport& vp,

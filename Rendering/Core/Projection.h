@@ -41,7 +41,8 @@ Rasterizer::Screen projectVertex(const glm::vec4& c, const Viewport& vp);
 std::uint8_t vertexFlags(const glm::vec4& c, const Viewport& vp);
 
 /// Vertices [begin, end) into out[] and flags[] (indexed like the vertices); returns the OR of
-/// their flags. SSE2 four at a time when available, else projectVertex() / vertexFlags().
+/// their flags. AVX2 eight at a time where the processor has it (Rasterizer::UsesAVX2()),
+/// then SSE2 four at a time, the rest by projectVertex() / vertexFlags(): the same bits.
 std::uint8_t projectRange(const Vertices& v, std::size_t begin, std::size_t end, const Viewport& vp,
   Rasterizer::Screen* out, std::uint8_t* flags);
 

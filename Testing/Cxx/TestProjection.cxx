@@ -55,30 +55,38 @@ void ExpectSame(const std::vector<Rasterizer::Screen>& a, const std::vector<Rast
 }
 } // namespace
 
-TEST(Projection, FourAtATimeMatchesOneAtATimeBitForBit)
+TEST(Projection, LanesMatchOneAtATimeBitForBit)
 {
   const Viewport vp(1921, 1079);
-  for (std::size_t n : { 1u, 3u, 4u, 5u, 1003u })
+  const bool before = Rasterizer::UsesAVX2();
+  // Eight AVX2 lanes (where the processor has them), then four SSE2 lanes, then one at a time:
+  // sizes that end in each of them.
+  for (bool avx2 : { false, true })
   {
-    const std::vector<glm::vec3> points = AwkwardPoints(std::max<std::size_t>(n, 200), 11 + n);
-    const Vertices v = Vertices::FromPoints(points.data(), n, Camera(1921.f / 1079.f));
-    std::vector<glm::vec4> clip(n);
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t n : { 1u, 3u, 4u, 5u, 8u, 9u, 13u, 14u, 17u, 1003u })
     {
-      clip[i] = v[i];
-    }
-    for (const Vertices& in : { v, Vertices::FromClip(clip) })
-    {
-      std::vector<Rasterizer::Screen> a(n), b(n);
-      std::vector<std::uint8_t> fa(n), fb(n);
-      // A range starting off the first vertex, as the draw's parallel blocks do.
-      const std::size_t begin = n > 4 ? 1 : 0;
-      const std::uint8_t anyA = detail::projectRange(in, begin, n, vp, a.data(), fa.data());
-      const std::uint8_t anyB = detail::projectRangeScalar(in, begin, n, vp, b.data(), fb.data());
-      EXPECT_EQ(anyA, anyB);
-      ExpectSame(a, b, fa, fb);
+      Rasterizer::AllowAVX2(avx2);
+      const std::vector<glm::vec3> points = AwkwardPoints(std::max<std::size_t>(n, 200), 11 + n);
+      const Vertices v = Vertices::FromPoints(points.data(), n, Camera(1921.f / 1079.f));
+      std::vector<glm::vec4> clip(n);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        clip[i] = v[i];
+      }
+      for (const Vertices& in : { v, Vertices::FromClip(clip) })
+      {
+        std::vector<Rasterizer::Screen> a(n), b(n);
+        std::vector<std::uint8_t> fa(n), fb(n);
+        // A range starting off the first vertex, as the draw's parallel blocks do.
+        const std::size_t begin = n > 4 ? 1 : 0;
+        const std::uint8_t anyA = detail::projectRange(in, begin, n, vp, a.data(), fa.data());
+        const std::uint8_t anyB = detail::projectRangeScalar(in, begin, n, vp, b.data(), fb.data());
+        EXPECT_EQ(anyA, anyB);
+        ExpectSame(a, b, fa, fb);
+      }
     }
   }
+  Rasterizer::AllowAVX2(before);
 }
 
 TEST(Projection, ReferenceAgreesWithDoublePrecision)
