@@ -5,6 +5,7 @@
 #include "CoverageAVX2.h"
 #include "Projection.h"
 #include "SetupLanes.h"
+#include "SetupLanesAVX2.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -248,12 +249,13 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
           binBox(ref | (quad ? QuadBit : 0), box);
         };
 #ifdef PHONG_RASTER_SSE2_COVERAGE
-        // Four consecutive draw triangles whose vertices are all inside the frustum: set up in
-        // SSE2 lanes (SetupLanes.h) when small, by bin() otherwise. Same bins, same order.
-        auto binFour = [&](std::size_t t)
+        // Four (or eight, AVX2) consecutive draw triangles whose vertices are all inside the
+        // frustum: set up in lanes (SetupLanes.h) when small, by bin() otherwise. Same bins,
+        // same order.
+        auto binLanes = [&](std::size_t t, int count)
         {
-          const Screen* v[4][3];
-          for (int k = 0; k < 4; ++k)
+          const Screen* v[8][3];
+          for (int k = 0; k < count; ++k)
           {
             const Triangle& tri = triangles[t + k];
             for (int j = 0; j < 3; ++j)
@@ -262,10 +264,21 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
             }
           }
           detail::TriangleLanes lanes;
-          detail::setupLanes(v, static_cast<std::uint32_t>(t), fb.Width, fb.Height, this->TilesX,
-            options.CullBackFaces, options.CullFrontFaces, lanes);
+#ifdef PHONG_RASTER_AVX2_COVERAGE
+          if (count == 8)
+          {
+            detail::setupLanes8(v, static_cast<std::uint32_t>(t), fb.Width, fb.Height, this->TilesX,
+              options.CullBackFaces, options.CullFrontFaces, lanes);
+          }
+          else
+#endif
+          {
+            detail::setupLanes(v, static_cast<std::uint32_t>(t), fb.Width, fb.Height, this->TilesX,
+              options.CullBackFaces, options.CullFrontFaces, lanes);
+          }
+          const int all = (1 << count) - 1;
           const int oneTile = lanes.Small & lanes.Drawn & lanes.OneTile; // the usual case
-          for (int todo = (~lanes.Small | lanes.Drawn) & 0xF; todo;
+          for (int todo = (~lanes.Small | lanes.Drawn) & all; todo;
                todo &= todo - 1) // lanes in order
           {
             const int k = __builtin_ctz(static_cast<unsigned>(todo));
@@ -288,6 +301,7 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
             binBox(lanes.Ref[k], box);
           }
         };
+        const int laneCount = UsesAVX2() ? 8 : 4;
 #endif
 
         // A triangle crossing the near plane (or leaving the guard band): clipped in homogeneous
@@ -328,15 +342,15 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
         // Triangles past 2^29 are not drawn: their index would read as a flag.
         const std::size_t last = std::min<std::size_t>(n, QuadBit);
         const std::size_t begin = last * c / nChunks, end = last * (c + 1) / nChunks;
-        // Whether the vertices of triangles [t, t + 4) are all inside the frustum.
-        auto inView = [&](std::size_t t)
+        // Whether the vertices of triangles [t, t + count) are all inside the frustum.
+        auto inView = [&](std::size_t t, int count)
         {
           if (!anyFlag)
           {
             return true;
           }
           std::uint8_t any = 0;
-          for (std::size_t k = t; k < t + 4; ++k)
+          for (std::size_t k = t; k < t + count; ++k)
           {
             any |= this->Flags[triangles[k].Index[0]] | this->Flags[triangles[k].Index[1]] |
               this->Flags[triangles[k].Index[2]];
@@ -355,9 +369,15 @@ void Rasterizer::setup(const Framebuffer& fb, const Vertices& vertices,
           for (; t < blockEnd; ++t)
           {
 #ifdef PHONG_RASTER_SSE2_COVERAGE
-            if (t + 4 <= blockEnd && inView(t))
+            if (t + laneCount <= blockEnd && inView(t, laneCount))
             {
-              binFour(t);
+              binLanes(t, laneCount);
+              t += laneCount - 1;
+              continue;
+            }
+            if (laneCount == 8 && t + 4 <= blockEnd && inView(t, 4)) // a block's last four
+            {
+              binLanes(t, 4);
               t += 3;
               continue;
             }

@@ -19,16 +19,18 @@ namespace raster
 {
 namespace detail
 {
+/// Four (SSE2) or eight (AVX2, SetupLanesAVX2.h) triangles' set-up, lane k for triangle
+/// first + k.
 struct TriangleLanes
 {
-  alignas(16) std::int32_t X0[4], Y0[4], X1[4], Y1[4]; ///< pixel boxes, clamped to the screen
+  alignas(32) std::int32_t X0[8], Y0[8], X1[8], Y1[8]; ///< pixel boxes, clamped to the screen
   int Small = 0;   ///< bit k: lane k was set up here (else the scalar set-up must do it)
   int Drawn = 0;   ///< bit k: non-zero area, not culled, a pixel centre in its box
   int Back = 0;    ///< bit k: clockwise on screen
   int OneTile = 0; ///< bit k: its box lies in one tile
   int Quad = 0;    ///< bit k: Rasterizer::QuadBit
-  alignas(16) std::uint32_t Ref[4]; ///< first + k with BackBit and QuadBit as set up
-  alignas(16) std::int32_t Tile[4]; ///< index of the tile of a OneTile lane
+  alignas(32) std::uint32_t Ref[8]; ///< first + k with BackBit and QuadBit as set up
+  alignas(32) std::int32_t Tile[8]; ///< index of the tile of a OneTile lane
 };
 
 /// Sets up the draw triangles first … first + 3, vertices v[k][0..2], on a width × height
