@@ -357,14 +357,34 @@ struct PassShader
     const Fragment& f2 = f[std::min(2, lanes - 1)];
     const Fragment& f3 = f[std::min(3, lanes - 1)];
     const bool isFront[4] = { f0.Front, f1.Front, f2.Front, f3.Front };
-    auto term = [&](int v) { // weight · object-space normal of each fragment's vertex v
-      const Vec3 &a = this->VertexNormal(f0, v), &b = this->VertexNormal(f1, v),
-                 &c = this->VertexNormal(f2, v), &d = this->VertexNormal(f3, v);
-      return Float4(f0.Weight[v], f1.Weight[v], f2.Weight[v], f3.Weight[v]) *
-        Vec3x4(Float4(a.x, b.x, c.x, d.x), Float4(a.y, b.y, c.y, d.y), Float4(a.z, b.z, c.z, d.z));
+    auto lanesOf = [](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+    {
+      return Vec3x4(
+        Float4(a.x, b.x, c.x, d.x), Float4(a.y, b.y, c.y, d.y), Float4(a.z, b.z, c.z, d.z));
     };
+    auto weight = [&](int v)
+    { return Float4(f0.Weight[v], f1.Weight[v], f2.Weight[v], f3.Weight[v]); };
+    Vec3x4 sum;
+    if (this->TriangleNormals) // each vertex carries its triangle's normal: loaded once
+    {
+      const Vec3x4 t = lanesOf(this->TriangleNormals[static_cast<std::size_t>(f0.Face)],
+        this->TriangleNormals[static_cast<std::size_t>(f1.Face)],
+        this->TriangleNormals[static_cast<std::size_t>(f2.Face)],
+        this->TriangleNormals[static_cast<std::size_t>(f3.Face)]);
+      sum = weight(0) * t + weight(1) * t + weight(2) * t;
+    }
+    else // weight · object-space normal of each fragment's vertex v
+    {
+      auto term = [&](int v)
+      {
+        return weight(v) *
+          lanesOf(this->Normals[f0.Index[v]], this->Normals[f1.Index[v]],
+            this->Normals[f2.Index[v]], this->Normals[f3.Index[v]]);
+      };
+      sum = term(0) + term(1) + term(2);
+    }
     // interpolate(), then glm's own mat3 · vec3 (WorldNormal()'s operations, in lanes).
-    const Vec3x4 n = phong::safeNormalize(light.NormalMatrix * (term(0) + term(1) + term(2)));
+    const Vec3x4 n = phong::safeNormalize(light.NormalMatrix * sum);
     const int fronts =
       (isFront[0] | isFront[1] << 1 | isFront[2] << 2 | isFront[3] << 3) & ((1 << lanes) - 1);
     const int all = (1 << lanes) - 1;
