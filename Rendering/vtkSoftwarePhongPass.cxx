@@ -1,6 +1,7 @@
 #include "vtkSoftwarePhongPass.h"
 
 #include "PhongLighting.h"
+#include "Rasterizer.h"
 #include "vtkPhongSoftwareRenderer.h"
 
 #include "vtkCameraPass.h"
@@ -383,6 +384,16 @@ std::string vtkSoftwarePhongPass::GetLastStatistics() const
   return s.str();
 }
 
+bool vtkSoftwarePhongPass::GetUsesAVX2()
+{
+  return phong::raster::Rasterizer::UsesAVX2();
+}
+
+void vtkSoftwarePhongPass::SetAllowAVX2(bool allow)
+{
+  phong::raster::Rasterizer::AllowAVX2(allow);
+}
+
 void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -391,6 +402,7 @@ void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CullBackFaces: " << (this->CullBackFaces ? "On" : "Off") << "\n";
   os << indent << "SkipHiddenBackFaces: " << (this->SkipHiddenBackFaces ? "On" : "Off") << "\n";
   os << indent << "CullLights: " << (this->CullLights ? "On" : "Off") << "\n";
+  os << indent << "UsesAVX2: " << (GetUsesAVX2() ? "Yes" : "No (SSE2 lanes)") << "\n";
   os << indent << "ShadingOverride: " << modes[this->ShadingOverride + 1] << "\n";
   os << indent << "LastCPUTime: " << this->LastCPUTime << " ms\n";
   os << indent << "LastUploadTime: " << this->LastUploadTime << " ms\n";

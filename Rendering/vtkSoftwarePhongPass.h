@@ -90,6 +90,15 @@ public:
   ///@}
 
   ///@{
+  /// Whether the rasteriser runs eight-lane AVX2 code (projection, triangle set-up, coverage
+  /// of tiny triangles) rather than four-lane SSE2: chosen at run time, on where the processor
+  /// has AVX2, for every pass in the process. The image is the same bit for bit either way;
+  /// SetAllowAVX2(false) (or the environment variable PHONG_NO_AVX2) is for measuring it.
+  static bool GetUsesAVX2();
+  static void SetAllowAVX2(bool allow);
+  ///@}
+
+  ///@{
   /// Force one shading method for every actor (GOURAUD: true per-vertex Gouraud, whatever
   /// VTKCompatible says), or FROM_PROPERTY to use each property's Interpolation (with
   /// VTKCompatible, Gouraud is per pixel, as in VTK). ADAPTIVE (3): each face is drawn with

@@ -154,6 +154,38 @@ void CullingRows(bool quick, int height, int frames)
     o.CPUMin / n.CPUMin);
 }
 
+/// Eight AVX2 lanes against four SSE2 lanes (projection, set-up, tiny-triangle coverage), on
+/// the 1M-triangle sphere, alternating frames' runs so both see the same machine load.
+void SimdRows(bool quick, int width, int height, int frames)
+{
+  if (!vtkSoftwarePhongPass::GetUsesAVX2())
+  {
+    std::printf("\nSIMD: this processor has no AVX2 (or PHONG_NO_AVX2 is set): SSE2 lanes only\n");
+    return;
+  }
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(quick ? 100 : 708);
+  sphere->SetPhiResolution(quick ? 101 : 707);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  Timing t[2][2];
+  for (int round = 0; round < 2; ++round)
+  {
+    for (int avx2 = 0; avx2 < 2; ++avx2)
+    {
+      vtkSoftwarePhongPass::SetAllowAVX2(avx2 != 0);
+      vtkNew<vtkSoftwarePhongPass> p;
+      t[round][avx2] = Measure(mapper, width, height, 0, p, frames);
+    }
+  }
+  vtkSoftwarePhongPass::SetAllowAVX2(true);
+  const double sse = std::min(t[0][0].CPU, t[1][0].CPU), avx = std::min(t[0][1].CPU, t[1][1].CPU);
+  std::printf("\n%lld-triangle sphere at %dx%d: pass CPU %.1f ms with AVX2 lanes vs %.1f ms with "
+              "SSE2 lanes only (ratio %.2f; fastest frames %.1f vs %.1f ms); the same image\n",
+    static_cast<long long>(sphere->GetOutput()->GetNumberOfPolys()), width, height, avx, sse,
+    avx / sse, std::min(t[0][1].CPUMin, t[1][1].CPUMin), std::min(t[0][0].CPUMin, t[1][0].CPUMin));
+}
+
 /// Lights left out per block: a 1M-triangle terrain (an elevation-warped plane, whose
 /// 64-triangle blocks are patches) lit by four lights, two of them from below, with CullLights
 /// on and off (the same image).
@@ -185,6 +217,11 @@ int main(int argc, char* argv[])
     LightRows(false, width, height, frames);
     return 0;
   }
+  if (argc > 1 && !std::strcmp(argv[1], "--simd"))
+  {
+    SimdRows(false, width, height, frames);
+    return 0;
+  }
   const std::vector<int> thetas =
     quick ? std::vector<int>{ 100 } : std::vector<int>{ 100, 300, 708 };
   std::printf("Render benchmark, %dx%d, median of %d frames (ms); VTK on Mesa llvmpipe\n\n", width,
@@ -213,6 +250,7 @@ int main(int argc, char* argv[])
       triangles, vtk0.Render, vtk8.Render, pass[1].Render, pass[0].Render, pass[1].CPU,
       pass[1].CPUMin, pass[1].Upload, vtk0.Render / pass[1].Render, vtk8.Render / pass[1].Render);
   }
+  SimdRows(quick, width, height, frames);
   CullingRows(quick, height, frames);
   LightRows(quick, width, height, frames);
   std::printf(
