@@ -445,3 +445,34 @@ TEST(PassPrecision, LeavingOutLightsPerBlockChangesNoBit)
     EXPECT_EQ(off.LightEvaluationsCulled, 0u) << c.Name;
   }
 }
+
+TEST(PassPrecision, AVX2LanesChangeNoBit)
+{
+  if (!vtkSoftwarePhongPass::GetUsesAVX2())
+  {
+    GTEST_SKIP() << "this processor has no AVX2 (or PHONG_NO_AVX2 is set)";
+  }
+  // Dense spheres (sub-pixel to few-pixel triangles: the lanes' work) in every shading mode,
+  // with eight-lane AVX2 and four-lane SSE2 projection, set-up and coverage.
+  for (int resolution : { 32, 400 })
+  {
+    vtkNew<vtkSphereSource> source;
+    source->SetThetaResolution(resolution);
+    source->SetPhiResolution(resolution / 2);
+    source->Update();
+    for (int mode : { vtkPhongSoftwareRenderer::FLAT, vtkPhongSoftwareRenderer::GOURAUD,
+           vtkPhongSoftwareRenderer::PHONG, vtkPhongSoftwareRenderer::ADAPTIVE })
+    {
+      vtkPhongSoftwareRenderer::Settings settings;
+      settings.ShadingOverride = mode;
+      vtkPhongSoftwareRenderer::Report wide, narrow;
+      const std::vector<float> avx2 = RenderSphere(source->GetOutput(), settings, &wide);
+      vtkSoftwarePhongPass::SetAllowAVX2(false);
+      const std::vector<float> sse2 = RenderSphere(source->GetOutput(), settings, &narrow);
+      vtkSoftwarePhongPass::SetAllowAVX2(true);
+      EXPECT_EQ(avx2, sse2) << resolution << " segments, mode " << mode;
+      EXPECT_EQ(wide.Fragments, narrow.Fragments);
+      EXPECT_GT(wide.Fragments, 1000u);
+    }
+  }
+}
