@@ -25,6 +25,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -197,6 +198,29 @@ struct ActorDraw
       (this->Mode == PHONG && this->Lighting.ScalarColors);
   }
   bool PerPixel() const { return this->Mode == PHONG || this->Mode == ADAPTIVE; }
+  /// Whether a side's material has ks = 0 (its specular terms are not computed).
+  bool SkipsSpecular() const
+  {
+    return this->Lighting.Lighting &&
+      (this->Lighting.Front.Specular == 0.f || this->Lighting.Back.Specular == 0.f);
+  }
+  /// Light evaluations of the vertex stage (Gouraud's points or corners, flat's faces; both
+  /// sides unless back faces are culled) whose specular term is not computed (ks = 0).
+  std::size_t VertexStageSpecularSkips() const
+  {
+    if (!this->SkipsSpecular() || this->Mode == PHONG || (this->Mode == FLAT && this->AlphaPass))
+    {
+      return 0;
+    }
+    const std::size_t lights = this->Lighting.Scene->NumberOfLights;
+    const std::size_t perElement = (this->Lighting.Front.Specular == 0.f ? lights : 0) +
+      (this->BackFaces() && this->Lighting.Back.Specular == 0.f ? lights : 0);
+    const std::vector<std::uint8_t>& needed = this->In.Needed;
+    const std::size_t elements = !needed.empty() && (this->Mode == FLAT || this->Shared)
+      ? static_cast<std::size_t>(std::count(needed.begin(), needed.end(), 1))
+      : (this->Mode == FLAT ? this->Mesh.CellOf.size() : this->Vertices);
+    return elements * perElement;
+  }
 
   void LightVertices(vtkDataArray* pointNormals);
   void LightFaces();

@@ -221,6 +221,9 @@ struct PassShader
   const std::uint16_t* SceneOfBlock = nullptr;
   using Counts = tbb::enumerable_thread_specific<std::size_t>;
   Counts* CulledLightEvaluations = nullptr;
+  /// Per-pixel light evaluations whose specular term is not computed (the fragment's side has
+  /// ks = 0), counted per thread; set only when a side has ks = 0.
+  Counts* SkippedSpecular = nullptr;
   /// ADAPTIVE: per face, 1 where Gouraud's interpolated colours are within the tolerance.
   const std::uint8_t* Interpolated = nullptr;
   /// ADAPTIVE: fragments drawn interpolated and per pixel, counted per thread (a shared atomic
@@ -255,9 +258,37 @@ struct PassShader
                                  : this->Normals[f.Index[v]];
   }
 
+  /// Counts the batch's per-pixel light evaluations without a specular term (ks = 0).
+  void CountSkippedSpecular(const Fragment* f, int count) const
+  {
+    std::size_t skipped = 0;
+    for (int j = 0; j < count; ++j)
+    {
+      if (this->Mode == ADAPTIVE && this->Interpolated[static_cast<std::size_t>(f[j].Face)])
+      {
+        continue; // Gouraud's colours: no evaluation here
+      }
+      const phong::Material<float>& side =
+        f[j].Front ? this->Lighting->Front : this->Lighting->Back;
+      if (side.Specular == 0.f)
+      {
+        skipped += this->SceneOfBlock ? this->SceneAt(f[j]).NumberOfLights
+                                      : this->Lighting->Scene->NumberOfLights;
+      }
+    }
+    if (skipped)
+    {
+      this->SkippedSpecular->local() += skipped;
+    }
+  }
+
   /// A batch: the mode's branch once; VTK's headlight then four fragments at a time.
   void shade(const Fragment* f, int count, Vec3* colors) const
   {
+    if (this->SkippedSpecular && !this->AlphaOnly && this->Lighting->Lighting)
+    {
+      this->CountSkippedSpecular(f, count);
+    }
     if (this->AlphaOnly || this->Edges || this->SceneOfBlock)
     {
       // One fragment at a time through operator() (opacities, edges, the block's lights, in
@@ -323,6 +354,7 @@ struct PassShader
     {
       PassShader phong = *this;
       phong.Mode = PHONG;
+      phong.SkippedSpecular = nullptr; // counted above
       Vec3 shaded[batch];
       phong.shade(perPixel, n, shaded);
       for (int k = 0; k < n; ++k)

@@ -292,8 +292,9 @@ void vtkPhongSoftwareRenderer::Internals::ShadeAndRasterize(ActorDraw& draw,
   PassShader shader = draw.Shader();
   shader.Texture = draw.Colors.TexCoords && draw.Colors.PerPixel ? &draw.Colors.Texture : nullptr;
   PassShader::PixelCounts adaptivePixels(std::array<std::size_t, 2>{ 0, 0 });
-  PassShader::Counts culledLights(std::size_t(0));
+  PassShader::Counts culledLights(std::size_t(0)), skippedSpecular(std::size_t(0));
   shader.CulledLightEvaluations = &culledLights;
+  shader.SkippedSpecular = draw.PerPixel() && draw.SkipsSpecular() ? &skippedSpecular : nullptr;
   shader.AdaptivePixels = mode == ADAPTIVE ? &adaptivePixels : nullptr;
   const Statistics stats = this->Raster.draw(*this->Target, vertices,
     !draw.Shared ? this->Buffers.Triangles
@@ -302,6 +303,11 @@ void vtkPhongSoftwareRenderer::Internals::ShadeAndRasterize(ActorDraw& draw,
   for (std::size_t culled : culledLights)
   {
     report.LightEvaluationsCulled += culled;
+  }
+  report.SpecularTermsSkipped += draw.VertexStageSpecularSkips();
+  for (std::size_t skipped : skippedSpecular)
+  {
+    report.SpecularTermsSkipped += skipped;
   }
   for (const std::array<std::size_t, 2>& counts : adaptivePixels)
   {
@@ -417,9 +423,18 @@ void vtkPhongSoftwareRenderer::Internals::Rasterize(
   shader.Texture = draw.Colors.TexCoords ? &draw.Colors.Texture : nullptr;
   shader.AlphaOnly = this->AlphaPass;
   shader.AlphaScale = this->AlphaScale;
+  PassShader::Counts skippedSpecular(std::size_t(0));
+  if (lighting.Lighting && (lighting.Front.Specular == 0.f || lighting.Back.Specular == 0.f))
+  {
+    shader.SkippedSpecular = &skippedSpecular;
+  }
   const Statistics stats = this->Raster.draw(*this->Target, Vertices::FromClip(out.Clip),
     this->Buffers.Triangles, shader, this->RasterOptions());
   report.Fragments += stats.Fragments;
+  for (std::size_t skipped : skippedSpecular)
+  {
+    report.SpecularTermsSkipped += skipped;
+  }
   report.RasterMs += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 

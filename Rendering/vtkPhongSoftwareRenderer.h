@@ -100,6 +100,9 @@ public:
     std::size_t Segments = 0, Points = 0; ///< lines and points drawn (as two triangles each)
     /// CullLights: light evaluations left out (fragments × lights that cannot reach them).
     std::size_t LightEvaluationsCulled = 0;
+    /// Light evaluations (per pixel, per vertex or per face) whose specular term was not
+    /// computed because the side's material has ks = 0.
+    std::size_t SpecularTermsSkipped = 0;
     int TranslucentLayers = 0; ///< depth layers peeled, over all translucent draws
     /// HDR pixels that came out NaN (∞·0 in float: a light's intensity or attenuation, or a
     /// material's coefficient × colour, beyond ~1e12); they are drawn black. Counted only when

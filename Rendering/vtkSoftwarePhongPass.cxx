@@ -192,6 +192,7 @@ void vtkSoftwarePhongPass::vtkInternals::KeepStatistics(
   pass.LastNumberOfPoints = static_cast<vtkIdType>(report.Points);
   pass.LastNumberOfTranslucentLayers = report.TranslucentLayers;
   pass.LastNumberOfCulledLightEvaluations = static_cast<vtkIdType>(report.LightEvaluationsCulled);
+  pass.LastNumberOfSkippedSpecularTerms = static_cast<vtkIdType>(report.SpecularTermsSkipped);
   pass.LastNumberOfAdaptiveGouraudTriangles =
     static_cast<vtkIdType>(report.AdaptiveGouraudTriangles);
   pass.LastNumberOfAdaptivePhongTriangles = static_cast<vtkIdType>(report.AdaptivePhongTriangles);
@@ -371,7 +372,8 @@ std::string vtkSoftwarePhongPass::GetLastStatistics() const
     << " culled (back-facing, outside the view or between pixel centres), "
     << this->LastNumberOfRasterizedTriangles << " rasterised; " << this->LastNumberOfFragments
     << " fragments shaded, " << this->LastNumberOfCulledLightEvaluations
-    << " light evaluations left out (lights that cannot reach a block)";
+    << " light evaluations left out (lights that cannot reach a block), "
+    << this->LastNumberOfSkippedSpecularTerms << " specular terms (ks = 0)";
   if (this->LastNumberOfAdaptiveGouraudTriangles + this->LastNumberOfAdaptivePhongTriangles > 0)
   {
     s << " (adaptive: " << this->LastNumberOfAdaptiveGouraudPixels << " interpolated, "

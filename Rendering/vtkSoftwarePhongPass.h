@@ -160,6 +160,9 @@ public:
   vtkGetMacro(LastNumberOfTranslucentLayers, int);
   /// Light evaluations CullLights left out: Σ over fragments of the lights skipped there.
   vtkGetMacro(LastNumberOfCulledLightEvaluations, vtkIdType);
+  /// Light evaluations (per pixel, per vertex or per face) whose specular term was not computed
+  /// because the side's material has ks = 0 (as vtkPhongIntensityFilter counts them).
+  vtkGetMacro(LastNumberOfSkippedSpecularTerms, vtkIdType);
   std::string GetLastStatistics() const;
   ///@}
 
@@ -185,7 +188,7 @@ protected:
   vtkIdType LastNumberOfTrianglesInSkippedBlocks = 0, LastNumberOfRasterizedTriangles = 0;
   vtkIdType LastNumberOfFragments = 0, LastNumberOfSegments = 0, LastNumberOfPoints = 0;
   int LastNumberOfTranslucentLayers = 0;
-  vtkIdType LastNumberOfCulledLightEvaluations = 0;
+  vtkIdType LastNumberOfCulledLightEvaluations = 0, LastNumberOfSkippedSpecularTerms = 0;
   double AdaptiveTolerance = 0.5 / 255.0;
   vtkIdType LastNumberOfAdaptiveGouraudTriangles = 0, LastNumberOfAdaptivePhongTriangles = 0;
   vtkIdType LastNumberOfAdaptiveGouraudPixels = 0, LastNumberOfAdaptivePhongPixels = 0;

@@ -476,3 +476,75 @@ TEST(PassPrecision, AVX2LanesChangeNoBit)
     }
   }
 }
+
+TEST(PassPrecision, SpecularTermsLeftOutAreCounted)
+{
+  // A sphere lit by two positional lights: with ks = 0 every light evaluation skips its
+  // specular term, per pixel (PHONG: fragments × lights, less those CullLights left out;
+  // ADAPTIVE: its per-pixel fragments only), per vertex (true Gouraud) or per face (flat);
+  // with ks > 0 none does.
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(48);
+  source->SetPhiResolution(24);
+  source->Update();
+  for (double ks : { 0.0, 0.3 })
+  {
+    vtkNew<vtkOpenGLPolyDataMapper> mapper;
+    mapper->SetInputData(source->GetOutput());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetSpecular(ks);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddActor(actor);
+    for (double x : { -2.0, 2.0 })
+    {
+      vtkNew<vtkLight> light;
+      light->SetLightTypeToSceneLight();
+      light->PositionalOn();
+      light->SetPosition(x, 1, 2);
+      renderer->AddLight(light);
+    }
+    renderer->GetActiveCamera()->SetPosition(0.3, 0.2, 3);
+    renderer->ResetCameraClippingRange();
+    vtkPhongSoftwareRenderer software;
+    vtkPhongSoftwareRenderer::Settings settings;
+    settings.VTKCompatible = false; // the textbook equation: true Gouraud per vertex
+    for (int mode : { vtkPhongSoftwareRenderer::PHONG, vtkPhongSoftwareRenderer::ADAPTIVE,
+           vtkPhongSoftwareRenderer::GOURAUD, vtkPhongSoftwareRenderer::FLAT })
+    {
+      settings.ShadingOverride = mode;
+      const vtkPhongSoftwareRenderer::Report r = software.Render(renderer, W, H, settings);
+      ASSERT_GT(r.Fragments, 1000u);
+      if (ks > 0)
+      {
+        EXPECT_EQ(r.SpecularTermsSkipped, 0u) << mode;
+        continue;
+      }
+      const std::size_t perPixel = mode == vtkPhongSoftwareRenderer::PHONG ? r.Fragments
+        : mode == vtkPhongSoftwareRenderer::ADAPTIVE                       ? r.AdaptivePhongPixels
+                                                                           : 0;
+      if (mode == vtkPhongSoftwareRenderer::PHONG || mode == vtkPhongSoftwareRenderer::ADAPTIVE)
+      {
+        // ADAPTIVE also lights the points of its Gouraud triangles (two sides each at most).
+        const std::size_t vertexStage = mode == vtkPhongSoftwareRenderer::ADAPTIVE
+          ? 2 * 2 * std::size_t(source->GetOutput()->GetNumberOfPoints())
+          : 0;
+        EXPECT_GE(r.SpecularTermsSkipped, 2 * perPixel - r.LightEvaluationsCulled) << mode;
+        EXPECT_LE(r.SpecularTermsSkipped, 2 * perPixel - r.LightEvaluationsCulled + vertexStage)
+          << mode;
+        if (mode == vtkPhongSoftwareRenderer::PHONG)
+        {
+          EXPECT_EQ(r.SpecularTermsSkipped, 2 * r.Fragments - r.LightEvaluationsCulled);
+        }
+      }
+      else // per vertex or per face: at most both sides of every element, for both lights
+      {
+        const std::size_t elements = mode == vtkPhongSoftwareRenderer::FLAT
+          ? std::size_t(source->GetOutput()->GetNumberOfCells())
+          : std::size_t(source->GetOutput()->GetNumberOfPoints());
+        EXPECT_GT(r.SpecularTermsSkipped, elements) << mode << ": the visible half at least";
+        EXPECT_LE(r.SpecularTermsSkipped, 2 * 2 * elements) << mode;
+      }
+    }
+  }
+}
