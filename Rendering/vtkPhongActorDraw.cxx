@@ -378,8 +378,10 @@ void ActorDraw::LightFaces()
       const double* n = &this->Mesh.Faces.Normals[3 * f];
       const glm::vec3 centred(glm::dvec3(c[0], c[1], c[2]) - this->Mesh.Centre);
       const Vec3 p = position ? Vec3(this->T.ToLighting * glm::vec4(centred, 1.f)) : Vec3(0.f);
-      const Vec3 normal =
-        phong::safeNormalize(this->T.Normal * Vec3(float(n[0]), float(n[1]), float(n[2])));
+      // VTK's flat shading takes the cell normals when the data has them.
+      const Vec3 normal = phong::safeNormalize(this->T.Normal *
+        (this->Mesh.CellNormals.empty() ? Vec3(float(n[0]), float(n[1]), float(n[2]))
+                                        : this->Mesh.CellNormals[f]));
       faceColors[2 * f] = this->Lighting.Shade(p, normal, true, color);
       faceColors[2 * f + 1] =
         this->BackFaces() ? this->Lighting.Shade(p, normal, false, color) : Vec3(0.f);

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -128,6 +129,18 @@ void MeshCache::Build(vtkPolyData* pd)
       double t[3];
       n->GetTuple(i, t);
       this->Normals[i] = glm::vec3(float(t[0]), float(t[1]), float(t[2]));
+    }
+  }
+  vtkDataArray* cellNormals = pd->GetCellData()->GetNormals();
+  if (surface && cellNormals && cellNormals->GetNumberOfComponents() == 3 &&
+    cellNormals->GetNumberOfTuples() >= pd->GetNumberOfCells())
+  {
+    this->CellNormals.resize(this->CellOf.size());
+    for (std::size_t f = 0; f < this->CellOf.size(); ++f)
+    {
+      double t[3];
+      cellNormals->GetTuple(this->CellOf[f], t);
+      this->CellNormals[f] = glm::vec3(float(t[0]), float(t[1]), float(t[2]));
     }
   }
   this->BuildLines(pd, bad);
@@ -321,6 +334,11 @@ const std::vector<glm::vec3>& MeshCache::TriangleNormals() const
     const glm::vec3* P = this->Points.data();
     for (std::size_t t = 0; t < this->FaceOf.size(); ++t)
     {
+      if (!this->CellNormals.empty()) // as VTK's shader: the cell's normal, as it is
+      {
+        this->OwnNormals[t] = this->CellNormals[static_cast<std::size_t>(this->FaceOf[t])];
+        continue;
+      }
       const std::uint32_t* c = &this->Corners[3 * t];
       glm::vec3 own = glm::cross(P[c[1]] - P[c[0]], P[c[2]] - P[c[0]]);
       if (!(glm::dot(own, own) > 0.f))

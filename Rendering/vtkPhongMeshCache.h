@@ -43,9 +43,13 @@ struct MeshCache
   std::vector<vtkIdType> CellOf;                  ///< input cell id of each face (for cell colours)
   std::vector<long long> FaceOffsets, FacePoints; ///< the faces' point ids (CSR)
   phong::FaceGeometry Faces;                      ///< object-space face normals and centroids
-  glm::dvec3 Centre{ 0.0 };             ///< middle of the finite points' bounds (object space)
-  std::vector<glm::vec3> Points;        ///< object space minus Centre, as floats
-  std::vector<glm::vec3> Normals;       ///< object space, as floats (if the data has them)
+  glm::dvec3 Centre{ 0.0 };       ///< middle of the finite points' bounds (object space)
+  std::vector<glm::vec3> Points;  ///< object space minus Centre, as floats
+  std::vector<glm::vec3> Normals; ///< object space, as floats (if the data has them)
+  /// Per face, its cell's normal (object space, as floats) when the data has cell normals (3
+  /// components, a tuple per cell): VTK lights a surface with them where it has no point
+  /// normals or the interpolation is flat.
+  std::vector<glm::vec3> CellNormals;
   std::vector<raster::Triangle> Shared; ///< the triangles over shared point ids
   /// Bounds of each block of 2^Options::BlockShift consecutive triangles (in Points' frame),
   /// for skipping blocks outside the view frustum.
@@ -75,10 +79,11 @@ struct MeshCache
   const std::vector<std::uint32_t>& PolygonPoints() const;
   mutable std::vector<std::int32_t> EdgeFace;
 
-  /// Without point normals VTK lights each fragment with its triangle's own plane (dFdx × dFdy):
-  /// per triangle, that normal in Points' frame (unnormalised; the face's for a degenerate
-  /// triangle), and Shared with each triangle's own index as its face id, so that a fragment
-  /// finds its normal with shared vertices (built on first use).
+  /// Without point normals VTK lights each fragment with its cell's normal (cell normals), else
+  /// its triangle's own plane (dFdx × dFdy): per triangle, that normal in Points' frame
+  /// (unnormalised; the face's for a degenerate triangle), and Shared with each triangle's own
+  /// index as its face id, so that a fragment finds its normal with shared vertices (built on
+  /// first use).
   const std::vector<glm::vec3>& TriangleNormals() const;
   const std::vector<raster::Triangle>& SharedByTriangle() const;
   /// Per block of Shared, the cone of the normals its fragments are lit with (the point

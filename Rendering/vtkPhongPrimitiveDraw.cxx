@@ -60,8 +60,10 @@ bool MakeEnds(const PrimitiveDraw& d, std::size_t i, End e[2])
     const Vec3& p = d.Mesh.Points[id];
     e[k].Clip = d.T.ToClip * glm::vec4(p, 1.f);
     e[k].Point = p;
-    e[k].Normal =
-      d.Normals == PrimitiveDraw::POINT_NORMALS ? d.Mesh.Normals[id] : Vec3(0.f, 0.f, 1.f);
+    e[k].Normal = d.Normals == PrimitiveDraw::POINT_NORMALS ? d.Mesh.Normals[id]
+      : d.Normals == PrimitiveDraw::CELL_NORMALS
+      ? d.Mesh.CellNormals[static_cast<std::size_t>(d.FaceIds[i])]
+      : Vec3(0.f, 0.f, 1.f);
     const vtkIdType colorId = d.Colors.CellFlag == 1 ? cell : static_cast<vtkIdType>(id);
     e[k].Color = d.Colors(colorId);
     e[k].Alpha = d.AlphaPass ? d.Colors.Alpha(colorId) : 1.f;

@@ -47,7 +47,8 @@ struct PrimitiveDraw
   {
     NO_NORMALS,    ///< unlit
     POINT_NORMALS, ///< the mesh's point normals, interpolated
-    VIEW_FACING    ///< VTK's wireframe normal (faces drawn as lines, no normals)
+    VIEW_FACING,   ///< VTK's wireframe normal (faces drawn as lines, no normals)
+    CELL_NORMALS   ///< faces drawn as lines with cell normals: each edge its face's
   };
   const MeshCache& Mesh;
   const Transforms& T;

@@ -365,9 +365,10 @@ void vtkPhongSoftwareRenderer::Internals::DrawPrimitives(const DrawItem& item,
     draw.AlphaPass = this->AlphaPass;
     // Lit: faces drawn as lines always, the rest only with normals (and not flat).
     const bool lit = normals || (faceEdges && !points);
-    draw.Normals = !lit ? PrimitiveDraw::NO_NORMALS
-      : normals         ? PrimitiveDraw::POINT_NORMALS
-                        : PrimitiveDraw::VIEW_FACING;
+    draw.Normals = !lit                    ? PrimitiveDraw::NO_NORMALS
+      : normals                            ? PrimitiveDraw::POINT_NORMALS
+      : faces && !mesh.CellNormals.empty() ? PrimitiveDraw::CELL_NORMALS
+                                           : PrimitiveDraw::VIEW_FACING;
     ActorLighting own = lighting;
     own.Lighting = lighting.Lighting && lit;
     own.Prepare();

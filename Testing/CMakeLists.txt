@@ -28,7 +28,7 @@ gtest_discover_tests(TestSoftwarePass TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
 
 # What the pass draws besides surfaces (assemblies, datasets, composite data, scalar colouring,
 # culling, no lights, lines and points), each scene against VTK's own image.
-add_executable(TestPassDraws Cxx/TestPassDraws.cxx)
+add_executable(TestPassDraws Cxx/TestPassDraws.cxx Cxx/TestCellNormals.cxx)
 target_link_libraries(TestPassDraws PRIVATE PhongShading::Rendering VTK::RenderingOpenGL2
   VTK::FiltersSources VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::IOImage
   VTK::RenderingFreeType VTK::InteractionStyle GTest::gtest_main)
