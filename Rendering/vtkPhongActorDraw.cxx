@@ -136,20 +136,23 @@ void ActorDraw::MarkBlocksOutsideTheView()
       {
         skip.assign(blocks, 0);
       }
-      skip[b] = 1;
+      skip[b] = OutsideTheView;
     }
   }
 }
 
-std::size_t ActorDraw::TrianglesInSkippedBlocks() const
+ActorDraw::SkippedBlocks ActorDraw::CountSkippedBlocks() const
 {
   const std::size_t nt = this->Mesh.FaceOf.size(), block = std::size_t(1) << Options::BlockShift;
-  std::size_t skipped = 0;
+  SkippedBlocks s;
   for (std::size_t b = 0; this->Raster.SkipBlocks && b * block < nt; ++b)
   {
-    skipped += this->Raster.SkipBlocks[b] ? std::min(block, nt - b * block) : 0;
+    const std::uint8_t why = this->Raster.SkipBlocks[b];
+    s.Triangles += why ? std::min(block, nt - b * block) : 0;
+    s.FacingAway += why != 0 && why != OutsideTheView;
+    s.OutsideTheView += why == OutsideTheView;
   }
-  return skipped;
+  return s;
 }
 
 void ActorDraw::MarkBackFacingBlocks(const Frame& frame)

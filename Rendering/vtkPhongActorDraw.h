@@ -186,8 +186,14 @@ struct ActorDraw
   /// triangle outside the skipped blocks uses (a hidden face's colour is never read).
   void MarkNeeded();
   void MarkBackFacingBlocks(const Frame& frame);
-  /// Triangles in the blocks Cull() skips whole (not even read).
-  std::size_t TrianglesInSkippedBlocks() const;
+  /// The blocks Cull() skips whole (not even read): SkipBlocks holds 1 for a block facing away
+  /// from the eye, OutsideTheView for one beyond a plane of the view frustum.
+  static constexpr std::uint8_t OutsideTheView = 2;
+  struct SkippedBlocks
+  {
+    std::size_t FacingAway = 0, OutsideTheView = 0, Triangles = 0;
+  };
+  SkippedBlocks CountSkippedBlocks() const;
   void MarkBlocksOutsideTheView();
   bool IsNeeded(std::size_t i) const { return this->In.Needed.empty() || this->In.Needed[i]; }
 

@@ -217,8 +217,11 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   draw.AlphaScale = this->AlphaScale;
   draw.Cull(frame, settings, property);
   // Triangles of blocks skipped whole (facing away, outside the view): not even read.
-  const std::size_t skipped = draw.TrianglesInSkippedBlocks();
+  const ActorDraw::SkippedBlocks blocks = draw.CountSkippedBlocks();
+  const std::size_t skipped = blocks.Triangles;
   report.TrianglesInSkippedBlocks += skipped;
+  report.BlocksFacingAway += blocks.FacingAway;
+  report.BlocksOutsideTheView += blocks.OutsideTheView;
   if (draw.Mode == ADAPTIVE &&
     this->AdaptiveFallsBack(draw, mesh.FaceOf.size() - skipped, settings, report))
   {

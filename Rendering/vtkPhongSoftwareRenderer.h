@@ -97,6 +97,8 @@ public:
     /// those set up and binned (the rest were culled: back-facing, outside the view, or
     /// covering no pixel centre).
     std::size_t TrianglesInSkippedBlocks = 0, TrianglesRasterized = 0;
+    /// The blocks of 64 triangles so skipped: normal cone facing away, or outside the view.
+    std::size_t BlocksFacingAway = 0, BlocksOutsideTheView = 0;
     std::size_t Segments = 0, Points = 0; ///< lines and points drawn (as two triangles each)
     /// CullLights: light evaluations left out (fragments × lights that cannot reach them).
     std::size_t LightEvaluationsCulled = 0;

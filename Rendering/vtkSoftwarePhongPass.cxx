@@ -187,6 +187,8 @@ void vtkSoftwarePhongPass::vtkInternals::KeepStatistics(
   pass.LastNumberOfTrianglesInSkippedBlocks =
     static_cast<vtkIdType>(report.TrianglesInSkippedBlocks);
   pass.LastNumberOfRasterizedTriangles = static_cast<vtkIdType>(report.TrianglesRasterized);
+  pass.LastNumberOfBlocksFacingAway = static_cast<vtkIdType>(report.BlocksFacingAway);
+  pass.LastNumberOfBlocksOutsideTheView = static_cast<vtkIdType>(report.BlocksOutsideTheView);
   pass.LastNumberOfFragments = static_cast<vtkIdType>(report.Fragments);
   pass.LastNumberOfSegments = static_cast<vtkIdType>(report.Segments);
   pass.LastNumberOfPoints = static_cast<vtkIdType>(report.Points);
@@ -366,7 +368,8 @@ std::string vtkSoftwarePhongPass::GetLastStatistics() const
 {
   std::ostringstream s;
   s << this->LastNumberOfTriangles << " triangles: " << this->LastNumberOfTrianglesInSkippedBlocks
-    << " in blocks not read (facing away or outside the view), "
+    << " in blocks not read (" << this->LastNumberOfBlocksFacingAway << " blocks facing away, "
+    << this->LastNumberOfBlocksOutsideTheView << " outside the view), "
     << this->LastNumberOfTriangles - this->LastNumberOfTrianglesInSkippedBlocks -
       this->LastNumberOfRasterizedTriangles
     << " culled (back-facing, outside the view or between pixel centres), "

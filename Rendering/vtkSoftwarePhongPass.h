@@ -148,11 +148,13 @@ public:
   ///@{
   /// What the last render left out, and how it drew the rest: of LastNumberOfTriangles, those
   /// in 64-triangle blocks skipped whole (normal cone facing away from the eye, or bounds
-  /// outside the view frustum: not read) and
+  /// outside the view frustum: not read; the blocks of each kind counted too) and
   /// those rasterised (the others culled: back-facing, outside the view, or covering no pixel
   /// centre); fragments shaded; line segments and points drawn; translucent depth layers
   /// peeled. GetLastStatistics() gives all of it (with ADAPTIVE's split) in one line.
   vtkGetMacro(LastNumberOfTrianglesInSkippedBlocks, vtkIdType);
+  vtkGetMacro(LastNumberOfBlocksFacingAway, vtkIdType);
+  vtkGetMacro(LastNumberOfBlocksOutsideTheView, vtkIdType);
   vtkGetMacro(LastNumberOfRasterizedTriangles, vtkIdType);
   vtkGetMacro(LastNumberOfFragments, vtkIdType);
   vtkGetMacro(LastNumberOfSegments, vtkIdType);
@@ -186,6 +188,7 @@ protected:
   double LastPreparationTime = 0.0;
   vtkIdType LastNumberOfTriangles = 0;
   vtkIdType LastNumberOfTrianglesInSkippedBlocks = 0, LastNumberOfRasterizedTriangles = 0;
+  vtkIdType LastNumberOfBlocksFacingAway = 0, LastNumberOfBlocksOutsideTheView = 0;
   vtkIdType LastNumberOfFragments = 0, LastNumberOfSegments = 0, LastNumberOfPoints = 0;
   int LastNumberOfTranslucentLayers = 0;
   vtkIdType LastNumberOfCulledLightEvaluations = 0, LastNumberOfSkippedSpecularTerms = 0;

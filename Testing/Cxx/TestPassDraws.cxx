@@ -464,6 +464,12 @@ TEST_F(RenderTest, PassDraws_StatisticsSayWhatWasLeftOut)
   vtkSmartPointer<vtkImageData> image = Render(scene, pass);
   const vtkIdType triangles = pass->GetLastNumberOfTriangles();
   EXPECT_GT(pass->GetLastNumberOfTrianglesInSkippedBlocks(), 0);
+  // In full view of the whole sphere: the blocks skipped face away, none is outside the view;
+  // each holds at most 64 triangles.
+  EXPECT_GT(pass->GetLastNumberOfBlocksFacingAway(), 0);
+  EXPECT_EQ(pass->GetLastNumberOfBlocksOutsideTheView(), 0);
+  EXPECT_LE(
+    pass->GetLastNumberOfTrianglesInSkippedBlocks(), 64 * pass->GetLastNumberOfBlocksFacingAway());
   EXPECT_LE(
     pass->GetLastNumberOfTrianglesInSkippedBlocks() + pass->GetLastNumberOfRasterizedTriangles(),
     triangles);
@@ -485,6 +491,9 @@ TEST_F(RenderTest, PassDraws_BlocksOutsideTheViewAreNotRead)
     vtkSoftwarePhongPass::PHONG, 0.1, 6.0, pass);
   std::printf("[zoomed in] %s\n", pass->GetLastStatistics().c_str());
   EXPECT_GT(pass->GetLastNumberOfTrianglesInSkippedBlocks(), pass->GetLastNumberOfTriangles() / 2);
+  EXPECT_GT(pass->GetLastNumberOfBlocksOutsideTheView(), pass->GetLastNumberOfBlocksFacingAway());
+  EXPECT_LE(pass->GetLastNumberOfTrianglesInSkippedBlocks(),
+    64 * (pass->GetLastNumberOfBlocksFacingAway() + pass->GetLastNumberOfBlocksOutsideTheView()));
 }
 
 TEST_F(RenderTest, PassDraws_OverflowingLightingIsWarnedNotSilentNaN)
