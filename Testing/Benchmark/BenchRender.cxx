@@ -131,8 +131,9 @@ void CullingRows(bool quick, int height, int frames)
       static_cast<long long>(2 * (quick ? 100 : 708) * (quick ? 100 : 708)), side, side, z.CPU,
       f.CPU, z.CPU / f.CPU, z.CPUMin / f.CPUMin, zoomed->GetLastStatistics().c_str());
     std::printf("  the same pixels from a 2-triangle square: %.1f ms (%.2f of the full view): "
-                "the zoomed frame's floor\n",
-      s2.CPU, s2.CPU / f.CPU);
+                "the zoomed frame's floor; beyond it (the geometry's share) the zoomed frame "
+                "costs %.2f of the full view's\n",
+      s2.CPU, s2.CPU / f.CPU, (z.CPU - s2.CPU) / (f.CPU - s2.CPU));
   }
   vtkNew<vtkSphereSource> sphere;
   sphere->SetThetaResolution(quick ? 100 : 708);
