@@ -541,6 +541,7 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   in.MayOverflow = false;
   Framebuffer::Planes planes;
   planes.Bytes = settings.Bytes;
+  planes.Faces = settings.FaceIds;
   in.FB.resize(width, height, planes);
   in.FB.clear(ToVec(renderer->GetBackground()));
   vtkCamera* camera = renderer->GetActiveCamera();

@@ -66,6 +66,9 @@ public:
     int ShadingOverride = FROM_PROPERTY;
     bool BlinnPhong = false; ///< textbook equation: N·H instead of R·V
     bool Bytes = true;       ///< also keep the framebuffer's RGBA8 (for display)
+    /// Also keep each pixel's face id (Framebuffer::Face: the id ADAPTIVE decides on, −1 for
+    /// the background), for measurements per face.
+    bool FaceIds = false;
     /// ADAPTIVE: the largest |Gouraud − Phong| allowed on a face, per channel, in the unclamped
     /// intensity's units. ≤ 0: every face per pixel (the image is PHONG's, bit for bit).
     double AdaptiveTolerance = 0.5 / 255.0;

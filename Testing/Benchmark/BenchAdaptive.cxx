@@ -27,6 +27,17 @@ namespace
 {
 using Renderer = vtkPhongSoftwareRenderer;
 
+/// One more than the largest face id of a face-id plane.
+std::size_t FaceCount(const std::vector<std::int32_t>& face)
+{
+  std::int32_t most = -1;
+  for (std::int32_t f : face)
+  {
+    most = std::max(most, f);
+  }
+  return static_cast<std::size_t>(most + 1);
+}
+
 struct Timing
 {
   double Ms = 0;
@@ -83,11 +94,11 @@ int main(int argc, char* argv[])
     "Adaptive shading benchmark, %dx%d, VTK-compatible equation, tolerance 0.5/255, median of %d "
     "frames (ms: vertex stage + decision + rasterise and shade)\n\n",
     width, height, frames);
-  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s %10s | %9s %9s\n", "scene",
+  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s %10s %10s %7s | %9s %9s\n", "scene",
     "triangles", "Gouraud", "adaptive", "Phong", "A/P", "A/G", "per-pixel", "per-pixel",
-    "|G-P|>tol", "decision", "max|A-P|");
-  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s %10s | %9s %9s\n", "", "", "ms", "ms",
-    "ms", "", "", "triangles", "pixels", "pixels", "ms", "x255");
+    "|G-P|>tol", "in faces", "best/P", "decision", "max|A-P|");
+  std::printf("%-22s %9s | %8s %8s %8s | %7s %7s | %10s %10s %10s %10s %7s | %9s %9s\n", "", "",
+    "ms", "ms", "ms", "", "", "triangles", "pixels", "pixels", "with it", "", "ms", "x255");
   struct Case
   {
     std::string Name;
@@ -133,8 +144,16 @@ int main(int argc, char* argv[])
       maxDiff = std::max(maxDiff, double(std::abs(a.Color[i] - p.Color[i])));
     }
     // The floor any per-triangle decision has: pixels where Gouraud itself is off by more
-    // than the tolerance must be shaded per pixel, whatever the bound.
-    std::size_t covered = 0, needPhong = 0;
+    // than the tolerance must be shaded per pixel, whatever the bound; and with a decision per
+    // face (what ADAPTIVE decides on), every pixel of a face holding such a pixel.
+    Renderer::Settings ids;
+    ids.ShadingOverride = Renderer::PHONG;
+    ids.FaceIds = true;
+    software.Render(renderer, width, height, ids);
+    const std::vector<std::int32_t> face = software.GetFramebuffer().Face;
+    std::vector<std::uint8_t> faceNeedsPhong(FaceCount(face), 0);
+    std::size_t covered = 0, needPhong = 0, inSuchFaces = 0;
+    std::vector<std::uint8_t> pixelNeedsPhong(p.Depth.size(), 0);
     for (std::size_t i = 0; i < p.Depth.size(); ++i)
     {
       if (p.Depth[i] < 1.f)
@@ -145,24 +164,39 @@ int main(int argc, char* argv[])
         {
           d = std::max(d, double(std::abs(g.Color[3 * i + k] - p.Color[3 * i + k])));
         }
-        needPhong += d > 0.5 / 255;
+        pixelNeedsPhong[i] = d > 0.5 / 255;
+        needPhong += pixelNeedsPhong[i];
+        if (pixelNeedsPhong[i] && face[i] >= 0)
+        {
+          faceNeedsPhong[static_cast<std::size_t>(face[i])] = 1;
+        }
       }
     }
+    for (std::size_t i = 0; i < p.Depth.size(); ++i)
+    {
+      inSuchFaces += p.Depth[i] < 1.f && face[i] >= 0 && faceNeedsPhong[std::size_t(face[i])];
+    }
+    // A perfect per-face decision: Gouraud's frame plus per-pixel shading of that share.
+    const double perFace = double(inSuchFaces) / double(std::max<std::size_t>(1, covered));
+    const double best = std::min(p.Ms, g.Ms + perFace * (p.Ms - g.Ms));
     const Renderer::Report& r = a.Report;
     const double triShare = double(r.AdaptivePhongTriangles) /
       double(std::max<std::size_t>(1, r.AdaptivePhongTriangles + r.AdaptiveGouraudTriangles));
     const double pixShare = double(r.AdaptivePhongPixels) /
       double(std::max<std::size_t>(1, r.AdaptivePhongPixels + r.AdaptiveGouraudPixels));
-    std::printf(
-      "%-22s %9zu | %8.2f %8.2f %8.2f | %7.2f %7.2f | %9.1f%% %9.1f%% %9.1f%% | %9.2f %9.3f\n",
+    std::printf("%-22s %9zu | %8.2f %8.2f %8.2f | %7.2f %7.2f | %9.1f%% %9.1f%% %9.1f%% "
+                "%9.1f%% %7.2f | %9.2f %9.3f\n",
       c.Name.c_str(), r.Triangles, g.Ms, a.Ms, p.Ms, a.Ms / p.Ms, a.Ms / g.Ms, 100 * triShare,
       100 * pixShare, 100.0 * double(needPhong) / double(std::max<std::size_t>(1, covered)),
-      r.AdaptiveDecisionMs, 255 * maxDiff);
+      100 * perFace, best / p.Ms, r.AdaptiveDecisionMs, 255 * maxDiff);
   }
   std::printf(
     "\nA/P, A/G: adaptive's time over Phong's and Gouraud's; per-pixel: share of the triangles "
     "(of drawn blocks) and of the shaded pixels ADAPTIVE draws per pixel; |G-P|>tol: share of "
-    "the covered pixels where Gouraud's own colour is off by more than the tolerance (no "
-    "per-triangle decision draws fewer per pixel); max|A-P| in 1/255 (the tolerance is 0.5).\n");
+    "the covered pixels where Gouraud's own colour is off by more than the tolerance, and "
+    "in faces with it: the covered pixels of the faces holding such a pixel (a perfect "
+    "per-face decision draws these per pixel, no fewer); best/P: Gouraud's time plus that "
+    "share of Phong's extra (or Phong's own, if less), over Phong's; max|A-P| in 1/255 (the "
+    "tolerance is 0.5).\n");
   return 0;
 }
