@@ -204,17 +204,12 @@ struct ActorDraw
       (this->Mode == PHONG && this->Lighting.ScalarColors);
   }
   bool PerPixel() const { return this->Mode == PHONG || this->Mode == ADAPTIVE; }
-  /// Whether a side's material has ks = 0 (its specular terms are not computed).
-  bool SkipsSpecular() const
-  {
-    return this->Lighting.Lighting &&
-      (this->Lighting.Front.Specular == 0.f || this->Lighting.Back.Specular == 0.f);
-  }
   /// Light evaluations of the vertex stage (Gouraud's points or corners, flat's faces; both
   /// sides unless back faces are culled) whose specular term is not computed (ks = 0).
   std::size_t VertexStageSpecularSkips() const
   {
-    if (!this->SkipsSpecular() || this->Mode == PHONG || (this->Mode == FLAT && this->AlphaPass))
+    if (!this->Lighting.SkipsSpecular() || this->Mode == PHONG ||
+      (this->Mode == FLAT && this->AlphaPass))
     {
       return 0;
     }

@@ -57,6 +57,12 @@ struct ActorLighting
     return this->Lighting && phong::readsPosition(this->VTKCompatible, *this->Scene);
   }
 
+  /// Whether a side's material has ks = 0, so that its specular terms are not computed.
+  bool SkipsSpecular() const
+  {
+    return this->Lighting && (this->Front.Specular == 0.f || this->Back.Specular == 0.f);
+  }
+
   /// VTK's one-headlight shortcut applies (its "light complexity 1", VTK's default scene): the
   /// per-pixel loop then uses phong::VTKHeadlight directly, inlined.
   bool HeadlightOnly() const
@@ -251,13 +257,6 @@ struct PassShader
     }
     return phong::safeNormalize(this->NormalMatrix * interpolate(this->Normals, f));
   }
-  /// The object-space normal of the fragment's vertex v.
-  const Vec3& VertexNormal(const Fragment& f, int v) const
-  {
-    return this->TriangleNormals ? this->TriangleNormals[static_cast<std::size_t>(f.Face)]
-                                 : this->Normals[f.Index[v]];
-  }
-
   /// Counts the batch's per-pixel light evaluations without a specular term (ks = 0).
   void CountSkippedSpecular(const Fragment* f, int count) const
   {
@@ -285,7 +284,7 @@ struct PassShader
   /// A batch: the mode's branch once; VTK's headlight then four fragments at a time.
   void shade(const Fragment* f, int count, Vec3* colors) const
   {
-    if (this->SkippedSpecular && !this->AlphaOnly && this->Lighting->Lighting)
+    if (this->SkippedSpecular && !this->AlphaOnly) // (set only for lit draws)
     {
       this->CountSkippedSpecular(f, count);
     }

@@ -297,7 +297,8 @@ void vtkPhongSoftwareRenderer::Internals::ShadeAndRasterize(ActorDraw& draw,
   PassShader::PixelCounts adaptivePixels(std::array<std::size_t, 2>{ 0, 0 });
   PassShader::Counts culledLights(std::size_t(0)), skippedSpecular(std::size_t(0));
   shader.CulledLightEvaluations = &culledLights;
-  shader.SkippedSpecular = draw.PerPixel() && draw.SkipsSpecular() ? &skippedSpecular : nullptr;
+  shader.SkippedSpecular =
+    draw.PerPixel() && draw.Lighting.SkipsSpecular() ? &skippedSpecular : nullptr;
   shader.AdaptivePixels = mode == ADAPTIVE ? &adaptivePixels : nullptr;
   const Statistics stats = this->Raster.draw(*this->Target, vertices,
     !draw.Shared ? this->Buffers.Triangles
@@ -428,10 +429,7 @@ void vtkPhongSoftwareRenderer::Internals::Rasterize(
   shader.AlphaOnly = this->AlphaPass;
   shader.AlphaScale = this->AlphaScale;
   PassShader::Counts skippedSpecular(std::size_t(0));
-  if (lighting.Lighting && (lighting.Front.Specular == 0.f || lighting.Back.Specular == 0.f))
-  {
-    shader.SkippedSpecular = &skippedSpecular;
-  }
+  shader.SkippedSpecular = lighting.SkipsSpecular() ? &skippedSpecular : nullptr;
   const Statistics stats = this->Raster.draw(*this->Target, Vertices::FromClip(out.Clip),
     this->Buffers.Triangles, shader, this->RasterOptions());
   report.Fragments += stats.Fragments;
