@@ -152,3 +152,96 @@ PHONG_AVX2 inline void coverQuadsAVX2(QuadBatch& q, int tx0, int ty0, int tx1, i
 } // namespace raster
 } // namespace phong
 #endif
+
+#ifdef PHONG_RASTER_AVX2_COVERAGE
+namespace phong
+{
+namespace raster
+{
+namespace detail
+{
+/// Whether every edge function of `s` (with its bias) at the pixel centres of [x0, x1] ×
+/// [y0, y1] fits 32 bits: they are linear, so their extremes lie at the box's corners.
+inline bool boxFits32(const EdgeSetup& s, int x0, int y0, int x1, int y1)
+{
+  constexpr std::int64_t limit = (std::int64_t(1) << 31) - 2; // and without the bias (+1)
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int corner = 0; corner < 4; ++corner)
+    {
+      const std::int64_t px = (corner & 1 ? x1 : x0) * Step + Half,
+                         py = (corner & 2 ? y1 : y0) * Step + Half;
+      const std::int64_t e = s.at(k, px, py) + s.Bias[k];
+      if (e > limit || e < -limit)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+/// coverBox() eight pixel centres a step for a box where boxFits32(): the covered centres in
+/// the same order, each handed to store(x, y, l0, l1, z) with the barycentrics and depth the
+/// scalar loop computes, from the same integers by the same IEEE operations (an integer's
+/// conversion to float rounds alike from 32 or 64 bits). Lanes past x1 may wrap; they are
+/// masked. Returns whether any store() returned true.
+template <typename Store>
+PHONG_AVX2 inline bool coverBoxAVX2(const EdgeSetup& s, int x0, int y0, int x1, int y1,
+  const float Z[3], float invArea, Store&& store)
+{
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  __m256i across[3], bias[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const std::int32_t dx =
+      static_cast<std::int32_t>(-(s.Y[(k + 2) % 3] - s.Y[(k + 1) % 3]) * Step);
+    across[k] = _mm256_mullo_epi32(lane, _mm256_set1_epi32(dx)); // wraps only past the box
+    bias[k] = _mm256_set1_epi32(static_cast<std::int32_t>(s.Bias[k]));
+  }
+  const __m256 scale = _mm256_set1_ps(invArea), one = _mm256_set1_ps(1.0f);
+  const __m256 z0 = _mm256_set1_ps(Z[0]), z1 = _mm256_set1_ps(Z[1]), z2 = _mm256_set1_ps(Z[2]);
+  alignas(32) float l0[8], l1[8], depth[8];
+  bool visible = false;
+  for (int y = y0; y <= y1; ++y)
+  {
+    const std::int64_t py = y * Step + Half;
+    for (int x = x0; x <= x1; x += 8)
+    {
+      const std::int64_t px = x * Step + Half;
+      __m256i e[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        e[k] = _mm256_add_epi32(
+          _mm256_set1_epi32(static_cast<std::int32_t>(s.at(k, px, py) + s.Bias[k])), across[k]);
+      }
+      const __m256i inside = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]); // sign: out
+      const int lanes = std::min(8, x1 - x + 1);
+      unsigned covered = ~static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(inside))) &
+        ((1u << lanes) - 1);
+      if (!covered)
+      {
+        continue;
+      }
+      // The barycentrics' numerators are the edge functions without their bias.
+      const __m256 b0 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_sub_epi32(e[0], bias[0])), scale);
+      const __m256 b1 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_sub_epi32(e[1], bias[1])), scale);
+      const __m256 b2 = _mm256_sub_ps(_mm256_sub_ps(one, b0), b1);
+      _mm256_store_ps(l0, b0);
+      _mm256_store_ps(l1, b1);
+      _mm256_store_ps(depth,
+        _mm256_add_ps(
+          _mm256_add_ps(_mm256_mul_ps(b0, z0), _mm256_mul_ps(b1, z1)), _mm256_mul_ps(b2, z2)));
+      for (; covered; covered &= covered - 1)
+      {
+        const int i = __builtin_ctz(covered);
+        visible |= store(x + i, y, l0[i], l1[i], depth[i]);
+      }
+    }
+  }
+  return visible;
+}
+} // namespace detail
+} // namespace raster
+} // namespace phong
+#endif

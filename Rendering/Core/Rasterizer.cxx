@@ -549,8 +549,21 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
       }
       const float Z[3] = { q0.Z, q1.Z, q2.Z };
       const detail::EdgeSetup edges(r.Q);
-      float invArea = 0.0f; // only once a sample is covered: many small triangles cover none
       bool visible = false;
+#ifdef PHONG_RASTER_AVX2_COVERAGE
+      if (wide && detail::boxFits32(edges, x0, y0, x1, y1)) // eight centres a step
+      {
+        const float invArea = 1.0f / static_cast<float>(edges.at(2, edges.X[2], edges.Y[2]));
+        visible = detail::coverBoxAVX2(edges, x0, y0, x1, y1, Z, invArea,
+          [&](int x, int y, float l0, float l1, float z) { return store(ref, x, y, l0, l1, z); });
+        if (visible)
+        {
+          grow(x0, y0, x1, y1);
+        }
+        continue;
+      }
+#endif
+      float invArea = 0.0f; // only once a sample is covered: many small triangles cover none
       detail::coverBox(edges, x0, y0, x1, y1,
         [&](int x, int y, std::int64_t e0, std::int64_t e1)
         {

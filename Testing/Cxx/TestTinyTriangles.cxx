@@ -21,7 +21,7 @@ constexpr int W = 256, H = 192;
 
 /// Triangles of 0.3–4 pixels and a few of 6–40 pixels, in random orientations, with a third
 /// of the coordinates on pixel centres (so edges run through samples).
-std::vector<Tri> RandomTriangles(int n, unsigned seed)
+std::vector<Tri> RandomTriangles(int n, unsigned seed, bool large = false)
 {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<long long> cx(0, W * Sub - 1), cy(0, H * Sub - 1), onCentre(0, 2);
@@ -29,7 +29,11 @@ std::vector<Tri> RandomTriangles(int n, unsigned seed)
   std::vector<Tri> tris;
   for (int i = 0; i < n; ++i)
   {
-    const long long size = (i % 17 == 0) ? (6 + i % 35) * Sub : 77 + (i * 131) % (4 * Sub);
+    long long size = (i % 17 == 0) ? (6 + i % 35) * Sub : 77 + (i * 131) % (4 * Sub);
+    if (large) // 4–150 pixels, and every 50th across the whole screen
+    {
+      size = i % 50 == 0 ? W * Sub : (4 + (i * 37) % 147) * Sub;
+    }
     std::uniform_int_distribution<long long> d(-size, size);
     Tri t;
     const long long x = cx(rng), y = cy(rng);
@@ -103,6 +107,28 @@ TEST(TinyTriangles, MatchABruteForceReference)
     EXPECT_GT(covered, std::size_t(W * H / 4)); // the test draws something
     EXPECT_EQ(checked, covered);
   }
+}
+
+TEST(TinyTriangles, LargerTrianglesMatchTheReferenceOnBothPaths)
+{
+  // Boxes of many pixel centres (eight a step in AVX2 where their edge functions fit 32 bits,
+  // else 64-bit scalar steps) against the exact integer reference, and both paths bit for bit.
+  const std::vector<Tri> tris = RandomTriangles(1500, 5, true);
+  const Framebuffer a = DrawTiny(tris, false), b = DrawTiny(tris, true);
+  for (int y = 0; y < H; ++y)
+  {
+    for (int x = 0; x < W; ++x)
+    {
+      const raster_reference::Pixel ref = raster_reference::Reference(tris, x, y);
+      const std::size_t p = static_cast<std::size_t>(y) * W + x;
+      ASSERT_EQ(a.Hits[p], ref.Hits) << "pixel " << x << "," << y;
+      ASSERT_EQ(a.Face[p], ref.Winner) << "pixel " << x << "," << y;
+    }
+  }
+  EXPECT_EQ(a.Hits, b.Hits);
+  EXPECT_EQ(a.Face, b.Face);
+  EXPECT_EQ(0, std::memcmp(a.Depth.data(), b.Depth.data(), a.Depth.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(a.Color.data(), b.Color.data(), a.Color.size() * sizeof(float)));
 }
 
 TEST(TinyTriangles, AVX2LanesGiveTheSSE2LanesBits)
