@@ -155,8 +155,9 @@ void CullingRows(bool quick, int height, int frames)
     o.CPUMin / n.CPUMin);
 }
 
-/// Eight AVX2 lanes against four SSE2 lanes (projection, set-up, tiny-triangle coverage), on
-/// the 1M-triangle sphere, alternating frames' runs so both see the same machine load.
+/// Eight AVX2 lanes against four SSE2 lanes (projection, set-up, coverage), on a 20K-triangle
+/// sphere (triangles of tens of pixels) and the 1M-triangle one (mostly below a pixel),
+/// alternating runs so both see the same machine load.
 void SimdRows(bool quick, int width, int height, int frames)
 {
   if (!vtkSoftwarePhongPass::GetUsesAVX2())
@@ -164,27 +165,32 @@ void SimdRows(bool quick, int width, int height, int frames)
     std::printf("\nSIMD: this processor has no AVX2 (or PHONG_NO_AVX2 is set): SSE2 lanes only\n");
     return;
   }
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(quick ? 100 : 708);
-  sphere->SetPhiResolution(quick ? 101 : 707);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(sphere->GetOutputPort());
-  Timing t[2][2];
-  for (int round = 0; round < 2; ++round)
+  std::printf("\n");
+  for (int theta : quick ? std::vector<int>{ 100 } : std::vector<int>{ 100, 708 })
   {
-    for (int avx2 = 0; avx2 < 2; ++avx2)
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(theta);
+    sphere->SetPhiResolution(theta + 1 - (theta > 500 ? 2 : 0));
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    Timing t[2][2];
+    for (int round = 0; round < 2; ++round)
     {
-      vtkSoftwarePhongPass::SetAllowAVX2(avx2 != 0);
-      vtkNew<vtkSoftwarePhongPass> p;
-      t[round][avx2] = Measure(mapper, width, height, 0, p, frames);
+      for (int avx2 = 0; avx2 < 2; ++avx2)
+      {
+        vtkSoftwarePhongPass::SetAllowAVX2(avx2 != 0);
+        vtkNew<vtkSoftwarePhongPass> p;
+        t[round][avx2] = Measure(mapper, width, height, 0, p, frames);
+      }
     }
+    vtkSoftwarePhongPass::SetAllowAVX2(true);
+    const double sse = std::min(t[0][0].CPU, t[1][0].CPU), avx = std::min(t[0][1].CPU, t[1][1].CPU);
+    std::printf("%lld-triangle sphere at %dx%d: pass CPU %.1f ms with AVX2 lanes vs %.1f ms with "
+                "SSE2 lanes only (ratio %.2f; fastest frames %.1f vs %.1f ms); the same image\n",
+      static_cast<long long>(sphere->GetOutput()->GetNumberOfPolys()), width, height, avx, sse,
+      avx / sse, std::min(t[0][1].CPUMin, t[1][1].CPUMin),
+      std::min(t[0][0].CPUMin, t[1][0].CPUMin));
   }
-  vtkSoftwarePhongPass::SetAllowAVX2(true);
-  const double sse = std::min(t[0][0].CPU, t[1][0].CPU), avx = std::min(t[0][1].CPU, t[1][1].CPU);
-  std::printf("\n%lld-triangle sphere at %dx%d: pass CPU %.1f ms with AVX2 lanes vs %.1f ms with "
-              "SSE2 lanes only (ratio %.2f; fastest frames %.1f vs %.1f ms); the same image\n",
-    static_cast<long long>(sphere->GetOutput()->GetNumberOfPolys()), width, height, avx, sse,
-    avx / sse, std::min(t[0][1].CPUMin, t[1][1].CPUMin), std::min(t[0][0].CPUMin, t[1][0].CPUMin));
 }
 
 /// Lights left out per block: a 1M-triangle terrain (an elevation-warped plane, whose
