@@ -1,5 +1,6 @@
-# The VTK-free rasteriser: triangle set-up, clipping, binning and the templated tile loop.
-add_library(PhongShadingRaster STATIC Framebuffer.cxx Rasterizer.cxx Projection.cxx
+# The VTK-free rasteriser: projection, triangle set-up, clipping and binning (Rasterizer.cxx),
+# the tile loop (TileCoverage.cxx) and the templated shading of a tile (RasterizerTile.h).
+add_library(PhongShadingRaster STATIC Framebuffer.cxx Rasterizer.cxx TileCoverage.cxx Projection.cxx
   ProjectionAVX2.cxx BackFaceCones.cxx
   LightCulling.cxx)
 add_library(PhongShading::Raster ALIAS PhongShadingRaster)
