@@ -153,7 +153,9 @@ std::size_t Rasterizer::rasterizeTile(Framebuffer& fb, const std::vector<Triangl
       const detail::EdgeSetup edges(r.Q);
       bool visible = false;
 #ifdef PHONG_RASTER_AVX2_COVERAGE
-      if (wide && detail::boxFits32(edges, x0, y0, x1, y1)) // eight centres a step
+      // Eight centres a step for boxes at least four pixels wide (narrower ones, most of a 1M
+      // mesh's that are not tiny, were 0.5 ms a frame slower there than the scalar steps).
+      if (wide && x1 - x0 >= 3 && detail::boxFits32(edges, x0, y0, x1, y1))
       {
         const float invArea = 1.0f / static_cast<float>(edges.at(2, edges.X[2], edges.Y[2]));
         visible = detail::coverBoxAVX2(edges, x0, y0, x1, y1, Z, invArea,
