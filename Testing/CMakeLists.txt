@@ -143,6 +143,12 @@ if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON)
         PROPERTIES ENVIRONMENT "${pv_env}" TIMEOUT 300 PROCESSORS ${ranks})
     endforeach ()
   endif ()
+  # Two ParaView processes started together on one X server sometimes fail to connect to it
+  # ("bad X server connection", 4 of 8 runs of these two tests side by side under load; never
+  # with the C++ render tests): ParaView's tests run one at a time.
+  get_property(pv_tests DIRECTORY PROPERTY TESTS)
+  list(FILTER pv_tests INCLUDE REGEX "^(paraview\\.|docs\\.readme$)")
+  set_tests_properties(${pv_tests} PROPERTIES RESOURCE_LOCK paraview)
 endif ()
 
 # Installed, away from the build tree: cmake --install into a temporary prefix (install.tree)
