@@ -74,6 +74,40 @@ Framebuffer DrawTiny(const std::vector<Tri>& tris, bool avx2)
   EXPECT_EQ(stats.TrianglesIn, tris.size());
   return fb;
 }
+/// Every pixel of fb against the exact integer reference: coverage count and winner, and for
+/// covered pixels the depth and the interpolated window position (affine, w = 1: the centre).
+void ExpectReference(const Framebuffer& fb, const std::vector<Tri>& tris)
+{
+  std::size_t covered = 0;
+  for (int y = 0; y < H; ++y)
+  {
+    for (int x = 0; x < W; ++x)
+    {
+      const raster_reference::Pixel ref = raster_reference::Reference(tris, x, y);
+      const std::size_t p = static_cast<std::size_t>(y) * W + x;
+      ASSERT_EQ(fb.Hits[p], ref.Hits) << "pixel " << x << "," << y;
+      ASSERT_EQ(fb.Face[p], ref.Winner) << "pixel " << x << "," << y;
+      if (ref.Winner >= 0)
+      {
+        ++covered;
+        // Depths of one triangle are equal at its corners: within float rounding of it.
+        EXPECT_NEAR(fb.Depth[p], ref.Depth, 1e-6f);
+        EXPECT_NEAR(fb.Color[3 * p], x + 0.5f, 2e-3f) << x << "," << y;
+        EXPECT_NEAR(fb.Color[3 * p + 1], y + 0.5f, 2e-3f) << x << "," << y;
+      }
+    }
+  }
+  EXPECT_GT(covered, std::size_t(W * H / 4)); // the test draws something
+}
+
+/// Two draws' framebuffers bit for bit.
+void ExpectSameBits(const Framebuffer& a, const Framebuffer& b)
+{
+  EXPECT_EQ(a.Hits, b.Hits);
+  EXPECT_EQ(a.Face, b.Face);
+  EXPECT_EQ(0, std::memcmp(a.Depth.data(), b.Depth.data(), a.Depth.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(a.Color.data(), b.Color.data(), a.Color.size() * sizeof(float)));
+}
 } // namespace
 
 TEST(TinyTriangles, MatchABruteForceReference)
@@ -82,30 +116,7 @@ TEST(TinyTriangles, MatchABruteForceReference)
   for (bool avx2 : { false, true }) // four SSE2 lanes, and eight AVX2 lanes where the CPU has them
   {
     SCOPED_TRACE(avx2 ? "AVX2 allowed" : "SSE2");
-    const Framebuffer fb = DrawTiny(tris, avx2);
-    std::size_t covered = 0, checked = 0;
-    for (int y = 0; y < H; ++y)
-    {
-      for (int x = 0; x < W; ++x)
-      {
-        const raster_reference::Pixel ref = raster_reference::Reference(tris, x, y);
-        const std::size_t p = static_cast<std::size_t>(y) * W + x;
-        ASSERT_EQ(fb.Hits[p], ref.Hits) << "pixel " << x << "," << y;
-        ASSERT_EQ(fb.Face[p], ref.Winner) << "pixel " << x << "," << y;
-        if (ref.Winner >= 0)
-        {
-          ++covered;
-          // Depths of one triangle are equal at its corners: within float rounding of it.
-          EXPECT_NEAR(fb.Depth[p], ref.Depth, 1e-6f);
-          // Affine (w = 1) interpolation of the window position gives the pixel centre.
-          EXPECT_NEAR(fb.Color[3 * p], x + 0.5f, 2e-3f) << x << "," << y;
-          EXPECT_NEAR(fb.Color[3 * p + 1], y + 0.5f, 2e-3f) << x << "," << y;
-          ++checked;
-        }
-      }
-    }
-    EXPECT_GT(covered, std::size_t(W * H / 4)); // the test draws something
-    EXPECT_EQ(checked, covered);
+    ExpectReference(DrawTiny(tris, avx2), tris);
   }
 }
 
@@ -115,20 +126,8 @@ TEST(TinyTriangles, LargerTrianglesMatchTheReferenceOnBothPaths)
   // else 64-bit scalar steps) against the exact integer reference, and both paths bit for bit.
   const std::vector<Tri> tris = RandomTriangles(1500, 5, true);
   const Framebuffer a = DrawTiny(tris, false), b = DrawTiny(tris, true);
-  for (int y = 0; y < H; ++y)
-  {
-    for (int x = 0; x < W; ++x)
-    {
-      const raster_reference::Pixel ref = raster_reference::Reference(tris, x, y);
-      const std::size_t p = static_cast<std::size_t>(y) * W + x;
-      ASSERT_EQ(a.Hits[p], ref.Hits) << "pixel " << x << "," << y;
-      ASSERT_EQ(a.Face[p], ref.Winner) << "pixel " << x << "," << y;
-    }
-  }
-  EXPECT_EQ(a.Hits, b.Hits);
-  EXPECT_EQ(a.Face, b.Face);
-  EXPECT_EQ(0, std::memcmp(a.Depth.data(), b.Depth.data(), a.Depth.size() * sizeof(float)));
-  EXPECT_EQ(0, std::memcmp(a.Color.data(), b.Color.data(), a.Color.size() * sizeof(float)));
+  ExpectReference(a, tris);
+  ExpectSameBits(a, b);
 }
 
 TEST(TinyTriangles, AVX2LanesGiveTheSSE2LanesBits)
@@ -141,10 +140,6 @@ TEST(TinyTriangles, AVX2LanesGiveTheSSE2LanesBits)
   for (unsigned seed : { 3u, 11u, 29u })
   {
     const std::vector<Tri> tris = RandomTriangles(20000, seed);
-    const Framebuffer a = DrawTiny(tris, false), b = DrawTiny(tris, true);
-    EXPECT_EQ(a.Hits, b.Hits);
-    EXPECT_EQ(a.Face, b.Face);
-    EXPECT_EQ(0, std::memcmp(a.Depth.data(), b.Depth.data(), a.Depth.size() * sizeof(float)));
-    EXPECT_EQ(0, std::memcmp(a.Color.data(), b.Color.data(), a.Color.size() * sizeof(float)));
+    ExpectSameBits(DrawTiny(tris, false), DrawTiny(tris, true));
   }
 }
