@@ -26,6 +26,36 @@ namespace raster
 {
 namespace detail
 {
+/// pixelBoxLanes() in eight lanes: the pixel centres ceil(min − ½) … floor(max − ½) of eight
+/// triangles, clamped to [loX, hiX] × [loY, hiY], and their extents.
+struct BoxLanes8
+{
+  __m256i X0, Y0, X1, Y1, ExtentX, ExtentY;
+};
+PHONG_AVX2 inline BoxLanes8 pixelBoxLanes8(
+  const __m256i x[3], const __m256i y[3], int loX, int loY, int hiX, int hiY)
+{
+  const int shift = Rasterizer::SubPixelBits;
+  const __m256i roundUp = _mm256_set1_epi32(static_cast<int>(Step - Half - 1)),
+                half = _mm256_set1_epi32(static_cast<int>(Half));
+  const __m256i minX = _mm256_min_epi32(_mm256_min_epi32(x[0], x[1]), x[2]),
+                maxX = _mm256_max_epi32(_mm256_max_epi32(x[0], x[1]), x[2]);
+  const __m256i minY = _mm256_min_epi32(_mm256_min_epi32(y[0], y[1]), y[2]),
+                maxY = _mm256_max_epi32(_mm256_max_epi32(y[0], y[1]), y[2]);
+  BoxLanes8 b;
+  b.X0 = _mm256_max_epi32(
+    _mm256_set1_epi32(loX), _mm256_srai_epi32(_mm256_add_epi32(minX, roundUp), shift));
+  b.Y0 = _mm256_max_epi32(
+    _mm256_set1_epi32(loY), _mm256_srai_epi32(_mm256_add_epi32(minY, roundUp), shift));
+  b.X1 = _mm256_min_epi32(
+    _mm256_set1_epi32(hiX), _mm256_srai_epi32(_mm256_sub_epi32(maxX, half), shift));
+  b.Y1 = _mm256_min_epi32(
+    _mm256_set1_epi32(hiY), _mm256_srai_epi32(_mm256_sub_epi32(maxY, half), shift));
+  b.ExtentX = _mm256_sub_epi32(maxX, minX);
+  b.ExtentY = _mm256_sub_epi32(maxY, minY);
+  return b;
+}
+
 /// The lanes' boxes (pixelBoxLanes() in eight lanes), their first centres and the edge set-up.
 struct QuadLanes8
 {
@@ -42,22 +72,12 @@ PHONG_AVX2 inline QuadLanes8 setupQuads8(QuadBatch& q, int tx0, int ty0, int tx1
     vx[k] = _mm256_load_si256(reinterpret_cast<const __m256i*>(q.X[k]));
     vy[k] = _mm256_load_si256(reinterpret_cast<const __m256i*>(q.Y[k]));
   }
-  const __m256i roundUp = _mm256_set1_epi32(static_cast<int>(Step - Half - 1)),
-                half = _mm256_set1_epi32(static_cast<int>(Half)), one = _mm256_set1_epi32(1);
-  const __m256i minX = _mm256_min_epi32(_mm256_min_epi32(vx[0], vx[1]), vx[2]),
-                maxX = _mm256_max_epi32(_mm256_max_epi32(vx[0], vx[1]), vx[2]);
-  const __m256i minY = _mm256_min_epi32(_mm256_min_epi32(vy[0], vy[1]), vy[2]),
-                maxY = _mm256_max_epi32(_mm256_max_epi32(vy[0], vy[1]), vy[2]);
+  const __m256i half = _mm256_set1_epi32(static_cast<int>(Half)), one = _mm256_set1_epi32(1);
+  const BoxLanes8 box = pixelBoxLanes8(vx, vy, tx0, ty0, tx1, ty1); // clamped to the tile
   QuadLanes8 l;
-  // pixelBoxLanes(): ceil(min − ½) … floor(max − ½), clamped to the tile.
-  l.X0 = _mm256_max_epi32(
-    _mm256_set1_epi32(tx0), _mm256_srai_epi32(_mm256_add_epi32(minX, roundUp), shift));
-  l.Y0 = _mm256_max_epi32(
-    _mm256_set1_epi32(ty0), _mm256_srai_epi32(_mm256_add_epi32(minY, roundUp), shift));
-  const __m256i x1 = _mm256_min_epi32(
-    _mm256_set1_epi32(tx1), _mm256_srai_epi32(_mm256_sub_epi32(maxX, half), shift));
-  const __m256i y1 = _mm256_min_epi32(
-    _mm256_set1_epi32(ty1), _mm256_srai_epi32(_mm256_sub_epi32(maxY, half), shift));
+  l.X0 = box.X0;
+  l.Y0 = box.Y0;
+  const __m256i x1 = box.X1, y1 = box.Y1;
   const __m256i lanes =
     _mm256_cmpgt_epi32(_mm256_set1_epi32(q.Count), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
   l.W = _mm256_and_si256(lanes, _mm256_sub_epi32(_mm256_add_epi32(x1, one), l.X0)); // 0: empty

@@ -41,25 +41,11 @@ PHONG_AVX2 inline void setupLanes8(const Rasterizer::Screen* const v[8][3], std:
     y[j] = _mm256_setr_epi32(v[0][j]->Y, v[1][j]->Y, v[2][j]->Y, v[3][j]->Y, v[4][j]->Y, v[5][j]->Y,
       v[6][j]->Y, v[7][j]->Y);
   }
-  // pixelBoxLanes(), clamped to the screen.
-  const int shift = Rasterizer::SubPixelBits;
-  const __m256i roundUp = _mm256_set1_epi32(static_cast<int>(Step - Half - 1)),
-                half = _mm256_set1_epi32(static_cast<int>(Half));
-  const __m256i minX = _mm256_min_epi32(_mm256_min_epi32(x[0], x[1]), x[2]),
-                maxX = _mm256_max_epi32(_mm256_max_epi32(x[0], x[1]), x[2]);
-  const __m256i minY = _mm256_min_epi32(_mm256_min_epi32(y[0], y[1]), y[2]),
-                maxY = _mm256_max_epi32(_mm256_max_epi32(y[0], y[1]), y[2]);
-  const __m256i x0 = _mm256_max_epi32(
-    _mm256_setzero_si256(), _mm256_srai_epi32(_mm256_add_epi32(minX, roundUp), shift));
-  const __m256i y0 = _mm256_max_epi32(
-    _mm256_setzero_si256(), _mm256_srai_epi32(_mm256_add_epi32(minY, roundUp), shift));
-  const __m256i x1 = _mm256_min_epi32(
-    _mm256_set1_epi32(width - 1), _mm256_srai_epi32(_mm256_sub_epi32(maxX, half), shift));
-  const __m256i y1 = _mm256_min_epi32(
-    _mm256_set1_epi32(height - 1), _mm256_srai_epi32(_mm256_sub_epi32(maxY, half), shift));
+  const BoxLanes8 box = pixelBoxLanes8(x, y, 0, 0, width - 1, height - 1); // clamped to the screen
+  const __m256i x0 = box.X0, y0 = box.Y0, x1 = box.X1, y1 = box.Y1;
   const __m256i extent = _mm256_set1_epi32(QuadExtent);
-  const __m256i small = _mm256_and_si256(_mm256_cmpgt_epi32(extent, _mm256_sub_epi32(maxX, minX)),
-    _mm256_cmpgt_epi32(extent, _mm256_sub_epi32(maxY, minY)));
+  const __m256i small = _mm256_and_si256(
+    _mm256_cmpgt_epi32(extent, box.ExtentX), _mm256_cmpgt_epi32(extent, box.ExtentY));
 
   // edge(a, b, d): (bx − ax)(dy − ay) − (by − ay)(dx − ax), exact in float for small lanes.
   const __m256 area = _mm256_sub_ps(_mm256_mul_ps(diff8(x[1], x[0]), diff8(y[2], y[0])),
