@@ -23,23 +23,39 @@ namespace pass
 {
 namespace
 {
-/// Why a 3D prop that is not an actor with a mapper is not drawn.
-std::string WhyNot(vtkProp* prop)
+/// What VTK's own passes draw for the pass, and why: a prop the rasteriser does not draw itself
+/// (a volume, an image slice, splats, a mapper that is not a polydata/dataset mapper, a 3D
+/// prop that is not an actor); empty when the pass draws it.
+std::string LeftToVTK(vtkProp* prop)
 {
   const std::string name = prop->GetClassName();
   if (prop->IsA("vtkVolume"))
   {
-    return name + " (volume rendering is left to VTK)";
+    return name + " (volume rendering)";
   }
-  if (prop->IsA("vtkImageSlice") || prop->IsA("vtkImageActor"))
+  if (prop->IsA("vtkImageSlice"))
   {
-    return name + " (image slices are left to VTK)";
+    return name + " (an image slice)";
   }
-  if (prop->IsA("vtkActor"))
+  auto* actor = vtkActor::SafeDownCast(prop);
+  if (!actor)
   {
-    return name + " (an actor without a mapper)";
+    return prop->IsA("vtkProp3D") ? name + " (not a vtkActor)" : std::string();
   }
-  return name + " (not a vtkActor: left to VTK)";
+  vtkMapper* mapper = actor->GetMapper();
+  if (!mapper)
+  {
+    return std::string(); // a plain actor without a mapper draws nothing, in VTK too
+  }
+  if (mapper->IsA("vtkPointGaussianMapper"))
+  {
+    return name + " with a vtkPointGaussianMapper (splats)";
+  }
+  if (!mapper->IsA("vtkPolyDataMapper") && !mapper->IsA("vtkDataSetMapper"))
+  {
+    return name + " with a " + mapper->GetClassName();
+  }
+  return std::string();
 }
 } // namespace
 
@@ -63,6 +79,8 @@ void DrawList::Gather(vtkRenderer* renderer)
 {
   this->Draws.clear();
   this->Skips.clear();
+  this->VTKProps.clear();
+  this->VTKReasons.clear();
   vtkPropCollection* props = renderer->GetViewProps();
   vtkCollectionSimpleIterator pit;
   props->InitTraversal(pit);
@@ -70,6 +88,13 @@ void DrawList::Gather(vtkRenderer* renderer)
   {
     if (!prop->GetVisibility())
     {
+      continue;
+    }
+    const std::string why = LeftToVTK(prop);
+    if (!why.empty())
+    {
+      this->VTKProps.push_back(prop); // drawn whole by VTK's passes, assembly or not
+      this->VTKReasons.push_back(why);
       continue;
     }
     // VTK's paths: a plain prop is its own path; assemblies give one path per part, with the
@@ -89,19 +114,17 @@ void DrawList::Gather(vtkRenderer* renderer)
 
 void DrawList::AddPath(vtkProp* prop, vtkMatrix4x4* matrix)
 {
-  auto* actor = vtkActor::SafeDownCast(prop);
-  if (actor && actor->GetMapper() && actor->GetMapper()->IsA("vtkPointGaussianMapper"))
+  const std::string why = LeftToVTK(prop);
+  if (!why.empty())
   {
-    this->Skips.push_back(std::string(actor->GetClassName()) +
-      " with a vtkPointGaussianMapper (splats are left to VTK)");
+    // A part of an assembly: VTK would need the assembly's matrix poked around each of its
+    // passes; the assembly's other parts are drawn, this one is named.
+    this->Skips.push_back(why + " inside an assembly");
     return;
   }
+  auto* actor = vtkActor::SafeDownCast(prop);
   if (!actor || !actor->GetMapper())
   {
-    if (prop->IsA("vtkProp3D"))
-    {
-      this->Skips.push_back(WhyNot(prop));
-    }
     return; // 2D props (text, scalar bars, 2D actors) are the overlay pass's
   }
   this->AddActor(actor, ToGlm(matrix ? matrix : actor->GetMatrix()));

@@ -14,8 +14,10 @@
  *   visibility, opacity and colour of vtkCompositeDataDisplayAttributes inherited down the
  *   tree as vtkCompositePolyDataMapper2::BuildRenderValues does (a colour sets ambient and
  *   diffuse colours).
- * Everything else a 3D prop can be (a volume, an image slice, an actor without a mapper) is
- * named in Skipped(), one line each, for the pass's warning.
+ * Everything else a visible 3D prop can be (a volume, an image slice, point-Gaussian splats, an
+ * actor whose mapper is neither a polydata nor a dataset mapper, a 3D prop that is not an actor)
+ * is listed in ForVTK(), for VTK's own passes to draw into the same frame; what cannot be drawn
+ * by either (features of drawn actors, such parts inside an assembly) is named in Skipped().
  */
 #ifndef vtkPhongDrawList_h
 #define vtkPhongDrawList_h
@@ -72,8 +74,12 @@ public:
 
   const std::vector<DrawItem>& Items() const { return this->Draws; }
   /// One line per prop (or block) not drawn, or feature of a drawn actor left out:
-  /// "vtkVolume (volume rendering is left to VTK)", "vtkActor's EdgeVisibility (…)".
+  /// "vtkActor's textures (drawn untextured)".
   const std::vector<std::string>& Skipped() const { return this->Skips; }
+  /// The top-level props VTK's passes draw for the pass, and why, one line each
+  /// ("vtkVolume (volume rendering)"); valid until the next Gather().
+  const std::vector<vtkProp*>& ForVTK() const { return this->VTKProps; }
+  const std::vector<std::string>& ForVTKReasons() const { return this->VTKReasons; }
 
 private:
   void AddPath(vtkProp* prop, vtkMatrix4x4* matrix);
@@ -98,6 +104,8 @@ private:
   };
   std::vector<DrawItem> Draws;
   std::vector<std::string> Skips;
+  std::vector<vtkProp*> VTKProps;
+  std::vector<std::string> VTKReasons;
   std::map<vtkDataSet*, SurfaceCache> Surfaces;
   std::map<std::pair<vtkActor*, vtkDataObject*>, vtkSmartPointer<vtkProperty>> BlockProperties;
 };

@@ -39,27 +39,27 @@ Vec3 ToVec(const double* v)
 {
   return { float(v[0]), float(v[1]), float(v[2]) };
 }
-/// Report::SkipReason: each reason once, in order, with its count (a multiblock can repeat one).
-void JoinReasons(vtkPhongSoftwareRenderer::Report& report)
+/// Reasons joined by "; ", each once, in order, with its count (a multiblock can repeat one).
+std::string JoinReasons(const std::vector<std::string>& reasons)
 {
-  report.SkippedProps = static_cast<int>(report.Skipped.size());
-  // One entry per reason, with its count (a multiblock can repeat one many times).
   std::map<std::string, int> counts;
-  for (const std::string& why : report.Skipped)
+  for (const std::string& why : reasons)
   {
     ++counts[why];
   }
-  for (const std::string& why : report.Skipped)
+  std::string joined;
+  for (const std::string& why : reasons)
   {
     auto it = counts.find(why);
     if (it == counts.end())
     {
       continue; // already listed
     }
-    report.SkipReason += (report.SkipReason.empty() ? "" : "; ") + why +
+    joined += (joined.empty() ? "" : "; ") + why +
       (it->second > 1 ? " (x" + std::to_string(it->second) + ")" : "");
     counts.erase(it);
   }
+  return joined;
 }
 /// Values whose float products can overflow to ∞ (and ∞·0 give NaN): beyond ~1e12, the cube
 /// root of float's range. Only then are the frame's pixels checked for NaN.
@@ -559,6 +559,8 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
 
   in.Draws.Gather(renderer);
   report.Skipped = in.Draws.Skipped();
+  report.ForVTK = in.Draws.ForVTK();
+  report.ForVTKReason = JoinReasons(in.Draws.ForVTKReasons());
   // VTK's order: the opaque draws, then the translucent ones over them.
   std::vector<const DrawItem*> translucent;
   std::vector<bool> colourAlpha; ///< of each translucent item: its colours have alpha below 1
@@ -578,7 +580,8 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   }
   in.DrawTranslucent(translucent, frame, colourAlpha, scene, twoSided, settings,
     renderer->GetUseDepthPeeling() != 0, report);
-  JoinReasons(report);
+  report.SkippedProps = static_cast<int>(report.Skipped.size());
+  report.SkipReason = JoinReasons(report.Skipped);
   in.FB.finishClear(); // when nothing was drawn, the first draw having done it otherwise
   if (in.MayOverflow)
   {

@@ -41,6 +41,7 @@
 #include <string> // for messages
 #include <vector> // for Report::Skipped
 
+class vtkProp;
 class vtkRenderer;
 
 class PHONGSHADINGRENDERING_EXPORT vtkPhongSoftwareRenderer
@@ -94,6 +95,10 @@ public:
     int SkippedProps = 0;             ///< Skipped.size()
     std::vector<std::string> Skipped; ///< each prop (or block) not drawn, and why
     std::string SkipReason;           ///< Skipped, joined by "; "
+    /// Visible props the rasteriser does not draw (volumes, image slices, splats, …), for VTK's
+    /// own passes to draw into the same frame (valid until the next Render), and why, joined.
+    std::vector<vtkProp*> ForVTK;
+    std::string ForVTKReason;
     std::size_t Triangles = 0, Fragments = 0;
     /// Of Triangles: those in blocks skipped whole (normal cone facing away, or outside the
     /// view frustum: not read), and

@@ -197,6 +197,10 @@ void TranslucentLayers::Composite(raster::Framebuffer& fb) const
           fb.Bytes[4 * i + k] = phong::toByte(c);
         }
       }
+      if (!fb.Bytes.empty())
+      {
+        fb.Bytes[4 * i + 3] = 255; // drawn, over the background too
+      }
     }
   }
   if (this->MinX <= this->MaxX) // the touched rectangle grows by the translucent pixels

@@ -5,14 +5,18 @@
 #include "vtkPhongSoftwareRenderer.h"
 
 #include "vtkCameraPass.h"
+#include "vtkFXAAOptions.h"
 #include "vtkFloatArray.h"
 #include "vtkFrameBufferObjectBase.h"
 #include "vtkImageData.h"
 #include "vtkLightsPass.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpaquePass.h"
+#include "vtkOpenGLFXAAFilter.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderUtilities.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkOverlayPass.h"
@@ -25,6 +29,8 @@
 #include "vtkSequencePass.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
+#include "vtkTranslucentPass.h"
+#include "vtkVolumetricPass.h"
 #include "vtk_glew.h"
 
 #include <chrono>
@@ -44,39 +50,70 @@ public:
 };
 vtkStandardNewMacro(vtkSoftwarePhongPassDelegate);
 
+/// Hardware selection (vtkHardwareSelector, ParaView's selection tools): the ids are drawn by
+/// VTK's own geometry render, as vtkDefaultPass draws them, so a rubber band selects exactly
+/// the cells and points VTK's rendering of the scene would.
+class vtkSoftwarePhongPassSelection : public vtkRenderPass
+{
+public:
+  static vtkSoftwarePhongPassSelection* New();
+  vtkTypeMacro(vtkSoftwarePhongPassSelection, vtkRenderPass);
+  void Render(const vtkRenderState* s) override
+  {
+    vtkRenderer* ren = s->GetRenderer();
+    this->UpdateLightGeometry(ren);
+    this->UpdateLights(ren);
+    this->UpdateGeometry(ren, s->GetFrameBuffer());
+    this->NumberOfRenderedProps = s->GetPropArrayCount();
+  }
+};
+vtkStandardNewMacro(vtkSoftwarePhongPassSelection);
+
 struct vtkSoftwarePhongPass::vtkInternals
 {
   vtkNew<vtkCameraPass> CameraPass;
+  vtkNew<vtkCameraPass> SelectionCameraPass;
+  vtkNew<vtkSoftwarePhongPassSelection> Selection;
   vtkNew<vtkSequencePass> Sequence;
   vtkNew<vtkLightsPass> Lights;
   vtkNew<vtkSoftwarePhongPassDelegate> Delegate;
   vtkNew<vtkOverlayPass> Overlay;
   vtkNew<vtkRenderPassCollection> Passes;
+  // VTK's own passes, for the props the rasteriser leaves to VTK.
+  vtkNew<vtkOpaquePass> VTKOpaque;
+  vtkNew<vtkTranslucentPass> VTKTranslucent;
+  vtkNew<vtkVolumetricPass> VTKVolumetric;
+  vtkNew<vtkOpenGLFXAAFilter> FXAA;
 
   vtkPhongSoftwareRenderer Software;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   vtkNew<vtkTextureObject> ColorTexture, DepthTexture;
   vtkNew<vtkImageData> HDR, Depth;
   std::string WarnedSkips;            ///< the list the last skipped-props warning gave
+  std::string WarnedForVTK;           ///< the list the last drawn-by-VTK warning gave
   std::size_t WarnedSkippedFaces = 0; ///< the count the last warning gave
   std::size_t WarnedNaNPixels = 0;
 
   void KeepStatistics(vtkSoftwarePhongPass& pass, const vtkPhongSoftwareRenderer::Report& report);
   void WarnOnce(vtkSoftwarePhongPass& pass, const vtkPhongSoftwareRenderer::Report& report);
   bool Present(vtkSoftwarePhongPass& pass, vtkRenderer* ren, int x, int y, int width, int height);
+  int RenderWithVTK(const vtkRenderState* s, const std::vector<vtkProp*>& props);
+  void ApplyFXAA(vtkRenderer* ren);
 
   /// The full-screen quad: colour from one texture, gl_FragDepth from the other.
   void InitQuad(vtkOpenGLRenderWindow* window)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
-    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl",
-      "uniform sampler2D colorTexture;\nuniform sampler2D depthTexture;\nuniform int overlay;\n");
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::FSQ::Decl", "uniform sampler2D colorTexture;\nuniform sampler2D depthTexture;\n");
+    // Pixels no fragment reached (alpha 0) keep what the window was cleared to: the
+    // renderer's background, gradient or transparency, the layers below this one, or, under
+    // ParaView's IceT, the empty (0, 0, 0, 0) pixels it composites; drawn ones are opaque.
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl",
-      "float depth = texture(depthTexture, texCoord).r;\n"
-      // On a layer above 0 our background must not hide the layers below.
-      "if (overlay != 0 && depth >= 1.0) { discard; }\n"
-      "gl_FragData[0] = texture(colorTexture, texCoord);\n"
-      "gl_FragDepth = depth;\n");
+      "vec4 color = texture(colorTexture, texCoord);\n"
+      "if (color.a == 0.0) { discard; }\n"
+      "gl_FragData[0] = color;\n"
+      "gl_FragDepth = texture(depthTexture, texCoord).r;\n");
     this->Quad.reset(new vtkOpenGLQuadHelper(
       window, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
     for (vtkTextureObject* t : { this->ColorTexture.Get(), this->DepthTexture.Get() })
@@ -124,6 +161,7 @@ vtkSoftwarePhongPass::vtkSoftwarePhongPass()
   in.Passes->AddItem(in.Overlay);
   in.Sequence->SetPasses(in.Passes);
   in.CameraPass->SetDelegatePass(in.Sequence);
+  in.SelectionCameraPass->SetDelegatePass(in.Selection);
 }
 
 vtkSoftwarePhongPass::~vtkSoftwarePhongPass() = default;
@@ -131,8 +169,10 @@ vtkSoftwarePhongPass::~vtkSoftwarePhongPass() = default;
 void vtkSoftwarePhongPass::Render(const vtkRenderState* s)
 {
   this->NumberOfRenderedProps = 0;
-  this->Internals->CameraPass->Render(s);
-  this->NumberOfRenderedProps = this->Internals->CameraPass->GetNumberOfRenderedProps();
+  vtkCameraPass* camera = s->GetRenderer()->GetSelector() ? this->Internals->SelectionCameraPass
+                                                          : this->Internals->CameraPass;
+  camera->Render(s);
+  this->NumberOfRenderedProps = camera->GetNumberOfRenderedProps();
 }
 
 void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
@@ -167,7 +207,6 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   this->LastCPUTime =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   in.KeepStatistics(*this, report);
-  in.Delegate->SetRenderedProps(report.RenderedActors);
   in.WarnOnce(*this, report);
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -176,6 +215,12 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
     this->LastUploadTime =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
+  const auto t1 = std::chrono::steady_clock::now();
+  const int byVTK = in.RenderWithVTK(s, report.ForVTK); // FXAA inside, before the volumes
+  this->LastVTKDrawTime =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+  this->LastNumberOfPropsDrawnByVTK = static_cast<int>(report.ForVTK.size());
+  in.Delegate->SetRenderedProps(report.RenderedActors + byVTK);
   Prepare2DProps(ren);
 }
 
@@ -203,6 +248,51 @@ void vtkSoftwarePhongPass::vtkInternals::KeepStatistics(
   pass.LastAdaptiveDecisionTime = report.AdaptiveDecisionMs;
 }
 
+/// The props the rasteriser leaves to VTK (volumes, image slices, splats, …), drawn by VTK's
+/// own passes into the frame the quad has just written, colour and depth, so that they are
+/// depth-tested against the pass's surfaces (and a volume's rays stop at them) as in VTK's
+/// own frame. Returns the number of props VTK's passes report as rendered.
+int vtkSoftwarePhongPass::vtkInternals::RenderWithVTK(
+  const vtkRenderState* s, const std::vector<vtkProp*>& props)
+{
+  if (props.empty())
+  {
+    this->ApplyFXAA(s->GetRenderer());
+    return 0;
+  }
+  vtkRenderState state(s->GetRenderer());
+  state.SetPropArrayAndCount(const_cast<vtkProp**>(props.data()), static_cast<int>(props.size()));
+  state.SetFrameBuffer(s->GetFrameBuffer());
+  state.SetRequiredKeys(s->GetRequiredKeys());
+  int rendered = 0;
+  for (vtkRenderPass* p : { static_cast<vtkRenderPass*>(this->VTKOpaque.Get()),
+         static_cast<vtkRenderPass*>(this->VTKTranslucent.Get()) })
+  {
+    p->Render(&state);
+    rendered += p->GetNumberOfRenderedProps();
+  }
+  this->ApplyFXAA(s->GetRenderer());
+  this->VTKVolumetric->Render(&state);
+  return rendered + this->VTKVolumetric->GetNumberOfRenderedProps();
+}
+
+/// The renderer's FXAA (ParaView's Render View turns it on), where VTK's own geometry render
+/// runs it: after the opaque and translucent surfaces, before volumes and overlays (volumes
+/// need no antialiasing, text already is).
+void vtkSoftwarePhongPass::vtkInternals::ApplyFXAA(vtkRenderer* ren)
+{
+  auto* gl = vtkOpenGLRenderer::SafeDownCast(ren);
+  if (!gl || !ren->GetUseFXAA())
+  {
+    return;
+  }
+  if (vtkFXAAOptions* options = ren->GetFXAAOptions())
+  {
+    this->FXAA->UpdateConfiguration(options);
+  }
+  this->FXAA->Execute(gl);
+}
+
 /// One warning naming every prop left out and why, one for faces at non-finite points, one for
 /// NaN pixels: each again only when what it says changes (an interactive render would
 /// otherwise repeat them every frame).
@@ -218,6 +308,14 @@ void vtkSoftwarePhongPass::vtkInternals::WarnOnce(
       "Left out of the image (drawn by neither the pass nor VTK): " << report.SkipReason << ".");
   }
   in.WarnedSkips = report.SkipReason;
+  if (!report.ForVTKReason.empty() && report.ForVTKReason != in.WarnedForVTK)
+  {
+    vtkWarningWithObjectMacro(&pass,
+      "Drawn by VTK's own passes into the pass's frame (depth-tested against it), not by the "
+      "pass: "
+        << report.ForVTKReason << ".");
+  }
+  in.WarnedForVTK = report.ForVTKReason;
   if (report.SkippedFaces != in.WarnedSkippedFaces && report.SkippedFaces)
   {
     vtkWarningWithObjectMacro(&pass,
@@ -299,7 +397,6 @@ bool vtkSoftwarePhongPass::vtkInternals::Present(
   in.DepthTexture->Activate();
   in.Quad->Program->SetUniformi("colorTexture", in.ColorTexture->GetTextureUnit());
   in.Quad->Program->SetUniformi("depthTexture", in.DepthTexture->GetTextureUnit());
-  in.Quad->Program->SetUniformi("overlay", ren->GetLayer() != 0 ? 1 : 0);
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglEnableDisable depthSaver(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
@@ -313,6 +410,8 @@ bool vtkSoftwarePhongPass::vtkInternals::Present(
   state->vtkglScissor(x + rx0, y + ry0, rw, rh);
   state->vtkglEnable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_BLEND);
+  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
+  state->vtkglDepthMask(GL_TRUE); // the depth must be written: VTK's props and IceT read it
   state->vtkglDepthFunc(ren->GetLayer() == 0 ? GL_ALWAYS : GL_LEQUAL);
   in.Quad->Render();
   in.DepthTexture->Deactivate();
@@ -354,6 +453,11 @@ vtkImageData* vtkSoftwarePhongPass::GetDepthImage()
 void vtkSoftwarePhongPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& in = *this->Internals;
+  in.VTKOpaque->ReleaseGraphicsResources(w);
+  in.VTKTranslucent->ReleaseGraphicsResources(w);
+  in.VTKVolumetric->ReleaseGraphicsResources(w);
+  in.SelectionCameraPass->ReleaseGraphicsResources(w);
+  in.FXAA->ReleaseGraphicsResources();
   in.CameraPass->ReleaseGraphicsResources(w);
   if (in.Quad)
   {
@@ -413,6 +517,8 @@ void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastUploadTime: " << this->LastUploadTime << " ms\n";
   os << indent << "LastPreparationTime: " << this->LastPreparationTime << " ms\n";
   os << indent << "LastNumberOfTriangles: " << this->LastNumberOfTriangles << "\n";
+  os << indent << "LastNumberOfPropsDrawnByVTK: " << this->LastNumberOfPropsDrawnByVTK << "\n";
+  os << indent << "LastVTKDrawTime: " << this->LastVTKDrawTime << " ms\n";
   os << indent << "AdaptiveTolerance: " << this->AdaptiveTolerance << "\n";
   os << indent
      << "LastNumberOfAdaptiveGouraudTriangles: " << this->LastNumberOfAdaptiveGouraudTriangles

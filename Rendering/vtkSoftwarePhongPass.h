@@ -146,6 +146,17 @@ public:
   ///@}
 
   ///@{
+  /// What the rasteriser does not draw itself — volumes, image slices (vtkImageSlice, ParaView's
+  /// slice mapper), point-Gaussian splats, actors whose mapper is neither a polydata nor a
+  /// dataset mapper, 3D props that are not actors — VTK's own opaque, translucent and
+  /// volumetric passes draw into the same frame after the pass's image, depth-tested against
+  /// it; one warning names them (again only when the list changes). The last render's count
+  /// of such props and the time VTK took to draw them, in milliseconds (not in LastCPUTime).
+  vtkGetMacro(LastNumberOfPropsDrawnByVTK, int);
+  vtkGetMacro(LastVTKDrawTime, double);
+  ///@}
+
+  ///@{
   /// What the last render left out, and how it drew the rest: of LastNumberOfTriangles, those
   /// in 64-triangle blocks skipped whole (normal cone facing away from the eye, or bounds
   /// outside the view frustum: not read; the blocks of each kind counted too) and
@@ -186,6 +197,8 @@ protected:
   double LastCPUTime = 0.0;
   double LastUploadTime = 0.0;
   double LastPreparationTime = 0.0;
+  double LastVTKDrawTime = 0.0;
+  int LastNumberOfPropsDrawnByVTK = 0;
   vtkIdType LastNumberOfTriangles = 0;
   vtkIdType LastNumberOfTrianglesInSkippedBlocks = 0, LastNumberOfRasterizedTriangles = 0;
   vtkIdType LastNumberOfBlocksFacingAway = 0, LastNumberOfBlocksOutsideTheView = 0;

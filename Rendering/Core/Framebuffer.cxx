@@ -82,8 +82,10 @@ void Framebuffer::clearPart(int x0, int y0, int x1, int y1)
     return;
   }
   const glm::vec3 bg = this->Background;
+  // Alpha 0 marks "no fragment here": the pass's quad keeps whatever the window was cleared to
+  // there (a gradient, a transparent background, IceT's empty pixels); drawn pixels get 255.
   const std::uint8_t bytes[4] = { phong::toByte(bg.x), phong::toByte(bg.y), phong::toByte(bg.z),
-    255 };
+    0 };
   std::uint32_t word; // the four bytes as one word, so a row fills with word stores
   std::memcpy(&word, bytes, sizeof(word));
   const std::size_t n = static_cast<std::size_t>(x1 - x0 + 1);

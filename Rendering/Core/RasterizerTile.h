@@ -170,6 +170,7 @@ void Rasterizer::shadeTile(Framebuffer& fb, const std::vector<Triangle>& triangl
         b[0] = phong::toByte(c.x);
         b[1] = phong::toByte(c.y);
         b[2] = phong::toByte(c.z);
+        b[3] = 255; // drawn (the clear leaves 0)
       }
     }
     n = 0;

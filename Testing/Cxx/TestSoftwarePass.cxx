@@ -376,7 +376,7 @@ TEST_F(RenderTest, SoftwarePass_HDRDepthOverlayAndDeterminism)
     std::equal(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues(), b->GetPointer(0)));
 }
 
-TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
+TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreNamedOnce)
 {
   vtkNew<vtkSoftwarePhongPass> pass;
   const std::vector<std::string>& warnings = RecordWarnings(pass);
@@ -385,7 +385,7 @@ TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
     AddSphereAndTorus(r, VTK_PHONG);
     // The torus asks for its lines as tubes: drawn flat, and named.
     r->GetActors()->GetLastActor()->GetProperty()->RenderLinesAsTubesOn();
-    vtkNew<vtkImageData> image; // an image slice: left to VTK, named in the warning
+    vtkNew<vtkImageData> image; // an image slice: drawn by VTK for the pass, and named
     image->SetDimensions(4, 4, 1);
     image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
     vtkNew<vtkImageActor> slice;
@@ -394,12 +394,14 @@ TEST_F(RenderTest, SoftwarePass_UnsupportedPropsAreSkippedWithOneWarning)
   };
   vtkNew<vtkRenderWindow> window;
   Render(scene, pass, window);
-  window->Render(); // the same list again: not repeated
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("vtkImageActor (image slices are left to VTK)"), std::string::npos)
-    << warnings[0];
+  window->Render(); // the same lists again: not repeated
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find("Left out of the image"), std::string::npos) << warnings[0];
   EXPECT_NE(warnings[0].find("spheres/tubes"), std::string::npos) << warnings[0];
-  EXPECT_EQ(pass->GetNumberOfRenderedProps(), 2);
+  EXPECT_NE(warnings[1].find("Drawn by VTK's own passes"), std::string::npos) << warnings[1];
+  EXPECT_NE(warnings[1].find("vtkImageActor (an image slice)"), std::string::npos) << warnings[1];
+  EXPECT_EQ(pass->GetLastNumberOfPropsDrawnByVTK(), 1);
+  EXPECT_EQ(pass->GetNumberOfRenderedProps(), 3);
 }
 
 TEST(SoftwareImageFilter, RendersWithoutAWindow)
