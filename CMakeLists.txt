@@ -29,7 +29,8 @@ set(phongshading_vtk_components
   FiltersModeling
   IOXML IOLegacy IOPLY IOGeometry IOImage
   RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle TestingRendering
-  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 RenderingAnnotation)
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 RenderingAnnotation
+  ImagingCore RenderingVolume RenderingVolumeOpenGL2)
 if (PHONGSHADING_USE_PARAVIEW)
   # Without components ParaView looks for Qt; RemotingCore is enough for the module API.
   find_package(ParaView REQUIRED COMPONENTS RemotingCore)
@@ -45,9 +46,16 @@ add_subdirectory(Rendering/Core)
 set(BUILD_SHARED_LIBS ON) # VTK modules are shared so Python and the plugin can load them
 vtk_module_find_modules(phongshading_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
   "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
+set(phongshading_requested PhongShading::Filters PhongShading::Rendering)
+if (PHONGSHADING_USE_PARAVIEW)
+  # The Software Phong render view: a vtkPVRenderView, so ParaView-only; shared and wrapped
+  # like the others, so that Python sees view.GetClientSideObject().GetSoftwarePass().
+  list(APPEND phongshading_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/View/vtk.module")
+  list(APPEND phongshading_requested PhongShading::ParaViewView)
+endif ()
 vtk_module_scan(
   MODULE_FILES ${phongshading_module_files}
-  REQUEST_MODULES PhongShading::Filters PhongShading::Rendering
+  REQUEST_MODULES ${phongshading_requested}
   PROVIDES_MODULES phongshading_modules
   ENABLE_TESTS OFF)
 vtk_module_build(

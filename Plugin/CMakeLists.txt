@@ -6,7 +6,8 @@
 file(READ "${CMAKE_CURRENT_SOURCE_DIR}/LightProperties.xml" PHONG_LIGHT_PROPERTIES)
 file(READ "${CMAKE_CURRENT_SOURCE_DIR}/MaterialProperties.xml" PHONG_MATERIAL_PROPERTIES)
 set(xmls "${CMAKE_CURRENT_SOURCE_DIR}/PhongNormals.xml"
-  "${CMAKE_CURRENT_SOURCE_DIR}/PhongColorRepresentation.xml")
+  "${CMAKE_CURRENT_SOURCE_DIR}/PhongColorRepresentation.xml"
+  "${CMAKE_CURRENT_SOURCE_DIR}/SoftwarePhongView.xml")
 foreach (proxy IN ITEMS PhongIntensity PhongSoftwareImage)
   configure_file("${CMAKE_CURRENT_SOURCE_DIR}/${proxy}.xml.in"
     "${CMAKE_CURRENT_BINARY_DIR}/${proxy}.xml" @ONLY)
@@ -16,7 +17,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/LightProperties.xml" "${CMAKE_CURRENT_SOURCE_DIR}/MaterialProperties.xml")
 
 # The representation's module, compiled into the plugin (FORCE_STATIC, NO_INSTALL). Its own
-# vtk_module_build: the PhongShading package name is the top-level modules'.
+# vtk_module_build: the PhongShading package name is the top-level modules'. (The view's
+# module, View/, is built with the top-level modules: shared and wrapped in Python.)
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
   REQUEST_MODULES PhongShading::ParaViewRepresentation
@@ -32,6 +34,7 @@ paraview_add_plugin(PhongShading
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
   MODULES PhongShading::Filters PhongShading::Rendering PhongShading::ParaViewRepresentation
+    PhongShading::ParaViewView
   SERVER_MANAGER_XML ${xmls}
   XML_DOCUMENTATION OFF)
 # Relocatable: paraview_plugin_build gives $ORIGIN/../.. (<prefix>/lib/paraview-plugins/

@@ -26,6 +26,15 @@ vtk_module_autoinit(TARGETS TestSoftwarePass MODULES VTK::RenderingOpenGL2 VTK::
   VTK::InteractionStyle)
 gtest_discover_tests(TestSoftwarePass TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
 
+# What VTK draws for the pass (volumes, image slices, splats, glyphs), against VTK's own image.
+add_executable(TestPassVTKProps Cxx/TestPassVTKProps.cxx)
+target_link_libraries(TestPassVTKProps PRIVATE PhongShading::Rendering VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2 VTK::RenderingAnnotation VTK::ImagingCore VTK::FiltersSources
+  VTK::IOImage VTK::RenderingFreeType GTest::gtest_main)
+vtk_module_autoinit(TARGETS TestPassVTKProps MODULES VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2 VTK::RenderingFreeType)
+gtest_discover_tests(TestPassVTKProps TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
+
 # What the pass draws besides surfaces (assemblies, datasets, composite data, scalar colouring,
 # culling, no lights, lines and points), each scene against VTK's own image.
 add_executable(TestPassDraws Cxx/TestPassDraws.cxx Cxx/TestCellNormals.cxx)
@@ -121,10 +130,24 @@ if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON)
       ${PROJECT_SOURCE_DIR}/Data/Baseline/ParaView_PhongIntensity.png
       ${CMAKE_BINARY_DIR}/Testing/Temporary/ParaView_PhongIntensity.png)
   set_tests_properties(paraview.pvpython paraview.pvbatch.render PROPERTIES ENVIRONMENT "${pv_env}")
+  # The Software Phong view against ParaView's Render View (serial), then composited over 2 and
+  # 3 ranks against the serial images (below, with MPI).
+  set(view_images ${CMAKE_BINARY_DIR}/Testing/Temporary/view)
+  file(MAKE_DIRECTORY ${view_images})
+  add_test(NAME paraview.view.serial
+    COMMAND ${PHONGSHADING_PVBATCH} ${pv_dir}/view_vs_renderview.py $<TARGET_FILE:PhongShading>)
+  set_tests_properties(paraview.view.serial PROPERTIES FIXTURES_SETUP view_serial
+    ENVIRONMENT "${pv_env};PHONGSHADING_VIEW_IMAGES=${view_images}")
   if (PHONGSHADING_PARAVIEW)
     add_test(NAME paraview.gui
       COMMAND ${pv_dir}/run_gui.sh ${PHONGSHADING_PARAVIEW} $<TARGET_FILE_DIR:PhongShading>
         ${pv_dir}/gui_test.py ${CMAKE_BINARY_DIR}/Testing/Temporary/gui)
+    # The Software Phong view in the GUI: split with a Render View, cameras linked, a state
+    # file saved and loaded (its split screenshot is docs/software-phong-view.png).
+    add_test(NAME paraview.gui.view
+      COMMAND ${pv_dir}/run_gui.sh ${PHONGSHADING_PARAVIEW} $<TARGET_FILE_DIR:PhongShading>
+        ${pv_dir}/gui_view_test.py ${CMAKE_BINARY_DIR}/Testing/Temporary/gui-view)
+    set_tests_properties(paraview.gui.view PROPERTIES ENVIRONMENT "${pv_env}")
   endif ()
   if (PHONGSHADING_MPIRUN)
     # As root, OpenMPI wants --allow-run-as-root; two ranks on two cores may need --oversubscribe.
@@ -141,6 +164,13 @@ if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON)
           ${CMAKE_BINARY_DIR}/Testing/Temporary/mpi)
       set_tests_properties(paraview.mpi.ghosts.np${ranks} paraview.mpi.pipelines.np${ranks}
         PROPERTIES ENVIRONMENT "${pv_env}" TIMEOUT 300 PROCESSORS ${ranks})
+      add_test(NAME paraview.view.mpi.np${ranks}
+        COMMAND ${PHONGSHADING_MPIRUN} --allow-run-as-root --oversubscribe -np ${ranks} -x PYTHONPATH
+          -x PHONGSHADING_VIEW_IMAGES ${PHONGSHADING_PVBATCH} --mpi ${pv_dir}/view_vs_renderview.py
+          $<TARGET_FILE:PhongShading> ${view_images})
+      set_tests_properties(paraview.view.mpi.np${ranks} PROPERTIES FIXTURES_REQUIRED view_serial
+        ENVIRONMENT "${pv_env};PHONGSHADING_VIEW_IMAGES=${view_images}" TIMEOUT 300
+        PROCESSORS ${ranks})
     endforeach ()
   endif ()
   # Two ParaView processes started together on one X server sometimes fail to connect to it

@@ -1,0 +1,59 @@
+#include "vtkPhongSoftwareRenderView.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkPVSynchronizedRenderer.h"
+#include "vtkSoftwarePhongPass.h"
+
+vtkStandardNewMacro(vtkPhongSoftwareRenderView);
+
+vtkPhongSoftwareRenderView::vtkPhongSoftwareRenderView()
+{
+  // vtkPVSynchronizedRenderer (made by vtkPVRenderView's constructor) puts the pass where this
+  // process renders: behind ParaView's camera pass (serial, client), or inside IceT's
+  // composite pass (MPI ranks), which then composites what each rank's pass drew, colour and
+  // depth. ParaView's own render-pass views set theirs the same way.
+  this->SynchronizedRenderers->SetRenderPass(this->Pass);
+}
+
+vtkPhongSoftwareRenderView::~vtkPhongSoftwareRenderView() = default;
+
+vtkSoftwarePhongPass* vtkPhongSoftwareRenderView::GetSoftwarePass()
+{
+  return this->Pass;
+}
+
+void vtkPhongSoftwareRenderView::SetShading(int mode)
+{
+  if (mode != this->Pass->GetShadingOverride())
+  {
+    this->Pass->SetShadingOverride(mode);
+    this->Modified();
+  }
+}
+
+int vtkPhongSoftwareRenderView::GetShading()
+{
+  return this->Pass->GetShadingOverride();
+}
+
+void vtkPhongSoftwareRenderView::SetVTKCompatible(int on)
+{
+  this->Pass->SetVTKCompatible(on != 0);
+}
+
+void vtkPhongSoftwareRenderView::SetAdaptiveTolerance(double tolerance)
+{
+  this->Pass->SetAdaptiveTolerance(tolerance);
+}
+
+void vtkPhongSoftwareRenderView::SetCullLights(int on)
+{
+  this->Pass->SetCullLights(on != 0);
+}
+
+void vtkPhongSoftwareRenderView::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SoftwarePass:\n";
+  this->Pass->PrintSelf(os, indent.GetNextIndent());
+}

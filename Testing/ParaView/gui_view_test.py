@@ -1,0 +1,154 @@
+"""Run inside the paraview GUI (run_gui.sh: paraview --script=gui_view_test.py --exit, plugin on
+PV_PLUGIN_PATH): the layout split into Render View | Render View (Software Phong) with their
+cameras linked, a screenshot of both (the README's showcase, docs/software-phong-view.png), the
+two halves compared, the link followed after a camera change, and a state file saved and
+loaded back into a new session (the view type, its Shading property and its image). Writes the
+findings and PASS or FAIL lines to $PHONGSHADING_GUI_MARKER; screenshots go beside it."""
+import os
+import sys
+
+from paraview.simple import *  # noqa: F403
+from paraview import servermanager as sm
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+marker = os.environ["PHONGSHADING_GUI_MARKER"]
+work = os.path.dirname(marker)
+lines, failures = [], []
+W, H = 480, 360
+SHOT = [400, 300]  # each view's screenshot for the comparisons
+
+
+def progress(step):
+    """A trace beside the marker: where a GUI run that never finished stopped."""
+    with open(marker + ".progress", "a") as f:
+        f.write(step + "\n")
+
+
+def read(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    dims = reader.GetOutput().GetDimensions()
+    pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
+    return pixels.reshape(dims[1], dims[0], 3)
+
+
+def within(a, b, background):
+    covered = (abs(a - background) > 2).any(axis=2) | (abs(b - background) > 2).any(axis=2)
+    far = (abs(a - b) > 2).any(axis=2) & covered
+    return int(covered.sum()), 1.0 - far.sum() / max(int(covered.sum()), 1)
+
+
+def style(view):
+    """Render View's defaults as the GUI has them (FXAA on: the pass runs VTK's FXAA too)."""
+    view.OrientationAxesVisibility = 1
+    view.UseFXAA = 1
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.1, 0.15, 0.2]
+
+
+# The available view types are what the empty frame's chooser lists.
+definitions = sm.ProxyManager().GetProxyDefinitionManager()
+listed = definitions.HasDefinition("views", "SoftwarePhongView")
+lines.append("view type registered: %s" % listed)
+if not listed:
+    failures.append("SoftwarePhongView is not among the view types")
+
+wavelet = Wavelet()
+contour = Contour(Input=wavelet, ContourBy=["POINTS", "RTData"], Isosurfaces=[150.0],
+                  ComputeScalars=1)
+elevation = Elevation(Input=contour, LowPoint=[0, -10, 0], HighPoint=[0, 10, 0])
+elevation.UpdatePipeline()
+lines.append("points %d" % elevation.GetDataInformation().GetNumberOfPoints())
+
+progress('layout')
+left = GetActiveViewOrCreate("RenderView")
+style(left)
+layout = GetLayout(left)
+layout.SplitHorizontal(0, 0.5)
+layout.SetSize(2 * W, H)
+progress('create')
+right = CreateView("SoftwarePhongView")
+progress('assign')
+# The GUI puts a new view into the layout's empty frame itself (as choosing it there does);
+# elsewhere it is assigned by hand.
+location = layout.GetViewLocation(right)
+progress("location %d" % location)
+if location < 0:
+    AssignViewToLayout(view=right, layout=layout, hint=2)
+lines.append("layout: the Software Phong view in frame %d, Render View in %d"
+             % (layout.GetViewLocation(right), layout.GetViewLocation(left)))
+style(right)
+progress('shading')
+right.Shading = "Phong"
+progress('show')
+for view in (left, right):
+    d = Show(elevation, view)
+    ColorBy(d, ("POINTS", "Elevation"))
+    d.Specular = 0.5
+    d.SetScalarBarVisibility(view, True)
+progress('link')
+style(left)  # (the GUI's own settings reach the first view after it is made)
+style(right)
+AddCameraLink(left, right, "phong")
+left.CameraPosition = [30, 20, 45]
+left.CameraFocalPoint = [0, 0, 0]
+left.CameraViewUp = [0, 1, 0]
+Render(left)
+Render(right)
+lines.append("cameras: left %s right %s" % (list(left.CameraPosition), list(right.CameraPosition)))
+if max(abs(a - b) for a, b in zip(left.CameraPosition, right.CameraPosition)) > 1e-6:
+    failures.append("the linked camera did not follow")
+
+progress('screenshot')
+both = os.path.join(work, "software-phong-view.png")
+SaveScreenshot(both, layout, ImageResolution=[2 * W, H])  # the README's showcase
+bg = [26, 38, 51]
+halves = []
+for view, name in ((left, "left"), (right, "right")):
+    path = os.path.join(work, "split_%s.png" % name)
+    SaveScreenshot(path, view, ImageResolution=SHOT)  # smaller than the view: no magnification
+    halves.append(read(path))
+for view in (left, right):
+    obj = view.GetClientSideObject()
+    lines.append("%s: FXAA %s/%s, tone mapping %s, pass %s" % (view.GetXMLName(), view.UseFXAA,
+                 obj.GetRenderer().GetUseFXAA(), view.UseToneMapping,
+                 obj.GetRenderer().GetPass().GetClassName() if obj.GetRenderer().GetPass() else None))
+n, share = within(halves[0], halves[1], bg)
+lines.append("split: Render View | Software Phong covered %d, within 2/255 %.4f" % (n, share))
+if n < 0.1 * SHOT[0] * SHOT[1] or share < 0.99:
+    failures.append("the two views of the split (Render View | Software Phong) differ")
+
+# State: saved, a new session, loaded back: the view type, its property and its image.
+before = os.path.join(work, "state_before.png")
+SaveScreenshot(before, right, ImageResolution=SHOT)
+state = os.path.join(work, "view.pvsm")
+progress('save state')
+SaveState(state)
+progress('reset')
+ResetSession()
+progress('load state')
+LoadState(state)
+restored = [v for v in GetViews() if v.GetXMLName() == "SoftwarePhongView"]
+lines.append("restored views: %s" % [v.GetXMLName() for v in GetViews()])
+if len(restored) != 1:
+    failures.append("the state did not restore one Software Phong view")
+else:
+    view = restored[0]
+    lines.append("restored Shading %s, camera %s" % (view.Shading, list(view.CameraPosition)))
+    if view.Shading != "Phong":
+        failures.append("the restored view lost its Shading")
+    after = os.path.join(work, "state_after.png")
+    Render(view)
+    GetLayout(view).SetSize(2 * W, H)
+    SaveScreenshot(after, view, ImageResolution=SHOT)
+    n, share = within(read(before), read(after), bg)
+    lines.append("state reload: covered %d, within 2/255 %.4f" % (n, share))
+    if n < 0.1 * SHOT[0] * SHOT[1] or share < 0.99:
+        failures.append("the restored view draws another image")
+
+progress('done')
+lines += ["FAIL " + f for f in failures] or ["PASS"]
+with open(marker, "w") as f:
+    f.write("\n".join(lines) + "\n")
