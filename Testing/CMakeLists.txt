@@ -121,6 +121,7 @@ if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON)
   find_program(PHONGSHADING_PVBATCH pvbatch REQUIRED)
   find_program(PHONGSHADING_PARAVIEW paraview)
   find_program(PHONGSHADING_MPIRUN mpirun)
+  find_program(PHONGSHADING_PVSERVER pvserver)
   set(pv_dir "${CMAKE_CURRENT_SOURCE_DIR}/ParaView")
   set(pv_env "PYTHONPATH=${CMAKE_BINARY_DIR}/${PHONGSHADING_PYTHON_DIR}")
   add_test(NAME paraview.pvpython
@@ -149,7 +150,7 @@ if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON)
         ${pv_dir}/gui_view_test.py ${CMAKE_BINARY_DIR}/Testing/Temporary/gui-view)
     set_tests_properties(paraview.gui.view PROPERTIES ENVIRONMENT "${pv_env}")
   endif ()
-  if (PHONGSHADING_MPIRUN)
+  if (PHONGSHADING_MPIRUN AND PHONGSHADING_PVSERVER)
     # As root, OpenMPI wants --allow-run-as-root; two ranks on two cores may need --oversubscribe.
     # paraview.mpi.ghosts: a ghost-aware source (no exchange); paraview.mpi.pipelines: ParaView's
     # own pipelines, no ghost cells (boundary exchange), and Phong Software Image.
@@ -168,7 +169,13 @@ if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON)
         COMMAND ${PHONGSHADING_MPIRUN} --allow-run-as-root --oversubscribe -np ${ranks} -x PYTHONPATH
           -x PHONGSHADING_VIEW_IMAGES ${PHONGSHADING_PVBATCH} --mpi ${pv_dir}/view_vs_renderview.py
           $<TARGET_FILE:PhongShading> ${view_images})
-      set_tests_properties(paraview.view.mpi.np${ranks} PROPERTIES FIXTURES_REQUIRED view_serial
+      # pvserver under MPI with a pvpython client (loopback): each server rank's piece.
+      add_test(NAME paraview.view.cs.np${ranks}
+        COMMAND ${pv_dir}/run_client_server.sh ${PHONGSHADING_MPIRUN} ${ranks}
+          ${PHONGSHADING_PVSERVER} ${PHONGSHADING_PVPYTHON} ${pv_dir}/view_client_server.py
+          $<TARGET_FILE:PhongShading> ${view_images})
+      set_tests_properties(paraview.view.mpi.np${ranks} paraview.view.cs.np${ranks}
+        PROPERTIES FIXTURES_REQUIRED view_serial
         ENVIRONMENT "${pv_env};PHONGSHADING_VIEW_IMAGES=${view_images}" TIMEOUT 300
         PROCESSORS ${ranks})
     endforeach ()

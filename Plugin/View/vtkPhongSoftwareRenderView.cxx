@@ -1,6 +1,8 @@
 #include "vtkPhongSoftwareRenderView.h"
 
+#include "vtkLogger.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVLogger.h"
 #include "vtkPVSynchronizedRenderer.h"
 #include "vtkSoftwarePhongPass.h"
 
@@ -49,6 +51,40 @@ void vtkPhongSoftwareRenderView::SetAdaptiveTolerance(double tolerance)
 void vtkPhongSoftwareRenderView::SetCullLights(int on)
 {
   this->Pass->SetCullLights(on != 0);
+}
+
+int vtkPhongSoftwareRenderView::GetLastNumberOfTriangles()
+{
+  return static_cast<int>(this->Pass->GetLastNumberOfTriangles());
+}
+
+double vtkPhongSoftwareRenderView::GetLastCPUTime()
+{
+  return this->Pass->GetLastCPUTime();
+}
+
+namespace
+{
+void LogStatistics(vtkSoftwarePhongPass* pass, const char* kind)
+{
+  vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(),
+    "Software Phong %s render: %lld triangles, pass CPU %.2f ms, upload %.2f ms, %d prop(s) "
+    "drawn by VTK",
+    kind, static_cast<long long>(pass->GetLastNumberOfTriangles()), pass->GetLastCPUTime(),
+    pass->GetLastUploadTime(), pass->GetLastNumberOfPropsDrawnByVTK());
+}
+}
+
+void vtkPhongSoftwareRenderView::StillRender()
+{
+  this->Superclass::StillRender();
+  LogStatistics(this->Pass, "still");
+}
+
+void vtkPhongSoftwareRenderView::InteractiveRender()
+{
+  this->Superclass::InteractiveRender();
+  LogStatistics(this->Pass, "interactive");
 }
 
 void vtkPhongSoftwareRenderView::PrintSelf(ostream& os, vtkIndent indent)

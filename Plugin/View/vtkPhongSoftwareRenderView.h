@@ -47,6 +47,21 @@ public:
   void SetCullLights(int on);
   ///@}
 
+  ///@{
+  /// This process's pass in the last render: triangles drawn (its piece, under MPI) and CPU
+  /// time in milliseconds (a client that renders remotely draws nothing itself: see the
+  /// rendering log below for the server's ranks).
+  int GetLastNumberOfTriangles();
+  double GetLastCPUTime();
+  ///@}
+
+  ///@{
+  /// ParaView's renders; each process then logs its pass's statistics at ParaView's rendering
+  /// verbosity (PARAVIEW_LOG_RENDERING_VERBOSITY=INFO shows them, one line per rank).
+  void StillRender() override;
+  void InteractiveRender() override;
+  ///@}
+
 protected:
   vtkPhongSoftwareRenderView();
   ~vtkPhongSoftwareRenderView() override;
