@@ -37,7 +37,7 @@ if (PHONGSHADING_USE_PARAVIEW)
 endif ()
 # Resolves to ParaView's VTK when ParaView was found (needed for the X11/GLEW targets).
 find_package(VTK 9.1 REQUIRED COMPONENTS ${phongshading_vtk_components}
-  OPTIONAL_COMPONENTS WrappingPythonCore Python)
+  OPTIONAL_COMPONENTS WrappingPythonCore Python RenderingParallel)
 message(STATUS "PhongShading: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 add_subdirectory(Filters/Core)

@@ -100,6 +100,11 @@ vtkMultiProcessController* ParallelController(vtkInformation* request)
 }
 }
 
+vtkMultiProcessController* vtkPhongBoundaryExchange::PieceController(vtkInformation* request)
+{
+  return ParallelController(request);
+}
+
 vtkSmartPointer<vtkPolyData> vtkPhongBoundaryExchange::GatherToFirstRank(
   vtkPolyData* piece, vtkInformation* request, bool* isFirst)
 {

@@ -61,6 +61,10 @@ public:
   /// Whether any cell of `input` is a ghost (a duplicate of a neighbour piece's cell).
   static bool HasGhostCells(vtkPolyData* input);
 
+  /// The global controller when `request` is one piece per process (ParaView's parallel
+  /// pipeline); nullptr otherwise (serial, streaming, one rank on its own data).
+  static vtkMultiProcessController* PieceController(vtkInformation* request);
+
   /// For filters whose single output needs all the data (Phong Software Image draws one image):
   /// when `request` (the input's) is one piece per process, the pieces without their ghost cells
   /// appended on rank 0 (`*isFirst` true) and nullptr elsewhere; else `piece` itself. Collective.

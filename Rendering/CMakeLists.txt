@@ -12,6 +12,7 @@ set(private_headers
   vtkPhongActorDraw.h
   vtkPhongAdaptiveBound.h
   vtkPhongDrawList.h
+  vtkPhongImageCompositing.h
   vtkPhongBlockLights.h
   vtkPhongMeshCache.h
   vtkPhongPassShading.h
@@ -25,7 +26,7 @@ vtk_module_add_module(PhongShading::Rendering
   NOWRAP_CLASSES ${nowrap_classes}
   SOURCES vtkPhongActorDraw.cxx vtkPhongDrawList.cxx vtkPhongMeshCache.cxx
     vtkPhongPrimitiveDraw.cxx vtkPhongTranslucency.cxx vtkPhongBlockLights.cxx
-    vtkPhongSurfaceEdges.cxx vtkPhongSurfaceSetup.cxx
+    vtkPhongSurfaceEdges.cxx vtkPhongSurfaceSetup.cxx vtkPhongImageCompositing.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(PhongShading::Rendering PUBLIC PhongShading::Raster PRIVATE TBB::tbb)
 # Installed next to libphongshadingFilters, which it needs: VTK >= 9.2 gives module libraries the

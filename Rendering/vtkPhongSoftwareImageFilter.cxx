@@ -1,7 +1,9 @@
 #include "vtkPhongSoftwareImageFilter.h"
 
 #include "PhongLighting.h"
+#include "Rasterizer.h"
 #include "vtkPhongBoundaryExchange.h"
+#include "vtkPhongImageCompositing.h"
 #include "vtkPhongScene.h"
 #include "vtkPhongSoftwareRenderer.h"
 
@@ -13,6 +15,7 @@
 #include "vtkInformationVector.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkPointData.h"
@@ -118,17 +121,33 @@ int vtkPhongSoftwareImageFilter::RequestData(
     vtkErrorMacro("Invalid parameters: " << error << ".");
     return 0;
   }
-  // Under MPI (a piece per rank) one image needs every piece: rank 0 draws them all, the other
-  // ranks give an empty image, so the image is the serial one.
-  bool drawing = true;
-  const vtkSmartPointer<vtkPolyData> whole = vtkPhongBoundaryExchange::GatherToFirstRank(
-    input, inputVector[0]->GetInformationObject(0), &drawing);
-  if (!drawing)
+  // Under MPI (a piece per rank) each rank draws its own piece (ghost cells left out: their
+  // owner draws them) and the images are depth-composited onto rank 0 by VTK's compositer; the
+  // other ranks give an empty image. Without VTK's compositers, rank 0 draws gathered pieces.
+  vtkInformation* request = inputVector[0]->GetInformationObject(0);
+  vtkMultiProcessController* controller = vtkPhongBoundaryExchange::PieceController(request);
+  vtkSmartPointer<vtkPolyData> piece = input;
+  if (controller && phong::pass::CanCompositeImages())
   {
-    output->Initialize();
-    return 1;
+    piece = vtkSmartPointer<vtkPolyData>::New();
+    if (input)
+    {
+      piece->ShallowCopy(input);
+      piece->RemoveGhostCells();
+    }
   }
-  input = whole;
+  else if (controller)
+  {
+    bool first = true;
+    piece = vtkPhongBoundaryExchange::GatherToFirstRank(input, request, &first);
+    controller = nullptr; // nothing to composite: rank 0 has everything
+    if (!first)
+    {
+      output->Initialize();
+      return 1;
+    }
+  }
+  input = piece;
 
   // A renderer without a window: the CPU renderer reads its camera, lights and props only.
   vtkNew<vtkRenderer> renderer;
@@ -174,7 +193,20 @@ int vtkPhongSoftwareImageFilter::RequestData(
     p->SetDiffuseColor(this->DiffuseColor);
     p->SetSpecularColor(this->SpecularColor);
     renderer->AddActor(actor);
-    renderer->ResetCameraClippingRange(input->GetBounds());
+  }
+  // The clipping range from every piece's bounds: the ranks' depths must mean the same.
+  double bounds[6] = { 1, -1, 1, -1, 1, -1 };
+  if (hasGeometry)
+  {
+    input->GetBounds(bounds);
+  }
+  if (controller)
+  {
+    phong::pass::GlobalBounds(controller, bounds);
+  }
+  if (bounds[0] <= bounds[1])
+  {
+    renderer->ResetCameraClippingRange(bounds);
   }
   this->UpdateProgress(0.1);
 
@@ -185,6 +217,12 @@ int vtkPhongSoftwareImageFilter::RequestData(
   settings.BlinnPhong = this->SpecularModel == 1;
   const vtkPhongSoftwareRenderer::Report report =
     this->Internals->Software.Render(renderer, this->Width, this->Height, settings);
+  this->LastNumberOfTriangles = static_cast<vtkIdType>(report.Triangles);
+  if (controller)
+  {
+    // (A rank that could not draw its piece composites its background and reports below.)
+    phong::pass::CompositeOnFirstRank(controller, this->Internals->Software.GetFramebuffer());
+  }
   if (report.SkippedProps)
   {
     vtkErrorMacro("Cannot draw the input: " << report.SkipReason << ".");
@@ -202,6 +240,11 @@ int vtkPhongSoftwareImageFilter::RequestData(
                     << "attenuation beyond ~1e12); use smaller values.");
   }
   this->UpdateProgress(0.9);
+  if (controller && controller->GetLocalProcessId() != 0)
+  {
+    output->Initialize(); // the image is rank 0's
+    return 1;
+  }
 
   const phong::raster::Framebuffer& fb = this->Internals->Software.GetFramebuffer();
   const vtkIdType n = static_cast<vtkIdType>(fb.Width) * fb.Height;
@@ -256,4 +299,5 @@ void vtkPhongSoftwareImageFilter::PrintSelf(ostream& os, vtkIndent indent)
   v3("AmbientLightColor", this->AmbientLightColor);
   v3("Background", this->Background);
   os << indent << "Lights: " << this->Internals->Lights->GetNumberOfItems() << "\n";
+  os << indent << "LastNumberOfTriangles: " << this->LastNumberOfTriangles << "\n";
 }

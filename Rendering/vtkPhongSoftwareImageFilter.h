@@ -13,6 +13,13 @@
  * semantics; no light set means one headlight). The input's own point normals are used when it
  * has them (else face normals); scalar colouring is not used: the material colours apply.
  *
+ * Under MPI (ParaView's parallel pipeline, one piece per rank) each rank draws its own piece,
+ * without its ghost cells, with a clipping range from the bounds of all pieces, and the ranks'
+ * images (colour, HDR colour, depth) are depth-composited onto rank 0 by VTK's
+ * vtkTreeCompositer over the global controller; rank 0's output is the image, the others' are
+ * empty. Nothing is gathered (a VTK built without RenderingParallel gathers the pieces on rank
+ * 0 instead).
+ *
  * @warning Width and Height must be in [1, 16384]. Faces that touch a NaN or Inf point are left
  * out with a warning (the rest is drawn, as the pass does); an input that cannot be drawn at all
  * (a cell id past the points) is an error; an empty input gives the background.
@@ -134,6 +141,9 @@ public:
   vtkLightCollection* GetLights();
   ///@}
 
+  /// Triangles this process drew in the last update (its piece, under MPI).
+  vtkGetMacro(LastNumberOfTriangles, vtkIdType);
+
   /// Includes the lights' modification times.
   vtkMTimeType GetMTime() override;
 
@@ -146,6 +156,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Width, Height;
+  vtkIdType LastNumberOfTriangles = 0;
   double CameraPosition[3], CameraFocalPoint[3], CameraViewUp[3];
   double CameraViewAngle;
   vtkTypeBool ParallelProjection;

@@ -176,6 +176,11 @@ const phong::raster::Framebuffer& vtkPhongSoftwareRenderer::GetFramebuffer() con
   return this->I->FB;
 }
 
+phong::raster::Framebuffer& vtkPhongSoftwareRenderer::GetFramebuffer()
+{
+  return this->I->FB;
+}
+
 //------------------------------------------------------------------------------
 void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const Frame& frame,
   const phong::Scene<float>& scene, bool twoSided, const Settings& settings, Report& report)

@@ -141,6 +141,8 @@ public:
   Report Render(vtkRenderer* renderer, int width, int height, const Settings& settings);
 
   const phong::raster::Framebuffer& GetFramebuffer() const;
+  /// The same, to be composited with other ranks' (Phong Software Image under MPI).
+  phong::raster::Framebuffer& GetFramebuffer();
 
 private:
   struct Internals;

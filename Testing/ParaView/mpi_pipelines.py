@@ -193,9 +193,15 @@ def check_pipeline(label, source_proxy, reference_source, feature_angle, path, c
 
 
 def check_image(source_proxy, reference_source):
-    """Phong Software Image (per-pixel Phong) under MPI: the pieces drawn together on rank 0."""
+    """Phong Software Image (per-pixel Phong) under MPI: each rank draws its piece, the images
+    are depth-composited on rank 0 (VTK's vtkTreeCompositer): nothing is gathered."""
     camera = dict(Width=96, Height=72, CameraPosition=[0.4, -1.2, 2.6], Specular=0.5)
-    ours = sm.Fetch(PhongSoftwareImage(Input=source_proxy, **camera))
+    image = PhongSoftwareImage(Input=source_proxy, **camera)
+    ours = sm.Fetch(image)
+    drawn_here = image.GetClientSideObject().GetLastNumberOfTriangles()
+    total = source_proxy.GetDataInformation().GetNumberOfCells()
+    check(0 < drawn_here < total, "Phong Software Image: rank 0 drew only its piece (%d of %d "
+          "triangles)" % (drawn_here, total))
     ref = vtkPhongSoftwareImageFilter()
     ref.SetInputConnection(reference_source.GetOutputPort())
     configure(ref, {k: tuple(v) if isinstance(v, list) else v for k, v in camera.items()})

@@ -1,0 +1,74 @@
+"""pvbatch [--mpi]: ParaView's Render View against the plugin's Render View (Software Phong) on
+a ~1M-triangle sphere at 1920x1080 with ParaView's default lights (its light kit), side by side
+in one run: the median whole-frame time of each (Render(view), the camera turned a little
+between frames, so that nothing is cached as an image), the pass's own CPU time and upload, and
+the pass's share of the frame. Under --mpi the sphere is split over the ranks (each draws its
+piece; IceT composites). Prints a Markdown table.
+
+Run: pvbatch [--mpi] bench_view.py <PhongShading.so> [--triangles N] [--frames N] [--size WxH]
+"""
+import argparse
+import statistics
+import sys
+import time
+
+from paraview.simple import *  # noqa: F403
+from paraview import servermanager as sm
+import phongshading  # noqa: F401 (the view's class: GetSoftwarePass())
+
+parser = argparse.ArgumentParser()
+parser.add_argument("plugin")
+parser.add_argument("--triangles", type=int, default=1000000)
+parser.add_argument("--frames", type=int, default=11)
+parser.add_argument("--size", default="1920x1080")
+args = parser.parse_args()
+LoadPlugin(args.plugin, ns=globals())
+width, height = (int(v) for v in args.size.split("x"))
+ranks = sm.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+
+# A UV sphere of theta x phi segments has 2 theta (phi - 1) triangles: phi = theta / 2.
+theta = int(round((args.triangles) ** 0.5))
+sphere = Sphere(ThetaResolution=theta, PhiResolution=max(theta // 2, 3), Radius=1.0)
+sphere.UpdatePipeline()
+cells = sphere.GetDataInformation().GetNumberOfCells()
+
+
+def frame_times(view, software=None):
+    """Median whole-frame time over args.frames renders, and the pass's medians."""
+    Show(sphere, view)
+    view.ViewSize = [width, height]
+    view.OrientationAxesVisibility = 0
+    Render(view)  # first frame: geometry delivered, caches built
+    view.ResetCamera()
+    Render(view)
+    times, cpu, upload = [], [], []
+    for k in range(args.frames):
+        view.CameraPosition = [3.2 * (1 if k % 2 else 0.98), 0.3, 3.0]
+        t0 = time.perf_counter()
+        Render(view)
+        times.append(1000.0 * (time.perf_counter() - t0))
+        if software is not None:
+            cpu.append(software.GetLastCPUTime())
+            upload.append(software.GetLastUploadTime())
+    median = statistics.median
+    return median(times), (median(cpu) if cpu else None), (median(upload) if upload else None)
+
+
+rows = []
+render_view = CreateView("RenderView")
+rv = frame_times(render_view)
+Delete(render_view)
+view = CreateView("SoftwarePhongView")
+software = view.GetClientSideObject().GetSoftwarePass()
+sv = frame_times(view, software)
+lights = view.GetClientSideObject().GetRenderer().GetLights().GetNumberOfItems()
+
+print("\n## Render View vs Render View (Software Phong), %d rank(s)\n" % ranks)
+print("%d triangles (sphere %d x %d), %dx%d, ParaView's default lights (%d lights), median of "
+      "%d frames, ms\n" % (cells, theta, max(theta // 2, 3), width, height, lights, args.frames))
+print("| ranks | Render View frame | Software Phong frame | speed-up | pass CPU (rank 0) | "
+      "upload | pass share of frame |")
+print("|---:|---:|---:|---:|---:|---:|---:|")
+print("| %d | %.1f | %.1f | %.2fx | %.1f | %.1f | %.0f%% |"
+      % (ranks, rv[0], sv[0], rv[0] / sv[0], sv[1], sv[2], 100.0 * (sv[1] + sv[2]) / sv[0]))
+sys.stdout.flush()
