@@ -224,6 +224,17 @@ case "$cmd" in
     "$build/bin/BenchNormals"
     with_x "$build/bin/BenchRender"
     with_x "$build/bin/BenchAdaptive"
+    # ParaView: Render View against the Software Phong view (serial, 2 and 3 ranks), and rank
+    # 0's peak memory for a 6M-triangle sphere, serial against 3 ranks (view and filter).
+    plugin="$build/lib/paraview-plugins/PhongShading/PhongShading.so"
+    export PYTHONPATH="$build/lib/python3.11/site-packages"
+    with_x pvbatch "$here/Testing/Benchmark/bench_view.py" "$plugin"
+    for ranks in 2 3; do
+      with_x mpirun --allow-run-as-root --oversubscribe -np $ranks -x PYTHONPATH pvbatch --mpi \
+        "$here/Testing/Benchmark/bench_view.py" "$plugin" 2>/dev/null | sed -n '/^## /,$p'
+    done
+    with_x /usr/bin/python3 "$here/Testing/Benchmark/bench_view_memory.py" "$(command -v pvbatch)" \
+      "$(command -v mpirun)" "$plugin"
     ;;
   bench-memory)
     install_missing

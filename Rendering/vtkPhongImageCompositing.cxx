@@ -29,8 +29,8 @@ bool CanCompositeImages()
 
 void GlobalBounds(vtkMultiProcessController* controller, double bounds[6])
 {
-  double lows[3] = { bounds[0], bounds[2], bounds[4] }, highs[3] = { bounds[1], bounds[3],
-    bounds[5] };
+  double lows[3] = { bounds[0], bounds[2], bounds[4] },
+         highs[3] = { bounds[1], bounds[3], bounds[5] };
   if (bounds[0] > bounds[1]) // no geometry here: neutral for min / max
   {
     std::fill_n(lows, 3, 1e300);

@@ -137,6 +137,11 @@ if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON)
   file(MAKE_DIRECTORY ${view_images})
   add_test(NAME paraview.view.serial
     COMMAND ${PHONGSHADING_PVBATCH} ${pv_dir}/view_vs_renderview.py $<TARGET_FILE:PhongShading>)
+  # run.sh bench's view benchmark, small (it prints its tables; a smoke run, no timing asserted).
+  add_test(NAME paraview.bench.view
+    COMMAND ${PHONGSHADING_PVBATCH} ${PROJECT_SOURCE_DIR}/Testing/Benchmark/bench_view.py
+      $<TARGET_FILE:PhongShading> --triangles 20000 --frames 3 --size 320x240)
+  set_tests_properties(paraview.bench.view PROPERTIES ENVIRONMENT "${pv_env}")
   set_tests_properties(paraview.view.serial PROPERTIES FIXTURES_SETUP view_serial
     ENVIRONMENT "${pv_env};PHONGSHADING_VIEW_IMAGES=${view_images}")
   if (PHONGSHADING_PARAVIEW)
