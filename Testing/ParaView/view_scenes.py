@@ -74,6 +74,35 @@ def volume_scene():
     return show
 
 
+def representations_scene():
+    """Wireframe, Points and a surface coloured through a colour map with opacity mapping
+    (translucent colours), under a Light Inspector light added to the light kit."""
+    left = Sphere(Center=[-12, 0, 0], Radius=5, ThetaResolution=24, PhiResolution=12)
+    middle = Sphere(Center=[0, 0, 0], Radius=5, ThetaResolution=24, PhiResolution=12)
+    right = Elevation(Input=Sphere(Center=[12, 0, 0], Radius=5, ThetaResolution=48,
+                                   PhiResolution=24), LowPoint=[0, -5, 0], HighPoint=[0, 5, 0])
+
+    def show(view):
+        w = Show(left, view)
+        w.SetRepresentationType("Wireframe")
+        p = Show(middle, view)
+        p.SetRepresentationType("Points")
+        p.PointSize = 4
+        s = Show(right, view)
+        ColorBy(s, ("POINTS", "Elevation"))
+        lut = GetColorTransferFunction("Elevation")
+        lut.EnableOpacityMapping = 1
+        opacity = GetOpacityTransferFunction("Elevation")
+        opacity.Points = [0.0, 0.2, 0.5, 0.0, 1.0, 1.0, 0.5, 0.0]
+        light = AddLight(view=view)
+        light.Coords = "Scene"
+        light.Position = [0, 20, 20]
+        light.Intensity = 0.4
+        return [left, middle, right]
+
+    return show
+
+
 def set_camera(view, position, focal):
     view.CameraPosition = position
     view.CameraFocalPoint = focal

@@ -108,6 +108,46 @@ check(len(in_view) > 20 and in_view == in_render_view,
       "selection: the rubber band selects the same %d cells as in Render View (%d there)"
       % (len(in_view), len(in_render_view)))
 
+representations = render_pair("representations", vs.representations_scene(), ([0, 3, 70], [0, 0, 0]))
+n, within, far = vs.compare(representations["SoftwarePhongView"], representations["RenderView"])
+print("representations: %d covered pixels, %.3f%% within 2/255, %d beyond" % (n, 100 * within, far))
+check(n > 0.05 * vs.SIZE[0] * vs.SIZE[1] and within >= 0.99,
+      "representations (wireframe, points, colour-map opacity, an added light): the view matches "
+      "Render View (%.3f%% of %d covered pixels)" % (100 * within, n))
+
+# LOD: while interacting ParaView swaps in decimated geometry (vtkPVLODActor), and the pass
+# draws what the actor would.
+view = representations["view"]
+software = pass_of(view)
+full = software.GetLastNumberOfTriangles()
+view.LODThreshold = 0.0  # every interactive render uses the LOD geometry
+view.GetRenderWindow().GetInteractor()  # (pvbatch: no interactor; the view renders in place)
+view.InteractiveRender()
+lod = software.GetLastNumberOfTriangles()
+check(0 < lod < full, "LOD: an interactive render draws the decimated geometry (%d of %d "
+      "triangles)" % (lod, full))
+view.StillRender()
+check(software.GetLastNumberOfTriangles() == full, "LOD: a still render draws all of it again")
+
+# SaveAnimation through the view: every frame drawn by the pass, the frames differ.
+scene = GetAnimationScene()
+scene.NumberOfFrames = 3
+camera_cue = GetCameraTrack(view=view)
+keys = []
+for t, position in ((0.0, [0, 3, 70]), (1.0, [40, 3, 50])):
+    key = CameraKeyFrame()
+    key.KeyTime = t
+    key.Position = position
+    key.FocalPoint = [0, 0, 0]
+    key.ViewUp = [0, 1, 0]
+    keys.append(key)
+camera_cue.KeyFrames = keys
+pattern = vs.temporary("animation-%s.png" % tag)
+SaveAnimation(pattern, view, ImageResolution=vs.SIZE, FrameWindow=[0, 2])
+frames = [vs.screenshot_file(pattern.replace(".png", ".%04d.png" % k)) for k in range(3)]
+check(vs.compare(frames[0], frames[2])[2] > 1000,
+      "SaveAnimation: 3 frames written by the view, the camera moved between them")
+
 volume = render_pair("volume", vs.volume_scene(), ([11, 6, 75], [11, 0, 0]))
 n, within, far = vs.compare(volume["SoftwarePhongView"], volume["RenderView"])
 print("volume: %d covered pixels, %.3f%% within 2/255, %d beyond" % (n, 100 * within, far))
