@@ -1,7 +1,7 @@
 """pvbatch [--mpi]: ParaView's Render View against the plugin's Render View (Software Phong) on
 a ~1M-triangle sphere at 1920x1080 with ParaView's default lights (its light kit), side by side
-in one run: the median whole-frame time of each (Render(view), the camera turned a little
-between frames, so that nothing is cached as an image), the pass's own CPU time and upload, and
+in one run: the median whole-frame time of each (Render(view), the camera reset to the
+sphere and turned by half a degree between frames, so that nothing is cached as an image), the pass's own CPU time and upload, and
 the pass's share of the frame. Under --mpi the sphere is split over the ranks (each draws its
 piece; IceT composites). Prints a Markdown table.
 
@@ -46,8 +46,9 @@ def frame_times(view, software=None, fxaa=1, light_kit=1):
     view.ResetCamera()
     Render(view)
     times, cpu, upload = [], [], []
+    camera = view.GetActiveCamera()  # as the plain window's below: reset, then turned a little
     for k in range(args.frames):
-        view.CameraPosition = [3.2 * (1 if k % 2 else 0.98), 0.3, 3.0]
+        camera.Azimuth(0.5 if k % 2 else -0.5)
         t0 = time.perf_counter()
         Render(view)
         times.append(1000.0 * (time.perf_counter() - t0))
