@@ -41,7 +41,7 @@ def frame_times(view, software=None, fxaa=1, light_kit=1):
     view.UseFXAA = fxaa
     view.UseLight = light_kit  # ParaView's light kit; off: one headlight (Light Inspector's)
     if not light_kit:
-        AddLight(view=view)
+        AddLight(view=view).Coords = "Headlight"  # (AddLight's default is a scene light)
     Render(view)  # first frame: geometry delivered, caches built
     view.ResetCamera()
     Render(view)

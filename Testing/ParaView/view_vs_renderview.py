@@ -85,13 +85,16 @@ for what, region in (("text", (0, 0, 250, 45)), ("scalar bar", (540, 100, 640, 4
 
 
 
-def selected_cells(view, source, rectangle):
-    """The ids of `source`'s cells a rubber band selects on the surface in `view`."""
+def selected_cells(view, source, rectangle, points=False):
+    """The ids of `source`'s cells (or points) a rubber band selects on the surface in `view`."""
     ClearSelection(source)
-    SelectSurfaceCells(Rectangle=rectangle, View=view)
+    (SelectSurfacePoints if points else SelectSurfaceCells)(Rectangle=rectangle, View=view)
     extract = ExtractSelection(Input=source)
     data = sm.Fetch(extract)
-    ids = data.GetCellData().GetArray("vtkOriginalCellIds") if data else None
+    if points:
+        ids = data.GetPointData().GetArray("vtkOriginalPointIds") if data else None
+    else:
+        ids = data.GetCellData().GetArray("vtkOriginalCellIds") if data else None
     cells = sorted(int(ids.GetValue(i)) for i in range(ids.GetNumberOfTuples())) if ids else []
     Delete(extract)
     ClearSelection(source)
@@ -107,6 +110,11 @@ in_view = selected_cells(surfaces["view"], contour_source, band)
 check(len(in_view) > 20 and in_view == in_render_view,
       "selection: the rubber band selects the same %d cells as in Render View (%d there)"
       % (len(in_view), len(in_render_view)))
+points_rv = selected_cells(surfaces["RenderViewProxy"], contour_source, band, points=True)
+points_view = selected_cells(surfaces["view"], contour_source, band, points=True)
+check(len(points_view) > 20 and points_view == points_rv,
+      "selection: the rubber band selects the same %d points as in Render View (%d there)"
+      % (len(points_view), len(points_rv)))
 
 representations = render_pair("representations", vs.representations_scene(), ([0, 3, 70], [0, 0, 0]))
 n, within, far = vs.compare(representations["SoftwarePhongView"], representations["RenderView"])
