@@ -8,6 +8,15 @@ if (PHONGSHADING_USE_PARAVIEW)
 else ()
   set(phongshading_config_vtk_from "VTK ${VTK_VERSION}")
 endif ()
+# The VTK components the installed libraries link: the rendering module's optional compositer
+# too when this VTK has it (its MPI dependencies are then found by VTK's own config).
+set(phongshading_config_vtk_components
+  CommonCore CommonDataModel CommonMath CommonExecutionModel RenderingCore RenderingOpenGL2
+  ParallelCore)
+if (TARGET VTK::RenderingParallel)
+  list(APPEND phongshading_config_vtk_components RenderingParallel)
+endif ()
+list(JOIN phongshading_config_vtk_components " " phongshading_config_vtk_components)
 configure_package_config_file(
   "${CMAKE_CURRENT_LIST_DIR}/PhongShadingConfig.cmake.in"
   "${phongshading_package_dir}/PhongShadingConfig.cmake"
