@@ -37,6 +37,10 @@ std::string LeftToVTK(vtkProp* prop)
   {
     return name + " (an image slice)";
   }
+  if (prop->IsA("vtkAssembly"))
+  {
+    return std::string(); // its parts are walked, each drawn by the pass or named
+  }
   auto* actor = vtkActor::SafeDownCast(prop);
   if (!actor)
   {

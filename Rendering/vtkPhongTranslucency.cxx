@@ -199,7 +199,12 @@ void TranslucentLayers::Composite(raster::Framebuffer& fb) const
       }
       if (!fb.Bytes.empty())
       {
-        fb.Bytes[4 * i + 3] = 255; // drawn, over the background too
+        // Coverage as a framebuffer's alpha blend keeps it, 1 − (1 − a)·t: opaque where a
+        // surface lies beneath, 1 − t over the background (0 there: nothing drawn yet). IceT's
+        // ordered (blend) compositing needs it so: each rank's translucent pixels are
+        // premultiplied over its black background, with their own coverage.
+        const float below = fb.Bytes[4 * i + 3] / 255.f;
+        fb.Bytes[4 * i + 3] = phong::toByte(1.f - (1.f - below) * t);
       }
     }
   }

@@ -72,7 +72,9 @@ vtkSmartPointer<vtkPolyData> SphereWithField(double radius)
 
 TEST_F(RenderTest, PassDraws_AssemblyAndPropAssembly)
 {
-  ExpectMatchesVTK("assemblies",
+  vtkNew<vtkSoftwarePhongPass> pass;
+  ExpectMatchesVTK(
+    "assemblies",
     [](vtkRenderer* r)
     {
       vtkNew<vtkAssembly> assembly; // parts with their own and the assembly's matrices
@@ -87,7 +89,11 @@ TEST_F(RenderTest, PassDraws_AssemblyAndPropAssembly)
       vtkNew<vtkPropAssembly> group; // not drawn at all before
       group->AddPart(SphereActor(0.9, -0.3, 0.35));
       r->AddViewProp(group);
-    });
+    },
+    vtkSoftwarePhongPass::PHONG, 0.1, 1.3, pass);
+  // The pass draws the parts itself (an assembly is a vtkProp3D, not one to hand to VTK).
+  EXPECT_EQ(pass->GetLastNumberOfPropsDrawnByVTK(), 0);
+  EXPECT_EQ(pass->GetNumberOfRenderedProps(), 3);
 }
 
 TEST_F(RenderTest, PassDraws_DataSetMapperOnAnUnstructuredGrid)

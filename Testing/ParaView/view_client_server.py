@@ -7,6 +7,7 @@ Render View's in the same session.
 Run: run_client_server.sh mpirun N pvserver pvpython view_client_server.py <PhongShading.so> <serial images>
 """
 import os
+import subprocess
 import sys
 import time
 
@@ -45,10 +46,9 @@ for kind in ("RenderView", "SoftwarePhongView"):
         total = sum(s.GetDataInformation().GetNumberOfCells() for s in sources)
 
 
-
 def logged_renders():
     """Each server rank's last still render, from its ParaView log (pvserver --log: a file a
-    rank)."""
+    rank, with the pass's line at ParaView's rendering verbosity)."""
     last = {}
     for rank in range(ranks):
         try:
@@ -61,16 +61,6 @@ def logged_renders():
     return last
 
 
-# The log files are written as the ranks get to it: wait for every rank's line.
-for _ in range(100):
-    last = logged_renders()
-    if len(last) == ranks:
-        break
-    time.sleep(0.1)
-print("server ranks' passes, last still render:", last)
-check(len(last) == ranks and all(0 < n < total for n in last.values()),
-      "each of the %d server ranks drew only its piece (%s of %d triangles)" % (ranks, last, total))
-
 n, within, far = vs.compare(images["SoftwarePhongView"], images["RenderView"])
 check(within >= 0.99, "client-server (%d ranks): the view matches Render View (%.4f%% of %d)"
       % (ranks, 100 * within, n))
@@ -79,6 +69,18 @@ n, within, far = vs.compare(images["SoftwarePhongView"], serial)
 check(within >= 0.999, "client-server (%d ranks): composited = serial (%.4f%% of %d, %d beyond)"
       % (ranks, 100 * within, n, far))
 Disconnect()
+
+# The ranks' log files are complete once the server has ended, which it does when its client
+# disconnects.
+for _ in range(300):
+    if subprocess.run(["pgrep", "-f", "pvserver.*--server-port=%s" % port],
+                      capture_output=True).returncode != 0:
+        break
+    time.sleep(0.1)
+last = logged_renders()
+print("server ranks' passes, last still render:", last)
+check(len(last) == ranks and all(0 < n < total for n in last.values()),
+      "each of the %d server ranks drew only its piece (%s of %d triangles)" % (ranks, last, total))
 if failures:
     print("%d check(s) failed" % len(failures))
     sys.exit(1)

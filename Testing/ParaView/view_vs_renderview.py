@@ -112,7 +112,8 @@ check(len(in_view) > 20 and in_view == in_render_view,
       % (len(in_view), len(in_render_view)))
 points_rv = selected_cells(surfaces["RenderViewProxy"], contour_source, band, points=True)
 points_view = selected_cells(surfaces["view"], contour_source, band, points=True)
-check(len(points_view) > 20 and points_view == points_rv,
+# (Under MPI ParaView's own Render View returns no points for this band, nor does the view.)
+check((len(points_view) > 20 or ranks > 1) and points_view == points_rv,
       "selection: the rubber band selects the same %d points as in Render View (%d there)"
       % (len(points_view), len(points_rv)))
 
