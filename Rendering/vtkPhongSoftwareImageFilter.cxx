@@ -101,11 +101,66 @@ int vtkPhongSoftwareImageFilter::RequestInformation(
   return 1;
 }
 
-int vtkPhongSoftwareImageFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
+/// What this rank draws. Under MPI (a piece per rank) each rank draws its own piece (ghost
+/// cells left out: their owner draws them) and the images are depth-composited onto rank 0 by
+/// VTK's compositer (`*controller` kept); without VTK's compositers rank 0 draws the gathered
+/// pieces (`*controller` cleared) and the other ranks nothing (nullptr).
+vtkSmartPointer<vtkPolyData> PieceToDraw(
+  vtkPolyData* input, vtkInformation* request, vtkMultiProcessController** controller)
+{
+  *controller = vtkPhongBoundaryExchange::PieceController(request);
+  if (!*controller)
+  {
+    return input;
+  }
+  if (!phong::pass::CanCompositeImages())
+  {
+    bool first = true;
+    vtkSmartPointer<vtkPolyData> whole =
+      vtkPhongBoundaryExchange::GatherToFirstRank(input, request, &first);
+    *controller = nullptr; // nothing to composite: rank 0 has everything
+    return first ? whole : nullptr;
+  }
+  vtkNew<vtkPolyData> piece;
+  if (input)
+  {
+    piece->ShallowCopy(input);
+    piece->RemoveGhostCells();
+  }
+  return vtkSmartPointer<vtkPolyData>(piece);
+}
+
+/// The framebuffer as the output's arrays: PhongColor (the scalars), PhongIntensity, Depth.
+void FillOutput(vtkImageData* output, const phong::raster::Framebuffer& fb)
+{
+  const vtkIdType n = static_cast<vtkIdType>(fb.Width) * fb.Height;
+  output->SetExtent(0, fb.Width - 1, 0, fb.Height - 1, 0, 0);
+  vtkNew<vtkUnsignedCharArray> color;
+  color->SetName("PhongColor");
+  color->SetNumberOfComponents(3);
+  color->SetNumberOfTuples(n);
+  vtkNew<vtkFloatArray> intensity, depth;
+  intensity->SetName("PhongIntensity");
+  intensity->SetNumberOfComponents(3);
+  intensity->SetNumberOfTuples(n);
+  depth->SetName("Depth");
+  depth->SetNumberOfTuples(n);
+  std::copy(fb.Color.begin(), fb.Color.end(), intensity->GetPointer(0));
+  for (vtkIdType i = 0; i < n; ++i) // RGBA8 kept by the rasteriser -> RGB
+  {
+    std::copy_n(&fb.Bytes[4 * i], 3, color->GetPointer(3 * i));
+  }
+  std::copy(fb.Depth.begin(), fb.Depth.end(), depth->GetPointer(0));
+  output->GetPointData()->SetScalars(color);
+  output->GetPointData()->AddArray(intensity);
+  output->GetPointData()->AddArray(depth);
+}
+} // namespace
+
+bool vtkPhongSoftwareImageFilter::ValidateParameters()
+{
   const double coefficients[4] = { this->Ambient, this->Diffuse, this->Specular,
     this->SpecularPower };
   const double* const colors[4] = { this->AmbientColor, this->DiffuseColor, this->SpecularColor,
@@ -119,38 +174,15 @@ int vtkPhongSoftwareImageFilter::RequestData(
     !vtkPhongScene::ValidateLights(this->Internals->Lights, error))
   {
     vtkErrorMacro("Invalid parameters: " << error << ".");
-    return 0;
+    return false;
   }
-  // Under MPI (a piece per rank) each rank draws its own piece (ghost cells left out: their
-  // owner draws them) and the images are depth-composited onto rank 0 by VTK's compositer; the
-  // other ranks give an empty image. Without VTK's compositers, rank 0 draws gathered pieces.
-  vtkInformation* request = inputVector[0]->GetInformationObject(0);
-  vtkMultiProcessController* controller = vtkPhongBoundaryExchange::PieceController(request);
-  vtkSmartPointer<vtkPolyData> piece = input;
-  if (controller && phong::pass::CanCompositeImages())
-  {
-    piece = vtkSmartPointer<vtkPolyData>::New();
-    if (input)
-    {
-      piece->ShallowCopy(input);
-      piece->RemoveGhostCells();
-    }
-  }
-  else if (controller)
-  {
-    bool first = true;
-    piece = vtkPhongBoundaryExchange::GatherToFirstRank(input, request, &first);
-    controller = nullptr; // nothing to composite: rank 0 has everything
-    if (!first)
-    {
-      output->Initialize();
-      return 1;
-    }
-  }
-  input = piece;
+  return true;
+}
 
+void vtkPhongSoftwareImageFilter::SetUpRenderer(
+  vtkRenderer* renderer, vtkPolyData* input, vtkMultiProcessController* controller)
+{
   // A renderer without a window: the CPU renderer reads its camera, lights and props only.
-  vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(this->Background);
   renderer->SetAmbient(this->AmbientLightColor);
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -173,11 +205,10 @@ int vtkPhongSoftwareImageFilter::RequestData(
     head->SetLightTypeToHeadlight();
     renderer->AddLight(head);
   }
-
   const bool hasGeometry = input && input->GetNumberOfPoints() > 0;
-  vtkNew<vtkPolyData> copy;
   if (hasGeometry)
   {
+    vtkNew<vtkPolyData> copy;
     copy->ShallowCopy(input);
     vtkNew<vtkOpenGLPolyDataMapper> mapper; // concrete: no object factory needed
     mapper->SetInputData(copy);
@@ -208,6 +239,27 @@ int vtkPhongSoftwareImageFilter::RequestData(
   {
     renderer->ResetCameraClippingRange(bounds);
   }
+}
+
+int vtkPhongSoftwareImageFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (!this->ValidateParameters())
+  {
+    return 0; // (the same parameters on every rank: all of them return here)
+  }
+  vtkMultiProcessController* controller = nullptr;
+  const vtkSmartPointer<vtkPolyData> piece =
+    PieceToDraw(input, inputVector[0]->GetInformationObject(0), &controller);
+  if (!piece)
+  {
+    output->Initialize(); // a rank without VTK's compositers: rank 0 draws the gathered pieces
+    return 1;
+  }
+  vtkNew<vtkRenderer> renderer;
+  this->SetUpRenderer(renderer, piece, controller);
   this->UpdateProgress(0.1);
 
   vtkPhongSoftwareRenderer::Settings settings;
@@ -245,29 +297,7 @@ int vtkPhongSoftwareImageFilter::RequestData(
     output->Initialize(); // the image is rank 0's
     return 1;
   }
-
-  const phong::raster::Framebuffer& fb = this->Internals->Software.GetFramebuffer();
-  const vtkIdType n = static_cast<vtkIdType>(fb.Width) * fb.Height;
-  output->SetExtent(0, fb.Width - 1, 0, fb.Height - 1, 0, 0);
-  vtkNew<vtkUnsignedCharArray> color;
-  color->SetName("PhongColor");
-  color->SetNumberOfComponents(3);
-  color->SetNumberOfTuples(n);
-  vtkNew<vtkFloatArray> intensity, depth;
-  intensity->SetName("PhongIntensity");
-  intensity->SetNumberOfComponents(3);
-  intensity->SetNumberOfTuples(n);
-  depth->SetName("Depth");
-  depth->SetNumberOfTuples(n);
-  std::copy(fb.Color.begin(), fb.Color.end(), intensity->GetPointer(0));
-  for (vtkIdType i = 0; i < n; ++i) // RGBA8 kept by the rasteriser -> RGB
-  {
-    std::copy_n(&fb.Bytes[4 * i], 3, color->GetPointer(3 * i));
-  }
-  std::copy(fb.Depth.begin(), fb.Depth.end(), depth->GetPointer(0));
-  output->GetPointData()->SetScalars(color);
-  output->GetPointData()->AddArray(intensity);
-  output->GetPointData()->AddArray(depth);
+  FillOutput(output, this->Internals->Software.GetFramebuffer());
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -35,6 +35,9 @@
 #include <memory> // for std::unique_ptr
 
 class vtkLight;
+class vtkMultiProcessController;
+class vtkPolyData;
+class vtkRenderer;
 class vtkLightCollection;
 
 class PHONGSHADINGRENDERING_EXPORT vtkPhongSoftwareImageFilter : public vtkImageAlgorithm
@@ -170,6 +173,10 @@ protected:
   double Background[3];
 
 private:
+  bool ValidateParameters();
+  /// The camera, lights and the input's actor; the clipping range from all pieces' bounds.
+  void SetUpRenderer(vtkRenderer* renderer, vtkPolyData* input, vtkMultiProcessController* c);
+
   vtkPhongSoftwareImageFilter(const vtkPhongSoftwareImageFilter&) = delete;
   void operator=(const vtkPhongSoftwareImageFilter&) = delete;
 
