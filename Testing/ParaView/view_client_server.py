@@ -70,11 +70,12 @@ check(within >= 0.999, "client-server (%d ranks): composited = serial (%.4f%% of
       % (ranks, 100 * within, n, far))
 Disconnect()
 
-# The ranks' log files are complete once the server has ended, which it does when its client
-# disconnects.
+# The ranks' log files are complete once the server has ended (it does when its client
+# disconnects); until then a rank's line may still be unwritten.
 for _ in range(300):
-    if subprocess.run(["pgrep", "-f", "pvserver.*--server-port=%s" % port],
-                      capture_output=True).returncode != 0:
+    last = logged_renders()
+    if len(last) == ranks or subprocess.run(
+            ["pgrep", "-f", "pvserver.*--server-port=%s" % port], capture_output=True).returncode:
         break
     time.sleep(0.1)
 last = logged_renders()
