@@ -48,12 +48,13 @@ def style(view):
     view.Background = [0.1, 0.15, 0.2]
 
 
-# The available view types are what the empty frame's chooser lists.
-definitions = sm.ProxyManager().GetProxyDefinitionManager()
-listed = definitions.HasDefinition("views", "SoftwarePhongView")
-lines.append("view type registered: %s" % listed)
-if not listed:
-    failures.append("SoftwarePhongView is not among the view types")
+# The empty frame's chooser lists every proxy of the "views" group that has a prototype, by its
+# XML label (pqStandardViewFrameActionsImplementation::availableViewTypes).
+prototype = sm.ProxyManager().SMProxyManager.GetPrototypeProxy("views", "SoftwarePhongView")
+label = prototype.GetXMLLabel() if prototype else None
+lines.append("view type in the chooser: %s" % label)
+if label != "Render View (Software Phong)":
+    failures.append("SoftwarePhongView is not among the view types the chooser lists")
 
 wavelet = Wavelet()
 contour = Contour(Input=wavelet, ContourBy=["POINTS", "RTData"], Isosurfaces=[150.0],
