@@ -12,10 +12,16 @@
  * 2D overlays (text, scalar bars) work as usual.
  *
  * Framebuffer contract: expects the framebuffer bound and the viewport cleared to the
- * renderer's background and depth 1 by vtkCameraPass; writes colour and depth only inside the
- * rectangle its triangles touched (the rest already is the background), with depth test
- * GL_ALWAYS on layer 0 and GL_LEQUAL on higher layers, where background pixels are discarded so
- * lower layers show through; restores depth-test, blend, viewport and scissor state.
+ * renderer's background and depth 1 by vtkCameraPass; writes colour and depth only where its
+ * fragments are (inside the rectangle its triangles touched; pixels no fragment reached are
+ * discarded, so the window keeps what it was cleared to: a gradient, a transparent background,
+ * the layers below), with depth test GL_ALWAYS on layer 0 and GL_LEQUAL on higher layers, depth
+ * writes on and blending off; drawn pixels are opaque, translucent ones over the background
+ * carry their coverage as alpha. Then VTK's own opaque, translucent and volumetric passes draw
+ * the props the pass does not rasterise into the same frame, the renderer's FXAA runs between
+ * the surfaces and the volumes, and the overlay pass draws the 2D props. Restores depth-test,
+ * depth-mask, blend, viewport and scissor state. With a hardware selector set, the pass renders
+ * VTK's own geometry instead (the selection ids).
  * Deterministic: the same scene gives bit-identical images for any thread count and any GPU.
  *
  * After a render, GetHDRImage() (float RGB, unclamped) and GetDepthImage() (window depth) give
