@@ -97,7 +97,7 @@ void DrawList::Gather(vtkRenderer* renderer)
     const std::string why = LeftToVTK(prop);
     if (!why.empty())
     {
-      this->VTKProps.push_back(prop); // drawn whole by VTK's passes, assembly or not
+      this->VTKProps.push_back(prop); // drawn whole by VTK's passes
       this->VTKReasons.push_back(why);
       continue;
     }

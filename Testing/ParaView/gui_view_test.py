@@ -9,8 +9,10 @@ import sys
 
 from paraview.simple import *  # noqa: F403
 from paraview import servermanager as sm
-from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.util.numpy_support import vtk_to_numpy
+
+# (paraview --script defines no __file__: run_gui.sh names the script's folder.)
+sys.path.insert(0, os.environ["PHONGSHADING_SCRIPT_DIR"])
+import view_scenes as vs  # noqa: E402 (the PNG reading and the comparison)
 
 marker = os.environ["PHONGSHADING_GUI_MARKER"]
 work = os.path.dirname(marker)
@@ -25,27 +27,12 @@ def progress(step):
         f.write(step + "\n")
 
 
-def read(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    dims = reader.GetOutput().GetDimensions()
-    pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
-    return pixels.reshape(dims[1], dims[0], 3)
-
-
-def within(a, b, background):
-    covered = (abs(a - background) > 2).any(axis=2) | (abs(b - background) > 2).any(axis=2)
-    far = (abs(a - b) > 2).any(axis=2) & covered
-    return int(covered.sum()), 1.0 - far.sum() / max(int(covered.sum()), 1)
-
-
 def style(view):
     """Render View's defaults as the GUI has them (FXAA on: the pass runs VTK's FXAA too)."""
     view.OrientationAxesVisibility = 1
     view.UseFXAA = 1
     view.UseColorPaletteForBackground = 0
-    view.Background = [0.1, 0.15, 0.2]
+    view.Background = vs.BACKGROUND
 
 
 # The empty frame's chooser lists every proxy of the "views" group that has a prototype, by its
@@ -105,18 +92,17 @@ if max(abs(a - b) for a, b in zip(left.CameraPosition, right.CameraPosition)) > 
 progress('screenshot')
 both = os.path.join(work, "software-phong-view.png")
 SaveScreenshot(both, layout, ImageResolution=[2 * W, H])  # the README's showcase
-bg = [26, 38, 51]
 halves = []
 for view, name in ((left, "left"), (right, "right")):
     path = os.path.join(work, "split_%s.png" % name)
     SaveScreenshot(path, view, ImageResolution=SHOT)  # smaller than the view: no magnification
-    halves.append(read(path))
+    halves.append(vs.screenshot_file(path))
 for view in (left, right):
     obj = view.GetClientSideObject()
     lines.append("%s: FXAA %s/%s, tone mapping %s, pass %s" % (view.GetXMLName(), view.UseFXAA,
                  obj.GetRenderer().GetUseFXAA(), view.UseToneMapping,
                  obj.GetRenderer().GetPass().GetClassName() if obj.GetRenderer().GetPass() else None))
-n, share = within(halves[0], halves[1], bg)
+n, share, _ = vs.compare(halves[0], halves[1])
 lines.append("split: Render View | Software Phong covered %d, within 2/255 %.4f" % (n, share))
 if n < 0.1 * SHOT[0] * SHOT[1] or share < 0.99:
     failures.append("the two views of the split (Render View | Software Phong) differ")
@@ -144,7 +130,7 @@ else:
     Render(view)
     GetLayout(view).SetSize(2 * W, H)
     SaveScreenshot(after, view, ImageResolution=SHOT)
-    n, share = within(read(before), read(after), bg)
+    n, share, _ = vs.compare(vs.screenshot_file(before), vs.screenshot_file(after))
     lines.append("state reload: covered %d, within 2/255 %.4f" % (n, share))
     if n < 0.1 * SHOT[0] * SHOT[1] or share < 0.99:
         failures.append("the restored view draws another image")

@@ -15,7 +15,7 @@ for v in ${version:-5.11.0} 5.11.0; do
   printf '[General]\nGeneralSettings.ShowWelcomeDialog=0\n' >"$work/config/ParaView/ParaView$v.ini"
 done
 export PV_PLUGIN_PATH="$plugin_dir" PHONGSHADING_GUI_MARKER="$marker" XDG_RUNTIME_DIR="$work"
-export XDG_CONFIG_HOME="$work/config"
+export XDG_CONFIG_HOME="$work/config" PHONGSHADING_SCRIPT_DIR=$(cd "$(dirname "$script")" && pwd)
 chmod 700 "$work"
 "$paraview" --script="$script" --exit
 test -s "$marker" || {
