@@ -21,6 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkWeakPointer.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -90,7 +91,9 @@ struct vtkPhongIntensityFilter::vtkInternals
   const double* ElementNormals = nullptr;
   vtkIdType FirstElement = 0;     ///< output tuples before the shaded ones (verts, lines)
   vtkIdType NumberOfElements = 0; ///< shaded tuples (faces or points)
-  vtkPolyData* Input = nullptr;
+  /// Weak: the cache dies with its input at the next execution, and a new input allocated at
+  /// a destroyed one's address is never taken for it.
+  vtkWeakPointer<vtkPolyData> Input;
   vtkMTimeType InputMTime = 0;
   int Mode = -1, Weighting = -1, GhostLevels = -1;
   int Piece = 0, Pieces = 1; ///< this execution's request, passed on to the inner filter
@@ -249,7 +252,7 @@ bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input, int ghostL
 {
   vtkInternals& in = *this->Internals;
   const bool split = this->Splitting != 0;
-  const bool sameKeys = in.Input == input && in.InputMTime == input->GetMTime() &&
+  const bool sameKeys = in.Input.GetPointer() == input && in.InputMTime == input->GetMTime() &&
     in.Mode == this->ShadingMode && in.GhostLevels == ghostLevels &&
     (this->ShadingMode == FLAT ||
       (in.Weighting == this->VertexNormalWeighting && in.Split == split &&

@@ -7,7 +7,7 @@ set(classes
 set(nowrap_classes
   vtkPhongSoftwareRenderer)
 
-# Internal to the CPU renderer: the per-mesh cache and the shading of a draw (not installed).
+# Internal to the CPU renderer: the caches kept between frames and the shading of a draw (not installed).
 set(private_headers
   vtkPhongActorDraw.h
   vtkPhongAdaptiveBound.h
@@ -15,8 +15,10 @@ set(private_headers
   vtkPhongImageCompositing.h
   vtkPhongBlockLights.h
   vtkPhongMeshCache.h
+  vtkPhongObjectCache.h
   vtkPhongPassShading.h
   vtkPhongPrimitiveDraw.h
+  vtkPhongSceneCaches.h
   vtkPhongSurfaceEdges.h
   vtkPhongSurfaceSetup.h
   vtkPhongTranslucency.h)
@@ -26,7 +28,7 @@ vtk_module_add_module(PhongShading::Rendering
   NOWRAP_CLASSES ${nowrap_classes}
   SOURCES vtkPhongActorDraw.cxx vtkPhongDrawList.cxx vtkPhongMeshCache.cxx
     vtkPhongPrimitiveDraw.cxx vtkPhongTranslucency.cxx vtkPhongBlockLights.cxx
-    vtkPhongSurfaceEdges.cxx vtkPhongSurfaceSetup.cxx vtkPhongImageCompositing.cxx
+    vtkPhongSurfaceEdges.cxx vtkPhongSurfaceSetup.cxx vtkPhongImageCompositing.cxx vtkPhongSceneCaches.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(PhongShading::Rendering PUBLIC PhongShading::Raster PRIVATE TBB::tbb)
 # Installed next to libphongshadingFilters, which it needs: VTK >= 9.2 gives module libraries the

@@ -11,6 +11,7 @@
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkMapper.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkProp.h"
 #include "vtkPropCollection.h"
@@ -79,8 +80,9 @@ glm::dmat4 ToGlm(vtkMatrix4x4* m)
 DrawList::DrawList() = default;
 DrawList::~DrawList() = default;
 
-void DrawList::Gather(vtkRenderer* renderer)
+void DrawList::Gather(vtkRenderer* renderer, std::uint64_t frame)
 {
+  this->Frame = frame;
   this->Draws.clear();
   this->Skips.clear();
   this->VTKProps.clear();
@@ -248,11 +250,12 @@ vtkProperty* DrawList::BlockProperty(vtkActor* actor, vtkDataObject* block, cons
   {
     return property;
   }
-  vtkSmartPointer<vtkProperty>& copy = this->BlockProperties[{ actor, block }];
-  if (!copy)
+  BlockCopy& entry = this->BlockProperties[{ actor, block }];
+  if (!entry.Property || entry.Actor.GetPointer() != actor || entry.Block.GetPointer() != block)
   {
-    copy = vtkSmartPointer<vtkProperty>::New();
+    entry = { actor, block, vtkSmartPointer<vtkProperty>::New() }; // new, or a reused address
   }
+  vtkProperty* copy = entry.Property;
   copy->DeepCopy(property);
   if (state.HasColor)
   {
@@ -266,18 +269,36 @@ vtkProperty* DrawList::BlockProperty(vtkActor* actor, vtkDataObject* block, cons
 /// vtkDataSetMapper's geometry: vtkDataSetSurfaceFilter's output, rebuilt when the data changes.
 vtkPolyData* DrawList::Surface(vtkDataSet* data)
 {
-  SurfaceCache& cache = this->Surfaces[data];
-  if (!cache.Filter)
+  bool fresh = false;
+  SurfaceCache& cache = this->Surfaces.Get(data, this->Frame, fresh);
+  if (!cache.Surface || cache.MTime != data->GetMTime())
   {
-    cache.Filter = vtkSmartPointer<vtkDataSetSurfaceFilter>::New();
-  }
-  if (cache.MTime != data->GetMTime() || cache.Filter->GetInput() != data)
-  {
-    cache.Filter->SetInputData(data);
-    cache.Filter->Update();
+    vtkNew<vtkDataSetSurfaceFilter> filter;
+    filter->SetInputData(data);
+    filter->Update();
+    cache.Surface = vtkSmartPointer<vtkPolyData>::New(); // a new object: a new mesh cache
+    cache.Surface->ShallowCopy(filter->GetOutput());
     cache.MTime = data->GetMTime();
   }
-  return cache.Filter->GetOutput();
+  return cache.Surface;
+}
+
+std::size_t DrawList::SurfaceCache::Bytes() const
+{
+  // vtkDataObject counts in kibibytes.
+  return this->Surface ? 1024 * std::size_t(this->Surface->GetActualMemorySize()) : 0;
+}
+
+std::size_t DrawList::PruneDead()
+{
+  std::size_t n = this->Surfaces.PruneDead();
+  for (auto it = this->BlockProperties.begin(); it != this->BlockProperties.end();)
+  {
+    const bool dead = !it->second.Actor || !it->second.Block;
+    it = dead ? this->BlockProperties.erase(it) : std::next(it);
+    n += dead;
+  }
+  return n;
 }
 
 } // namespace pass

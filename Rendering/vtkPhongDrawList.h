@@ -18,15 +18,23 @@
  * actor whose mapper is neither a polydata nor a dataset mapper, a 3D prop that is not an actor)
  * is listed in ForVTK(), for VTK's own passes to draw into the same frame; what cannot be drawn
  * by either (features of drawn actors, such parts inside an assembly) is named in Skipped().
+ *
+ * What it keeps between frames (the surfaces of non-polydata datasets, the blocks' property
+ * copies) lives no longer than the objects it was made for (PruneDead), and the surfaces count
+ * in the pass's cache budget (least recently drawn first out).
  */
 #ifndef vtkPhongDrawList_h
 #define vtkPhongDrawList_h
 
+#include "vtkPhongObjectCache.h" // for phong::pass::ObjectCache
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
+#include "vtkWeakPointer.h"
 
 #include <glm/mat4x4.hpp>
 
+#include <cstddef>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
@@ -69,8 +77,21 @@ public:
   DrawList(const DrawList&) = delete;
   DrawList& operator=(const DrawList&) = delete;
 
-  /// Walks `renderer`'s visible props (updating their mappers) into Items() and Skipped().
-  void Gather(vtkRenderer* renderer);
+  /// Walks `renderer`'s visible props (updating their mappers) into Items() and Skipped();
+  /// the surfaces it uses are marked used at `frame`.
+  void Gather(vtkRenderer* renderer, std::uint64_t frame);
+
+  /// Frees what was kept for datasets, actors and blocks since destroyed; returns how many.
+  std::size_t PruneDead();
+  /// The surfaces kept (vtkDataSetMapper's inputs): their bytes, the frame the least recently
+  /// used one not used at `frame` was used in (`frame`: none), and evicting that one (returns
+  /// its bytes; 0: none).
+  std::size_t SurfaceBytes() const { return this->Surfaces.Bytes(); }
+  std::uint64_t OldestSurfaceUse(std::uint64_t frame) const
+  {
+    return this->Surfaces.OldestUse(frame);
+  }
+  std::size_t EvictOldestSurface(std::uint64_t frame) { return this->Surfaces.EvictOldest(frame); }
 
   const std::vector<DrawItem>& Items() const { return this->Draws; }
   /// One line per prop (or block) not drawn, or feature of a drawn actor left out:
@@ -97,17 +118,28 @@ private:
   void AddBlock(vtkActor* actor, const glm::dmat4& model, vtkDataObject* block, BlockState state);
   vtkProperty* BlockProperty(vtkActor* actor, vtkDataObject* block, const BlockState& state);
 
+  /// The surface alone (no filter kept): nothing of ours holds the dataset, so the entry can
+  /// die with it.
   struct SurfaceCache
   {
     vtkMTimeType MTime = 0;
-    vtkSmartPointer<vtkDataSetSurfaceFilter> Filter;
+    vtkSmartPointer<vtkPolyData> Surface;
+    std::size_t Bytes() const;
+  };
+  /// A block's copy of its actor's property, while both live.
+  struct BlockCopy
+  {
+    vtkWeakPointer<vtkActor> Actor;
+    vtkWeakPointer<vtkDataObject> Block;
+    vtkSmartPointer<vtkProperty> Property;
   };
   std::vector<DrawItem> Draws;
   std::vector<std::string> Skips;
   std::vector<vtkProp*> VTKProps;
   std::vector<std::string> VTKReasons;
-  std::map<vtkDataSet*, SurfaceCache> Surfaces;
-  std::map<std::pair<vtkActor*, vtkDataObject*>, vtkSmartPointer<vtkProperty>> BlockProperties;
+  std::uint64_t Frame = 0;
+  ObjectCache<vtkDataSet, SurfaceCache> Surfaces;
+  std::map<std::pair<vtkActor*, vtkDataObject*>, BlockCopy> BlockProperties;
 };
 
 } // namespace pass

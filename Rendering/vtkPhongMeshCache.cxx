@@ -277,6 +277,33 @@ void MeshCache::BuildLines(vtkPolyData* pd, const std::vector<std::uint8_t>& bad
   }
 }
 
+namespace
+{
+template <typename T>
+std::size_t Held(const std::vector<T>& v)
+{
+  return v.capacity() * sizeof(T);
+}
+template <typename T, typename... More>
+std::size_t Held(const std::vector<T>& v, const More&... more)
+{
+  return Held(v) + Held(more...);
+}
+} // namespace
+
+std::size_t MeshCache::Bytes() const
+{
+  return sizeof(*this) + this->Error.capacity() +
+    Held(this->Corners, this->FaceOf, this->CellOf, this->FaceOffsets, this->FacePoints) +
+    Held(this->Faces.Normals, this->Faces.Areas, this->Faces.Centroids) +
+    Held(this->Points, this->Normals, this->CellNormals, this->Shared, this->BlockMin,
+      this->BlockMax, this->BlockVertices, this->Cones) +
+    Held(this->VertexPoints, this->Segments, this->VertexCell, this->SegmentCell, this->BadPoints,
+      this->EdgeFace) +
+    Held(this->Edges, this->UsedPoints, this->OwnNormals, this->ByTriangle, this->PointNormalCones,
+      this->OwnNormalCones);
+}
+
 const std::vector<std::uint32_t>& MeshCache::PolygonEdges() const
 {
   if (this->Edges.empty() && !this->FaceOf.empty())

@@ -71,6 +71,8 @@ struct MeshCache
 
   /// Rebuilds everything from `pd` (a polydata without polygons has no faces, no error).
   void Build(vtkPolyData* pd);
+  /// The bytes its arrays hold (their capacities, the parts built on first use included).
+  std::size_t Bytes() const;
 
   /// For the wireframe and points representations of the faces (built on first use): each
   /// drawn face's boundary edges (2 ids each; EdgeFace gives the face), and the points the

@@ -22,8 +22,10 @@
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkWeakPointer.h"
 
 #include <cmath>
 #include <string>
@@ -34,6 +36,24 @@ struct vtkPhongSoftwareImageFilter::vtkInternals
 {
   vtkNew<vtkLightCollection> Lights;
   vtkPhongSoftwareRenderer Software;
+  /// The input as drawn (a shallow copy), kept while the input lives unchanged: a render after
+  /// a camera, light or material change then reuses its mesh cache. A new input (or one at a
+  /// dead one's address) gets a new copy, and the old copy's cache goes at the next render.
+  vtkSmartPointer<vtkPolyData> Drawn;
+  vtkWeakPointer<vtkPolyData> DrawnFrom;
+  vtkMTimeType DrawnMTime = 0;
+  vtkPolyData* DrawnCopy(vtkPolyData* input)
+  {
+    if (!this->Drawn || this->DrawnFrom.GetPointer() != input ||
+      this->DrawnMTime != input->GetMTime())
+    {
+      this->Drawn = vtkSmartPointer<vtkPolyData>::New();
+      this->Drawn->ShallowCopy(input);
+      this->DrawnFrom = input;
+      this->DrawnMTime = input->GetMTime();
+    }
+    return this->Drawn;
+  }
 };
 
 vtkPhongSoftwareImageFilter::vtkPhongSoftwareImageFilter()
@@ -208,10 +228,8 @@ void vtkPhongSoftwareImageFilter::SetUpRenderer(
   const bool hasGeometry = input && input->GetNumberOfPoints() > 0;
   if (hasGeometry)
   {
-    vtkNew<vtkPolyData> copy;
-    copy->ShallowCopy(input);
     vtkNew<vtkOpenGLPolyDataMapper> mapper; // concrete: no object factory needed
-    mapper->SetInputData(copy);
+    mapper->SetInputData(this->Internals->DrawnCopy(input));
     mapper->ScalarVisibilityOff();
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);

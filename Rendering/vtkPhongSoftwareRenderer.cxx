@@ -7,6 +7,7 @@
 #include "vtkPhongPassShading.h"
 #include "vtkPhongPrimitiveDraw.h"
 #include "vtkPhongScene.h"
+#include "vtkPhongSceneCaches.h"
 #include "vtkPhongSurfaceSetup.h"
 #include "vtkPhongTranslucency.h"
 
@@ -87,26 +88,10 @@ struct vtkPhongSoftwareRenderer::Internals
   Framebuffer FB;
   Rasterizer Raster;
   DrawBuffers Buffers;
-  std::map<vtkPolyData*, MeshCache> Meshes;
+  SceneCaches Caches;
   DrawList Draws;
   TranslucentLayers Layers;
   bool MayOverflow = false; ///< a light or material of this frame can overflow float
-  /// ScalarColors::Translucent() per colour array, kept while the array's MTime holds (it scans
-  /// every colour: not once per frame).
-  std::map<vtkDataArray*, std::pair<vtkMTimeType, bool>> Alphas;
-  bool TranslucentColors(const ScalarColors& colors, vtkPolyData* pd)
-  {
-    if (!colors.Source)
-    {
-      return false;
-    }
-    auto& cached = this->Alphas[colors.Source];
-    if (cached.first != colors.Source->GetMTime())
-    {
-      cached = { colors.Source->GetMTime(), colors.Translucent(pd) };
-    }
-    return cached.second;
-  }
   std::size_t CountNaNPixels() const
   {
     std::size_t n = 0;
@@ -134,19 +119,6 @@ struct vtkPhongSoftwareRenderer::Internals
     const std::vector<bool>& colourAlpha, const phong::Scene<float>& scene, bool twoSided,
     Settings settings, bool sorted, Report& report);
   std::vector<vtkIdType> PointCells; ///< cell of each segment end, drawn as points
-
-  const MeshCache& Mesh(vtkPolyData* pd, double& prepareMs)
-  {
-    MeshCache& c = this->Meshes[pd];
-    if (c.MTime == pd->GetMTime() && c.MTime != 0)
-    {
-      return c;
-    }
-    const auto start = Clock::now();
-    c.Build(pd);
-    prepareMs += std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    return c;
-  }
 
   /// The frame's lights (into `lights`) and eye, as vtkRenderer places them, relative to the
   /// frame's origin (in double, before float): a light 1e9 away or a scene 1e8 from the world
@@ -187,7 +159,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
 {
   vtkPolyData* pd = item.Data;
   const auto t0 = Clock::now();
-  const MeshCache& mesh = this->Mesh(pd, report.PrepareMs);
+  const MeshCache& mesh = this->Caches.Mesh(pd, report.PrepareMs);
   report.SkippedFaces += mesh.NumberOfSkippedFaces;
   if (!mesh.Error.empty())
   {
@@ -562,7 +534,8 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   std::vector<phong::Light<float>> lights;
   const phong::Scene<float> scene = in.SceneOf(renderer, frame, settings, lights);
 
-  in.Draws.Gather(renderer);
+  in.Caches.BeginFrame(in.Draws);
+  in.Draws.Gather(renderer, in.Caches.Frame());
   report.Skipped = in.Draws.Skipped();
   report.ForVTK = in.Draws.ForVTK();
   report.ForVTKReason = JoinReasons(in.Draws.ForVTKReasons());
@@ -574,7 +547,7 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   {
     // Translucent: the actor's (or block's) opacity, or its colours' (VTK then draws the
     // actor in the translucent pass too).
-    const bool alpha = in.TranslucentColors(ScalarColors(item.Mapper, item.Data), item.Data);
+    const bool alpha = in.Caches.TranslucentColors(ScalarColors(item.Mapper, item.Data), item.Data);
     if (item.Opacity < 1.0 || alpha)
     {
       translucent.push_back(&item);
@@ -588,6 +561,12 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   report.SkippedProps = static_cast<int>(report.Skipped.size());
   report.SkipReason = JoinReasons(report.Skipped);
   in.FB.finishClear(); // when nothing was drawn, the first draw having done it otherwise
+  in.Caches.EndFrame(in.Draws, settings.CacheLimitBytes);
+  const phong::pass::CacheStatistics& cache = in.Caches.Statistics();
+  report.CachedMeshes = cache.Meshes;
+  report.CacheBytes = cache.Bytes;
+  report.CacheEntriesPruned = cache.Pruned;
+  report.CacheEntriesEvicted = cache.Evicted;
   if (in.MayOverflow)
   {
     report.NaNPixels = in.CountNaNPixels();

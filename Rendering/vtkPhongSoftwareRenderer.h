@@ -86,6 +86,9 @@ public:
     /// PHONG: leave out of each block of 64 triangles the lights that provably add nothing to
     /// it (spot cone missed, facing away, zero colour); the image is the same bit for bit.
     bool CullLights = true;
+    /// What the caches kept between frames may hold (bytes): beyond it the entries this frame
+    /// did not draw go, least recently drawn first (vtkPhongSceneCaches.h).
+    std::size_t CacheLimitBytes = std::size_t(1) << 30;
   };
 
   /// What the last Render() drew, and what it cost.
@@ -130,6 +133,9 @@ public:
     std::size_t AdaptiveGouraudTriangles = 0, AdaptivePhongTriangles = 0;
     std::size_t AdaptiveGouraudPixels = 0, AdaptivePhongPixels = 0;
     double AdaptiveDecisionMs = 0;
+    /// The caches after the frame: polydata with a mesh cache, the bytes kept (meshes and
+    /// surfaces), entries freed with their object and entries evicted for the limit.
+    std::size_t CachedMeshes = 0, CacheBytes = 0, CacheEntriesPruned = 0, CacheEntriesEvicted = 0;
   };
 
   vtkPhongSoftwareRenderer();

@@ -201,6 +201,7 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   settings.CullLights = this->CullLights != 0;
   settings.ShadingOverride = this->ShadingOverride;
   settings.AdaptiveTolerance = this->AdaptiveTolerance;
+  settings.CacheLimitBytes = static_cast<std::size_t>(this->CacheMemoryLimit) << 20;
   const auto start = std::chrono::steady_clock::now();
   const vtkPhongSoftwareRenderer::Report report = in.Software.Render(ren, width, height, settings);
   // Everything the CPU does for the image (clear, vertex stage, rasterise, shade), not the upload.
@@ -246,6 +247,10 @@ void vtkSoftwarePhongPass::vtkInternals::KeepStatistics(
   pass.LastNumberOfAdaptiveGouraudPixels = static_cast<vtkIdType>(report.AdaptiveGouraudPixels);
   pass.LastNumberOfAdaptivePhongPixels = static_cast<vtkIdType>(report.AdaptivePhongPixels);
   pass.LastAdaptiveDecisionTime = report.AdaptiveDecisionMs;
+  pass.LastNumberOfCachedMeshes = static_cast<vtkIdType>(report.CachedMeshes);
+  pass.LastCacheMemory = double(report.CacheBytes) / double(1 << 20);
+  pass.LastNumberOfCacheEntriesFreed = static_cast<vtkIdType>(report.CacheEntriesPruned);
+  pass.LastNumberOfCacheEntriesEvicted = static_cast<vtkIdType>(report.CacheEntriesEvicted);
 }
 
 /// The props the rasteriser leaves to VTK (volumes, image slices, splats, …), drawn by VTK's
@@ -489,7 +494,10 @@ std::string vtkSoftwarePhongPass::GetLastStatistics() const
       << this->LastNumberOfAdaptivePhongTriangles << " not)";
   }
   s << "; " << this->LastNumberOfSegments << " segments, " << this->LastNumberOfPoints
-    << " points, " << this->LastNumberOfTranslucentLayers << " translucent layers";
+    << " points, " << this->LastNumberOfTranslucentLayers
+    << " translucent layers; cache: " << this->LastNumberOfCachedMeshes << " meshes, "
+    << this->LastCacheMemory << " MiB (" << this->LastNumberOfCacheEntriesFreed
+    << " entries freed with their data, " << this->LastNumberOfCacheEntriesEvicted << " evicted)";
   return s.str();
 }
 
@@ -520,6 +528,7 @@ void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastNumberOfPropsDrawnByVTK: " << this->LastNumberOfPropsDrawnByVTK << "\n";
   os << indent << "LastVTKDrawTime: " << this->LastVTKDrawTime << " ms\n";
   os << indent << "AdaptiveTolerance: " << this->AdaptiveTolerance << "\n";
+  os << indent << "CacheMemoryLimit: " << this->CacheMemoryLimit << " MiB\n";
   os << indent
      << "LastNumberOfAdaptiveGouraudTriangles: " << this->LastNumberOfAdaptiveGouraudTriangles
      << "\n";

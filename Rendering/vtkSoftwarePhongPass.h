@@ -135,6 +135,26 @@ public:
   vtkGetMacro(LastAdaptiveDecisionTime, double);
   ///@}
 
+  ///@{
+  /// What the pass keeps between frames for the data it drew (per polydata its triangulation,
+  /// float points and normals; the surfaces of other datasets; colour facts) lives no longer
+  /// than that data: freed at the next frame after the data is destroyed. Beyond that the
+  /// entries a frame does not draw are kept only while all entries hold at most this many MiB,
+  /// least recently drawn evicted first (what a frame draws is never evicted, so a larger scene
+  /// is still drawn and kept whole). The default value is 1024 (MiB).
+  vtkSetClampMacro(CacheMemoryLimit, vtkIdType, 0, VTK_ID_MAX / (1 << 20));
+  vtkGetMacro(CacheMemoryLimit, vtkIdType);
+  ///@}
+
+  ///@{
+  /// The caches after the last render: polydata with a mesh cache, the MiB all entries hold,
+  /// entries freed because their data was destroyed, entries evicted for CacheMemoryLimit.
+  vtkGetMacro(LastNumberOfCachedMeshes, vtkIdType);
+  vtkGetMacro(LastCacheMemory, double);
+  vtkGetMacro(LastNumberOfCacheEntriesFreed, vtkIdType);
+  vtkGetMacro(LastNumberOfCacheEntriesEvicted, vtkIdType);
+  ///@}
+
   /// The last render's unclamped RGB (3 floats per pixel), bottom row first.
   vtkImageData* GetHDRImage();
   /// The last render's window depth (1 float per pixel, 1 = background).
@@ -215,6 +235,10 @@ protected:
   vtkIdType LastNumberOfAdaptiveGouraudTriangles = 0, LastNumberOfAdaptivePhongTriangles = 0;
   vtkIdType LastNumberOfAdaptiveGouraudPixels = 0, LastNumberOfAdaptivePhongPixels = 0;
   double LastAdaptiveDecisionTime = 0.0;
+  vtkIdType CacheMemoryLimit = 1024;
+  vtkIdType LastNumberOfCachedMeshes = 0, LastNumberOfCacheEntriesFreed = 0;
+  vtkIdType LastNumberOfCacheEntriesEvicted = 0;
+  double LastCacheMemory = 0.0;
 
 private:
   vtkSoftwarePhongPass(const vtkSoftwarePhongPass&) = delete;

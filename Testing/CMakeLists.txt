@@ -45,6 +45,15 @@ vtk_module_autoinit(TARGETS TestPassDraws MODULES VTK::RenderingOpenGL2 VTK::Ren
   VTK::InteractionStyle)
 gtest_discover_tests(TestPassDraws TEST_PREFIX "pass.draws." DISCOVERY_TIMEOUT 60)
 
+# Long sessions: the caches die with their data, never serve new data at a dead object's
+# address, stay within the byte limit; two passes in two windows draw as each alone.
+add_executable(TestPassCaches Cxx/TestPassCaches.cxx)
+target_link_libraries(TestPassCaches PRIVATE PhongShading::Rendering PhongShading::Filters
+  VTK::RenderingOpenGL2 VTK::FiltersSources VTK::FiltersCore VTK::IOImage VTK::InteractionStyle
+  GTest::gtest_main)
+vtk_module_autoinit(TARGETS TestPassCaches MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+gtest_discover_tests(TestPassCaches TEST_PREFIX "caches." DISCOVERY_TIMEOUT 60)
+
 # The pass far from the origin and at extreme scales, VTK's per-fragment "Gouraud", non-finite
 # points (the renderer on a window-less vtkRenderer; the pass's warning when there is X).
 add_executable(TestPassPrecision Cxx/TestPassPrecision.cxx Cxx/TestLinePixels.cxx)
