@@ -80,11 +80,27 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="CacheMemoryLimit"
+        label="Cache Memory Limit"
+        command="SetCacheMemoryLimit"
+        number_of_elements="1"
+        default_values="1024"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          What the pass keeps between renders for data it is not drawing now (per dataset its
+          triangulation, float points and normals) may hold at most this many MiB; beyond it
+          the least recently drawn go first. What a render draws is always kept, and everything kept
+          for a dataset goes when the dataset does. The default is 1024.
+        </Documentation>
+      </IntVectorProperty>
+
       <PropertyGroup label="Software Phong">
         <Property name="Shading"/>
         <Property name="VTKCompatible"/>
         <Property name="AdaptiveTolerance"/>
         <Property name="CullLights"/>
+        <Property name="CacheMemoryLimit"/>
       </PropertyGroup>
     </RenderViewProxy>
   </ProxyGroup>

@@ -53,6 +53,11 @@ void vtkPhongSoftwareRenderView::SetCullLights(int on)
   this->Pass->SetCullLights(on != 0);
 }
 
+void vtkPhongSoftwareRenderView::SetCacheMemoryLimit(int mebibytes)
+{
+  this->Pass->SetCacheMemoryLimit(mebibytes);
+}
+
 int vtkPhongSoftwareRenderView::GetLastNumberOfTriangles()
 {
   return static_cast<int>(this->Pass->GetLastNumberOfTriangles());

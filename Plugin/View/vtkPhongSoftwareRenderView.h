@@ -39,12 +39,13 @@ public:
   ///@{
   /// The pass's settings as the view's properties (Shading: -1 from each property, 0 flat,
   /// 1 Gouraud, 2 Phong, 3 adaptive). Defaults as vtkSoftwarePhongPass's: FROM_PROPERTY,
-  /// VTKCompatible on, AdaptiveTolerance 0.5/255, CullLights on.
+  /// VTKCompatible on, AdaptiveTolerance 0.5/255, CullLights on, CacheMemoryLimit 1024 MiB.
   void SetShading(int mode);
   int GetShading();
   void SetVTKCompatible(int on);
   void SetAdaptiveTolerance(double tolerance);
   void SetCullLights(int on);
+  void SetCacheMemoryLimit(int mebibytes);
   ///@}
 
   ///@{

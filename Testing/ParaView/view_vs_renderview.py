@@ -191,10 +191,13 @@ view.Shading = "Flat"
 view.VTKCompatible = 0
 view.AdaptiveTolerance = 0.01
 view.CullLights = 0
+view.CacheMemoryLimit = 7
 Render(view)
 check(software.GetShadingOverride() == 0 and not software.GetVTKCompatible() and
-      abs(software.GetAdaptiveTolerance() - 0.01) < 1e-12 and not software.GetCullLights(),
-      "the view's Shading / VTK Compatible / Adaptive Tolerance / Cull Lights reach the pass")
+      abs(software.GetAdaptiveTolerance() - 0.01) < 1e-12 and not software.GetCullLights() and
+      software.GetCacheMemoryLimit() == 7,
+      "the view's Shading / VTK Compatible / Adaptive Tolerance / Cull Lights / Cache Memory "
+      "Limit reach the pass")
 flat = vs.screenshot(view, vs.temporary("surfaces-flat-%s.png" % tag))
 n, within, far = vs.compare(flat, surfaces["SoftwarePhongView"])
 check(far > 100, "Flat shading changes the image (%d pixels beyond 2/255)" % far)
