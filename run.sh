@@ -5,6 +5,8 @@
 #   ./run.sh test-standalone         every test against Debian 12's own VTK 9.1, in a cached root
 #   ./run.sh bench                   the benchmark tables (normals; whole-frame rendering; adaptive)
 #   ./run.sh bench-memory            peak bytes per triangle, 1M–10M triangles (~10 min)
+#   ./run.sh soak [frames]           the memory soaks, 10,000 frames each (pass and filters, the
+#                                    view in pvbatch and client-server; ~2.5 h, for a night)
 #   ./run.sh vtk-scripts             VTK 9.2's own Python test scripts, by VTK and by the pass
 #   ./run.sh coverage                the tests in a --coverage build, and gcovr's per-file summary
 #   ./run.sh package                 the Debian package build/phongshading_<version>_amd64.deb
@@ -138,11 +140,16 @@ case "$cmd" in
       -DPHONGSHADING_USE_PARAVIEW=OFF -DVTK_DIR="$vtk_dir" -DPHONGSHADING_WRAP_PYTHON=OFF \
       -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
       >/dev/null
-    cmake --build "$build-vtk" -j "$jobs" --target TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases TestBadInput >/dev/null
-    for t in TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases TestBadInput; do
+    cmake --build "$build-vtk" -j "$jobs" --target TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases TestBadInput \
+      TestPassCaches >/dev/null
+    for t in TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases TestBadInput \
+      TestPassCaches; do
       echo "sanitized standalone-VTK build: $t"
-      # (Mesa's GL driver keeps allocations until exit: leaks are not checked.)
-      with_x env ASAN_OPTIONS=detect_leaks=0 PHONGSHADING_EXTREME_TABLE="$build-vtk/extreme-cases.md" \
+      # LeakSanitizer on: a leak at exit fails the test (exit code 1) unless Testing/lsan.supp
+      # suppresses it (VTK's, ParaView's or the GL driver's own only, each with its why).
+      with_x env ASAN_OPTIONS=detect_leaks=1 \
+        LSAN_OPTIONS="suppressions='$here/Testing/lsan.supp':print_suppressions=1" \
+        PHONGSHADING_EXTREME_TABLE="$build-vtk/extreme-cases.md" \
         PHONGSHADING_BAD_INPUT_TABLE="$build-vtk/bad-input.md" \
         "$build-vtk/bin/$t" --gtest_brief=1
     done
@@ -235,6 +242,30 @@ case "$cmd" in
     done
     with_x /usr/bin/python3 "$here/Testing/Benchmark/bench_view_memory.py" "$(command -v pvbatch)" \
       "$(command -v mpirun)" "$plugin"
+    ;;
+  soak)
+    # Testing/Soak/README.md: a new dataset per frame, resident memory after the warm-up (10%)
+    # may grow at most 5%, printed every 10%; issue 24's three-round loop first. Every soak
+    # runs; the status is 1 when any failed. Logs: $build/soak-*.log.
+    install_missing
+    configure_and_build
+    frames="${1:-10000}"
+    plugin="$build/lib/paraview-plugins/PhongShading/PhongShading.so"
+    export PYTHONPATH="$build/lib/python3.11/site-packages"
+    soak_status=0
+    soak_run() {
+      local name=$1
+      shift
+      echo "run.sh soak: $name"
+      with_x "$@" 2>&1 | tee "$build/soak-$name.log" || soak_status=1
+    }
+    soak_run rounds /usr/bin/python3 "$here/Testing/Soak/soak_rounds.py"
+    soak_run vtk /usr/bin/python3 "$here/Testing/Soak/soak_vtk.py" --frames "$frames"
+    soak_run view-pvbatch pvbatch "$here/Testing/Soak/soak_view.py" "$plugin" --frames "$frames"
+    soak_run view-cs "$here/Testing/Soak/run_soak_cs.sh" "$(command -v mpirun)" 2 \
+      "$(command -v pvserver)" "$(command -v pvpython)" "$plugin" --frames "$frames"
+    grep -h -E ': (warm-up RSS|RSS after each round|PASSED|FAILED)' "$build"/soak-*.log || true
+    exit $soak_status
     ;;
   bench-memory)
     install_missing

@@ -202,6 +202,35 @@ if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON)
   set_tests_properties(${pv_tests} PROPERTIES RESOURCE_LOCK paraview)
 endif ()
 
+# Soak (Testing/Soak/README.md), short: a new dataset every frame with camera, light, colouring
+# and shading changes, resident memory after the warm-up may grow at most 5%: the pass, Phong
+# Software Image and the intensity filter (soak.vtk), the Software Phong view in pvbatch
+# (soak.view.pvbatch) and in `mpirun -np 2 pvserver` with a pvpython client (soak.view.cs).
+# run.sh soak runs them for 10,000 frames each.
+if (PHONGSHADING_WRAP_PYTHON)
+  set(soak_dir "${CMAKE_CURRENT_SOURCE_DIR}/Soak")
+  set(soak_env "PYTHONPATH=${CMAKE_BINARY_DIR}/${PHONGSHADING_PYTHON_DIR}")
+  add_test(NAME soak.vtk
+    COMMAND ${PHONGSHADING_SYSTEM_PYTHON3} ${soak_dir}/soak_vtk.py --frames 200)
+  set_tests_properties(soak.vtk PROPERTIES ENVIRONMENT "${soak_env}" TIMEOUT 300 LABELS soak)
+  if (PHONGSHADING_USE_PARAVIEW)
+    add_test(NAME soak.view.pvbatch
+      COMMAND ${PHONGSHADING_PVBATCH} ${soak_dir}/soak_view.py $<TARGET_FILE:PhongShading>
+        --frames 200)
+    set(soak_tests soak.view.pvbatch)
+    if (PHONGSHADING_MPIRUN AND PHONGSHADING_PVSERVER)
+      add_test(NAME soak.view.cs
+        COMMAND ${soak_dir}/run_soak_cs.sh ${PHONGSHADING_MPIRUN} 2 ${PHONGSHADING_PVSERVER}
+          ${PHONGSHADING_PVPYTHON} $<TARGET_FILE:PhongShading> --frames 120)
+      list(APPEND soak_tests soak.view.cs)
+      set_tests_properties(soak.view.cs PROPERTIES PROCESSORS 2)
+    endif ()
+    # One ParaView process at a time on the X server (as the paraview.* tests above).
+    set_tests_properties(${soak_tests} PROPERTIES ENVIRONMENT "${soak_env}" TIMEOUT 300
+      LABELS soak RESOURCE_LOCK paraview)
+  endif ()
+endif ()
+
 # Installed, away from the build tree: cmake --install into a temporary prefix (install.tree)
 # and the Debian package extracted into a temporary root (install.deb, ParaView builds): the
 # installed phongshade, Python package and plugin (pvpython and the GUI), and Examples/Consumer
