@@ -40,8 +40,12 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${phongshading_vtk_components}
   OPTIONAL_COMPONENTS WrappingPythonCore Python RenderingParallel)
 message(STATUS "PhongShading: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
+# Install components (the Debian packages, cmake/PhongShadingCPack.cmake): the VTK-free static
+# cores go with the headers and the CMake package ("development").
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME development)
 add_subdirectory(Filters/Core)
 add_subdirectory(Rendering/Core)
+unset(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME)
 
 set(BUILD_SHARED_LIBS ON) # VTK modules are shared so Python and the plugin can load them
 vtk_module_find_modules(phongshading_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
@@ -66,8 +70,10 @@ vtk_module_build(
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PhongShading"
   BUILD_WITH_KITS OFF
   ENABLE_WRAPPING ON
+  # 0.x: a minor release may break the ABI, so the SONAME carries major.minor
+  # (libphongshadingFilters.so.0.1, ...; the Debian package libphongshading0.1).
   VERSION "${PROJECT_VERSION}"
-  SOVERSION 1)
+  SOVERSION "${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
 
 if (PHONGSHADING_WRAP_PYTHON)
   include(cmake/PhongShadingPython.cmake)
@@ -84,6 +90,7 @@ if (PHONGSHADING_USE_PARAVIEW)
     RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     LIBRARY_SUBDIRECTORY "paraview-plugins"
+    PLUGINS_COMPONENT plugin
     DISABLE_XML_DOCUMENTATION ON)
 endif ()
 
@@ -91,7 +98,9 @@ endif ()
 include(cmake/PhongShadingPackage.cmake)
 include(cmake/PhongShadingCPack.cmake)
 
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME phongshade) # the report program's package
 add_subdirectory(Apps)
+unset(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME)
 
 if (BUILD_TESTING)
   enable_testing()

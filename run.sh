@@ -9,7 +9,8 @@
 #                                    view in pvbatch and client-server; ~2.5 h, for a night)
 #   ./run.sh vtk-scripts             VTK 9.2's own Python test scripts, by VTK and by the pass
 #   ./run.sh coverage                the tests in a --coverage build, and gcovr's per-file summary
-#   ./run.sh package                 the Debian package build/phongshading_<version>_amd64.deb
+#   ./run.sh package                 the Debian packages build/*_<version>_amd64.deb: library,
+#                                    -dev, python3, ParaView plugin, phongshade
 #   ./run.sh format                  rewrite the sources with clang-format-14 (VTK's style)
 #   ./run.sh build                   configure and build only
 set -euo pipefail
@@ -282,8 +283,12 @@ case "$cmd" in
   package)
     install_missing
     configure_and_build
+    # One .deb per install component, as Debian splits VTK and ParaView
+    # (cmake/PhongShadingCPack.cmake).
+    rm -f "$build"/*.deb
     (cd "$build" && cpack -G DEB)
-    lintian "$build"/phongshading_*_amd64.deb || true
+    ls -l "$build"/*.deb
+    lintian --display-info "$build"/*.deb || true
     ;;
   format)
     format_sources -i

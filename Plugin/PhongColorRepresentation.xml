@@ -1,8 +1,11 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="representations">
     <!-- A surface representation that shows PhongColor as computed (vtkPhongColorRepresentation:
-         direct scalars from cells or points, wherever the array is, VTK's lighting off). -->
-    <RepresentationProxy name="PhongColorRepresentation"
+         direct scalars from cells or points, wherever the array is, VTK's lighting off). Its
+         client-side proxy, vtkSMPhongColorRepresentationProxy (the element's name), makes the
+         display say so: choosing "Phong Colors" colours the display by PhongColor with Map
+         Scalars off, so the colour toolbar reads PhongColor, not "Solid Color". -->
+    <PhongColorRepresentationProxy name="PhongColorRepresentation"
       class="vtkPhongColorRepresentation"
       processes="client|renderserver|dataserver"
       base_proxygroup="representations"
@@ -11,7 +14,7 @@
         Surface representation that shows the PhongColor array (Phong Intensity's output)
         unlit and without a lookup table: each pixel is the filter's colour.
       </Documentation>
-    </RepresentationProxy>
+    </PhongColorRepresentationProxy>
 
     <!-- "Phong Colors" in the Representation list of every surface display; Phong Intensity
          asks for it by a RepresentationType hint, so Apply shows its colours. -->

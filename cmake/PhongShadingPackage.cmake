@@ -29,4 +29,4 @@ write_basic_package_version_file(
 install(FILES
   "${phongshading_package_dir}/PhongShadingConfig.cmake"
   "${phongshading_package_dir}/PhongShadingConfigVersion.cmake"
-  DESTINATION "${phongshading_cmake_destination}")
+  DESTINATION "${phongshading_cmake_destination}" COMPONENT development)

@@ -21,4 +21,4 @@ vtk_module_wrap_python(
 configure_file("${CMAKE_CURRENT_LIST_DIR}/phongshading__init__.py"
   "${CMAKE_BINARY_DIR}/${PHONGSHADING_PYTHON_DIR}/phongshading/__init__.py" COPYONLY)
 install(FILES "${CMAKE_BINARY_DIR}/${PHONGSHADING_PYTHON_DIR}/phongshading/__init__.py"
-  DESTINATION "${PHONGSHADING_PYTHON_DIR}/phongshading")
+  DESTINATION "${PHONGSHADING_PYTHON_DIR}/phongshading" COMPONENT python)

@@ -1,5 +1,6 @@
 """pvpython: the plugin's proxies against the Python-wrapped VTK filters (1e-12), re-execution on
-property changes, relight without recomputing normals, and bad input without a crash.
+property changes, relight without recomputing normals, bad input without a crash, and what the
+colour toolbar reads under the Phong Colors representation (PhongColor, direct).
 
 Run: PYTHONPATH=<build>/lib/python3.11/site-packages pvpython test_plugin.py <PhongShading.so>
 """
@@ -14,10 +15,12 @@ from phongshading import vtkOpenMeshNormals, vtkPhongIntensityFilter, vtkPhongSo
 
 LoadPlugin(sys.argv[1], ns=globals())
 failures = []
+checked = []
 
 
 def check(condition, message):
     print(("ok   " if condition else "FAIL ") + message)
+    checked.append(message)
     if not condition:
         failures.append(message)
 
@@ -155,5 +158,37 @@ adaptive = sm.Fetch(image).GetPointData().GetArray("PhongIntensity")
 d = max_difference(adaptive, pv_image.GetPointData().GetArray("PhongIntensity"))
 check(d <= 0.5 / 255, "Adaptive is within 0.5/255 of Phong (max difference %g)" % d)
 
-print("%d passed, %d failed" % (18 - len(failures), len(failures)))
+# The colour toolbar under Phong Colors (Phong Intensity's default display): it shows the
+# display's ColorArrayName, and the representation draws PhongColor directly, so the display
+# must colour by PhongColor (on cells for Flat, on points for Gouraud) with Map Scalars off.
+def colouring(display):
+    name = display.ColorArrayName
+    return (display.Representation, name[0], name[1], display.MapScalars,
+            sm.vtkSMPVRepresentationProxy.GetUsingScalarColoring(display.SMProxy))
+
+
+for mode, where in (("Flat", "CELLS"), ("Gouraud", "POINTS")):
+    colored = PhongIntensity(Input=Sphere(), ShadingMode=mode)
+    toolbar_view = CreateRenderView()
+    display = Show(colored, toolbar_view)
+    got = colouring(display)
+    check(got == ("Phong Colors", where, "PhongColor", 0, True),
+          "%s: the Phong Colors display colours by %s PhongColor, Map Scalars off (%s)" % (mode, where, got))
+    # Away and back, after the user picked Solid Color: Phong Colors shows PhongColor again.
+    display.Representation = "Surface"
+    ColorBy(display, None)
+    display.Representation = "Phong Colors"
+    got = colouring(display)
+    check(got == ("Phong Colors", where, "PhongColor", 0, True),
+          "%s: choosing Phong Colors again colours by PhongColor (%s)" % (mode, got))
+    Delete(display)
+    Delete(toolbar_view)
+# Without the array (a plain sphere) Phong Colors leaves the colouring alone.
+plain_view = CreateRenderView()
+plain = Show(Sphere(), plain_view)
+plain.Representation = "Phong Colors"
+check(plain.ColorArrayName[1] == "" and plain.MapScalars == 1,
+      "no PhongColor: the colouring stays Solid Color (%s)" % (list(plain.ColorArrayName),))
+
+print("%d passed, %d failed" % (len(checked) - len(failures), len(failures)))
 sys.exit(1 if failures else 0)
