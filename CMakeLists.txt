@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.16)
 project(PhongShading VERSION 0.1.0 DESCRIPTION "Phong lighting for VTK and ParaView" LANGUAGES C CXX)
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # PhongShading driver: installs what is missing (Debian 12, as root), configures, builds, runs.
 #   ./run.sh demo [phongshade args]  the main job on the built-in scene (or a mesh you name)
 #   ./run.sh test                    every test (C++, Python, render, standalone-VTK configure)
@@ -132,6 +133,7 @@ case "$cmd" in
   test)
     install_missing
     check_format
+    "$here/cmake/spdx.sh" # every source file's SPDX-License-Identifier line
     configure_and_build
     # The second CMake path first: find_package(VTK) alone, no ParaView (here ParaView's VTK
     # stands in for a standalone VTK >= 9.1); same sources. Built with AddressSanitizer and

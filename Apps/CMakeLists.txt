@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The main job: phongshade [mesh] [options] -o folder (the error-against-run-time report).
 # The VTK-free parts (the ray-cast truth, the image metrics) are a library of their own so the
 # core tests can link them without VTK.

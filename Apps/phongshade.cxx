@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // phongshade: the main job. Renders the built-in scene (a sphere and a torus, two lights) or a
 // mesh with every shading method over a sweep of tessellation levels, compares each image with
 // the analytic ray-cast truth pixel by pixel, and writes the error-against-run-time report.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes the small meshes in Data/ (run with /usr/bin/python3; the outputs are committed).
 
 - nonmanifold_fin.vtp: three triangles on one edge (a complex edge for OpenMesh).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkOpenMeshNormals
  * @brief   Face and vertex normals of polygonal data, computed on an OpenMesh halfedge mesh.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPhongBoundaryExchange
  * @brief   Makes vertex normals at piece boundaries equal the serial ones under MPI when no

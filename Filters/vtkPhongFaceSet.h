@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPhongFaceSet
  * @brief   The faces of a vtkPolyData as the VTK-free core wants them (not a vtkObject).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPhongIntensityFilter
  * @brief   Phong lighting intensities per face (flat) or per vertex (Gouraud) of polygonal data.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPhongScene
  * @brief   Converts VTK's vtkLight / vtkCamera into the VTK-free core's phong::Light / Viewer.

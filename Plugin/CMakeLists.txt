@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView plugin: server-manager XML describing the PhongShading VTK filters (the modules
 # are built by the top-level vtk_module_build and only wrapped here), and the "Phong Colors"
 # representation (Representation/, ParaView-only, built into the plugin library).

@@ -1,3 +1,4 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <!-- The four lights (vtkLight semantics), shared by the Phong proxies: substituted into
      their XML at configure time (@PHONG_LIGHT_PROPERTIES@). -->
       <IntVectorProperty name="LightSwitch" label="Light On" command="SetLightSwitch" number_of_elements="4" repeat_command="1" use_index="1" number_of_elements_per_command="1"

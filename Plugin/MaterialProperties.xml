@@ -1,3 +1,4 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <!-- Material and equation properties shared by the Phong proxies (@PHONG_MATERIAL_PROPERTIES@). -->
       <DoubleVectorProperty name="Ambient" command="SetAmbient" number_of_elements="1"
         default_values="0.1">

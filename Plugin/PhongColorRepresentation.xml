@@ -1,3 +1,4 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <ProxyGroup name="representations">
     <!-- A surface representation that shows PhongColor as computed (vtkPhongColorRepresentation:

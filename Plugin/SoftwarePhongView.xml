@@ -1,3 +1,4 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <ProxyGroup name="views">
     <!-- ParaView's Render View with every property it has (base_proxyname="RenderView"), its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongActorDraw.h
  * \brief One draw of the software pass: its matrices, scalar colours, buffers and vertex stage.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongAdaptiveBound.h
  * \brief ADAPTIVE shading's decision: a conservative, derived bound on |Gouraud − Phong| over

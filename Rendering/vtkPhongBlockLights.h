@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongBlockLights.h
  * \brief PHONG's per-block light subsets: each block's front and back fragments are lit by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongDrawList.h
  * \brief What the software pass draws in one frame: the renderer's props walked as VTK walks

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongImageCompositing.h
  * \brief Phong Software Image under MPI without gathering: each rank draws its own piece, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPhongImageDifference
  * @brief   Strict per-pixel comparison of two RGB(A) 8-bit images, e.g. our render vs VTK's.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongMeshCache.h
  * \brief The software pass's per-mesh geometry, built once per polydata change.

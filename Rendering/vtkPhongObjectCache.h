@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongObjectCache.h
  * \brief Values cached per VTK object that live no longer than their object, least recently

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPhongOffscreenWindows
  * @brief   Lets many offscreen render windows share one X display connection.

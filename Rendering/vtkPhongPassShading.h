@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongPassShading.h
  * \brief The software pass's shading of one draw: an actor's lighting (ActorLighting), what

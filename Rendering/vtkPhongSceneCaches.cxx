@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhongSceneCaches.h"
 
 #include "vtkPhongActorDraw.h"

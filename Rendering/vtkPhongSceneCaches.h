@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongSceneCaches.h
  * \brief What the software renderer keeps between frames, bounded: per polydata its mesh

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPhongSoftwareImageFilter
  * @brief   Renders polygonal data with the software rasteriser into a vtkImageData.

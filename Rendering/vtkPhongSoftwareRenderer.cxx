@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhongSoftwareRenderer.h"
 
 #include "PhongLighting.h"

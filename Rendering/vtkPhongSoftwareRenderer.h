@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPhongSoftwareRenderer
  * @brief   Draws a vtkRenderer's actors on the CPU into a float framebuffer (no OpenGL).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongSurfaceEdges.h
  * \brief vtkProperty's EdgeVisibility on a surface, as VTK 9.2's OpenGL2 mapper draws it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongSurfaceSetup.h
  * \brief How the software pass draws one actor's faces: its lighting and its shading path.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongTranslucency.h
  * \brief Translucent draws of the software pass, composited as VTK 9.2 composites them by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSoftwarePhongPass
  * @brief   Renders the renderer's scene on the CPU with flat, Gouraud or per-pixel Phong shading.

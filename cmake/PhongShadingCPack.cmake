@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The Debian packages: cpack -G DEB (run.sh package) in a ParaView build makes one .deb per
 # install component, split as Debian splits VTK and ParaView (libvtk9.1 / libvtk9-dev /
 # python3-vtk9 / paraview), for Debian 12 (ParaView 5.11, Python 3.11):

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # CPack pre-build script for the .debs (CPACK_PRE_BUILD_SCRIPTS): each component is staged as
 # `cmake --install --component <c>` writes it, under <stage>/<c>/usr. Debian puts things
 # elsewhere (as its VTK and ParaView packages do):

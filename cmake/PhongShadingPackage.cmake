@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The installed CMake package: PhongShadingConfig.cmake (finds VTK or ParaView as this build
 # did, OpenMesh, glm, TBB; includes the targets vtk_module_build exported) and its version file.
 include(CMakePackageConfigHelpers)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Python wrapping of the PhongShading VTK modules: a package `phongshading` next to VTK's
 # `vtkmodules`, importable with PYTHONPATH=<build>/<PHONGSHADING_PYTHON_DIR>.
 if (NOT TARGET VTK::WrappingPythonCore)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """PhongShading: Phong lighting filters and rendering for VTK (wrapped C++ classes)."""
 import sys as _sys
 

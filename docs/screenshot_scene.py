@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The scene of docs/paraview-phong-intensity.png: run in the GUI with
 #   PV_PLUGIN_PATH=<build>/lib/paraview-plugins/PhongShading paraview --script=docs/screenshot_scene.py
 # (welcome dialog off: GeneralSettings.ShowWelcomeDialog=0 in ~/.config/ParaView/ParaView5.11.0.ini)

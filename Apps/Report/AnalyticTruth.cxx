@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The analytic ground truth: exact sphere and torus ray-cast through a vtkCamera-equivalent
 // camera and lit with the one Phong equation. See AnalyticTruth.h.
 #include "AnalyticTruth.h"

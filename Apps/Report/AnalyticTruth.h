@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file AnalyticTruth.h
  * \brief The analytic ground truth of the error report: the EXACT sphere and torus ray-cast at

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image-against-truth figures for the error report; the definitions are in ImageMetrics.h.
 #include "ImageMetrics.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file ImageMetrics.h
  * \brief How far a rendered image is from the analytic truth (no VTK): the figures in the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The main job: every method over a sweep of tessellation levels, each image against the
 // analytic ray-cast truth, written as report.md, report.csv, a log-log plot and the images.
 #pragma once

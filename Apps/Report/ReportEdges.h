@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The mesh edges the Mach-band figures sample, in window coordinates, and the test of which
 // triangle a pixel shows (a ray against the triangle, checked against the drawn depth).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What the report's figures share: output checks, offscreen windows, PNG writing and text
 // metrics (internal to ReportPlot.cxx and ReportFigures.cxx).
 #pragma once

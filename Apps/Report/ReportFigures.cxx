@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The report's heat maps and side-by-side panels (ReportFigures.h).
 #include "ReportFigureKit.h"
 

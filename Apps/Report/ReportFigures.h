@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Figures of the error-against-run-time report, drawn offscreen with VTK into PNG files: a
 // log-log chart, per-pixel error heat maps and side-by-side image panels.
 //

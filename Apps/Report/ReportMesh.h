@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mesh files for the report: read one, and the decimation levels that stand in for
 // tessellation levels when there is no analytic surface.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The methods the report compares, each rendering one tessellation level of the scene into an
 // image in display units, with its cost measured the same way for all.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The report's log-log chart (writeLogLogPlot, ReportFigures.h), drawn with vtkChartXY.
 #include "ReportFigureKit.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RunReport: the sweep, the comparisons and the files (see PhongReport.h).
 #include "PhongReport.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The report's scene: exact surfaces (for the ray-cast truth) and their tessellations (for the
 // methods), one camera, one material, one set of lights, all derived from one description.
 #pragma once

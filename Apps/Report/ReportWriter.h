@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The report's files: report.csv, report.md (with a reading of the measured numbers), and PNGs.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A downstream project: PhongShading as an installed package.
 #   cmake -S Examples/Consumer -B b -DCMAKE_PREFIX_PATH=<PhongShading prefix>   (and, for a
 #   standalone-VTK PhongShading, -DVTK_DIR=<its VTK>); cmake --build b; b/shade_sphere

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shades a sphere with vtkPhongIntensityFilter (Gouraud, one scene light), checks the colour of
 // its pole against the equation from PhongShading::Core, and renders the sphere with
 // vtkSoftwarePhongPass offscreen, printing the image as text. Exit code 1 if the pole's colour

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file BoundaryFans.h
  * \brief Vertex normals of a mesh split into pieces (MPI): each piece's share at its boundary,

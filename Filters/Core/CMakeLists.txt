@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The VTK-free core: the Phong equation (header-only, GLM) and the OpenMesh normals kernels.
 add_library(PhongShadingCore STATIC MeshNormals.cxx BoundaryFans.cxx)
 add_library(PhongShading::Core ALIAS PhongShadingCore)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file Lanes.h
  * \brief Four floats at once, as a scalar type of the lighting equation: with T = Float4 the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file MeshNormals.h
  * \brief Face and vertex normals of a polygon mesh, on OpenMesh's halfedge structure (no VTK).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file PhongLighting.h
  * \brief The Phong lighting equation, once, in plain C++17 + GLM (no VTK).

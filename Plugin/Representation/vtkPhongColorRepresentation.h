@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkPhongColorRepresentation
  * @brief ParaView's "Phong Colors" representation: PhongColor shown exactly as computed.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkSMPhongColorRepresentationProxy
  * @brief The client side of the "Phong Colors" representation: the display says what it shows.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPhongSoftwareRenderView
  * @brief   ParaView's render view, drawn by vtkSoftwarePhongPass on every rank.

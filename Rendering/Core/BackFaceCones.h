@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file BackFaceCones.h
  * \brief Blocks of consecutive triangles that face away from the eye as a whole (no VTK).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The VTK-free rasteriser: projection, triangle set-up, clipping and binning (Rasterizer.cxx),
 # the tile loop (TileCoverage.cxx) and the templated shading of a tile (RasterizerTile.h).
 add_library(PhongShadingRaster STATIC Framebuffer.cxx Rasterizer.cxx TileCoverage.cxx Projection.cxx

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file Coverage.h
  * \brief Which pixel centres of a box a triangle covers: edge functions on 8-bit fixed-point

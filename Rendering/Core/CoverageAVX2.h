@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file CoverageAVX2.h
  * \brief coverQuads() eight tiny triangles at a time, in AVX2 lanes, chosen at run time on a

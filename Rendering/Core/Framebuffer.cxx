@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Framebuffer: its planes, and the lazy clear that the draw's tiles carry out (Rasterizer.h).
 #include "Rasterizer.h"
 

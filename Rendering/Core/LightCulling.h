@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file LightCulling.h
  * \brief Lights that provably add nothing to a block of triangles (no VTK).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file Projection.h
  * \brief The rasteriser's vertex projection: clip space → window coordinates snapped to 8

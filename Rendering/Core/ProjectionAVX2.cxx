@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // projectRange() eight vertices at a time in AVX2 lanes (Projection.h): the SSE2 path's
 // operations, in the same order, on twice the lanes, so the scalar path's bits. Compiled for
 // "avx2" per function (no FMA: a·b + c stays two roundings), called only where the processor

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The rasteriser's set-up (Rasterizer.h): projection, clipping, culling and binning; the tile
 // loop that covers the bins is TileCoverage.cxx.
 #include "Rasterizer.h"

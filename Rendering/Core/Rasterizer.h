@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file Rasterizer.h
  * \brief A CPU triangle rasteriser in the spirit of tinyrenderer's our_gl, made watertight and

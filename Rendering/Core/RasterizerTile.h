@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The templated part of Rasterizer.h: the per-tile loop. Included by Rasterizer.h only.
 #pragma once
 

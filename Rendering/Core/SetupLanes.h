@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file SetupLanes.h
  * \brief Triangle set-up four at a time (SSE2), for triangles smaller than QuadExtent: facing,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file SetupLanesAVX2.h
  * \brief setupLanes() eight triangles at a time in AVX2 lanes, where the processor has AVX2

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The rasteriser's tile loop (Rasterizer.h): coverage and depth of one tile's binned triangles
 // into its visibility buffer, tiny triangles four (SSE2) or eight (AVX2) at a time.
 #include "Rasterizer.h"

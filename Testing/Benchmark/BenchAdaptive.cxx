@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Benchmark: ADAPTIVE shading against PHONG and GOURAUD, side by side in one run, at 1920x1080:
 // the report's default scene (sphere + torus, key and fill light) at 32 and 64 segments and a
 // 1M-triangle sphere. CPU time of the software renderer (vertex stage + decision + rasterise and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Benchmark: normals + Phong intensities on UV spheres of ~20K, ~200K and ~1M triangles, with
 // vtkPolyDataNormals and OpenMesh's own add_face + update_normals timed in the same run.
 // Prints a table of milliseconds (best of N runs) and the ratios. Not a pass/fail test.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Benchmark: whole Render() of a 1920x1080 window with VTK's built-in Phong (MultiSamples 0,
 // and the default MSAA) and with vtkSoftwarePhongPass (1 and 2 threads), plus the pass's own
 // CPU time, on spheres of ~20K, ~180K and ~1M triangles. Median of N frames after warm-up.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks print tables; the ctest entry only runs the smallest size once (a smoke test).
 add_executable(BenchNormals BenchNormals.cxx)
 target_link_libraries(BenchNormals PRIVATE PhongShading::Filters VTK::FiltersCore

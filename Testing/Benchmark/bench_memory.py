@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Peak memory per triangle of the filters and the software pass, beside vtkPolyDataNormals'.
 
 Every (stage, size) runs in its own child process, so one stage's allocations cannot inflate

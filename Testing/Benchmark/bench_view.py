@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch [--mpi]: ParaView's Render View against the plugin's Render View (Software Phong) on
 a ~1M-triangle sphere at 1920x1080 with ParaView's default lights (its light kit), side by side
 in one run: the median whole-frame time of each (Render(view), the camera reset to the

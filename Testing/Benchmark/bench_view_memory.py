@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Rank 0's peak memory with a ~6M-triangle sphere drawn by the Software Phong view and by
 Phong Software Image, serial against split over ranks: nothing is gathered, so rank 0 holds only
 its piece. Each case runs in a process of its own (peak resident memory, VmHWM, is a process's

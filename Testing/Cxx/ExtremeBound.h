@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The one-point, one-light extreme case and its error bound from conditioning: shared by the
 // extreme-case suite (TestExtremeCore.cxx) and the core fuzzer (Testing/Fuzz/FuzzShade.cxx).
 // No gtest, no VTK; header-only.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The extreme-case table: rows collected by TestExtremeCore.cxx and TestExtremePass.cxx, written
 // as markdown when the test program ends (docs/extreme-cases.md is this file, committed).
 #pragma once

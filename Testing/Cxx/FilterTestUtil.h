@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the filter tests: includes, message counting and small scene builders.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The pass's float vertex path replicated for the extreme-case suite (TestExtremePass.cxx):
 // points relative to the draw's origin in float, the composed matrix in float, and a bound on
 // how far the resulting window positions may be from the exact ones. Header-only, no gtest.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the pass's render tests: a scene rendered by VTK's OpenGL2 and by the pass in
 // fresh windows, and the strict comparison (vtkPhongImageDifference). Needs an X server.
 #ifndef PassTestUtil_h

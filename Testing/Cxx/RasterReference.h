@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The brute-force rasteriser reference shared by TestTinyTriangles.cxx and the rasteriser
 // fuzzer (Testing/Fuzz/FuzzRasterizer.cxx): triangles at exact sub-pixel positions, coverage
 // of each pixel centre by exact integer edge functions under the top-left rule, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A wavy terrain (an elevation-warped plane, as ParaView users make them) and four lights, two
 // of them from below: the light-culling scene of TestPassPrecision and BenchRender. Its blocks
 // of 64 consecutive triangles are patches, unlike vtkSphereSource's pole-to-pole meridians.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ADAPTIVE shading (vtkSoftwarePhongPass::SetShadingOverride(ADAPTIVE)): over many random scenes
 // the HDR image is within the tolerance of PHONG's at every pixel; tolerance 0 gives PHONG's
 // image bit for bit; a finely tessellated scene without specular is drawn entirely with

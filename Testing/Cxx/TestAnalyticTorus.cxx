@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The torus intersection (Apps/Report/AnalyticTruth.h) against a brute-force long-double
 // march along each ray, and stiff cases with closed-form answers.
 #include "AnalyticTruth.h"

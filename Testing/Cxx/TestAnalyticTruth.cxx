@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The analytic ground truth (Apps/Report/AnalyticTruth.h) against independent evaluations:
 // sphere hits and colours in long double by another formula, torus hits against a brute-force
 // long-double march, pixel rays against glm's own projection matrices, image structure.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Block back-face culling (no VTK): every triangle of a skipped block must face away from the
 // eye, checked triangle by triangle; far enough away, about half the blocks of a sphere go; and
 // a draw skips exactly the blocks it is told to.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input at every public C++ entry point: each input of a list of bad meshes goes through the
 // normals filter, the intensity filter (flat and Gouraud), the software image filter and the
 // pass. Each cell of the matrix must end in an error with a message or in a defined result:

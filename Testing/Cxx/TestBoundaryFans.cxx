@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Vertex normals of a mesh cut into pieces (the MPI case, without MPI): each piece's boundary
 // shares, joined with joinBoundaryFans, give the serial normals at every corner.
 #include "BoundaryFans.h"

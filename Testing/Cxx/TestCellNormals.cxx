@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cell normals as VTK 9.2's vtkOpenGLPolyDataMapper uses them: a surface without point normals
 // (or with flat interpolation) is lit per fragment with normalize(normalMatrix · its cell's
 // normal), flipped on back faces; faces drawn as lines take their face's. The cell normals here

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Extreme cases of the equation (Filters/Core/PhongLighting.h): the double evaluation against
 // long double on the same inputs, each within its bound from conditioning (ExtremeBound.h,
 // shared with the core fuzzer; ExtremeTable.h writes the table).

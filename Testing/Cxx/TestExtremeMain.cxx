@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The extreme-case suite's main: the tests, then the table (ExtremeTable.h).
 #include "ExtremeTable.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Extreme cases of the float software renderer against the double core: planar triangles lit by
 // a positional light, textbook Phong per pixel; each covered pixel against the double equation
 // at the exact ray-plane point of its centre, coverage against exact barycentrics (ExtremeTable.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkOpenMeshNormals and vtkPhongIntensityFilter against analytic values, VTK's own geometry
 // routines and the core evaluated independently.
 #include "FilterTestUtil.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkPhongIntensityFilter as a pipeline member: arrays passed through, bad input, the relight
 // cache, light types, progress and abort, indexed lights, ghost cells.
 #include "FilterTestUtil.h"

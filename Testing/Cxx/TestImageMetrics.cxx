@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The report's image-against-truth figures (no VTK) on small images built from formulas, with the
 // expected values worked out by hand (or by closed forms) rather than by the code under test.
 #include "ImageMetrics.h"

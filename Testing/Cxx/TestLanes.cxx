@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Float4 lanes (no VTK): the lighting templates instantiated with phong::Float4 give, lane by
 // lane, the bits of the float instantiation — including zero, tiny, huge and NaN normals and
 // non-whole shininess (std::pow per lane).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // raster::cullLights against brute force: every light it leaves out of a block must add nothing
 // at any fragment of the block, as the pass's shader computes it in float (points through the
 // lighting map, normals through its inverse transpose, both equations' gates), over random

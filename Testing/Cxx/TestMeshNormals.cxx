@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The OpenMesh normals kernels (no VTK) against OpenMesh's own normals and analytic values.
 #include "MeshNormals.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Long sessions (issue 24): what the pass, the software image filter and the intensity filter
 // keep between frames lives no longer than its data, is never reused by new data at a dead
 // object's address, and stays within the pass's byte limit; two passes in two windows drawn

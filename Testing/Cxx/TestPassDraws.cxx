@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The pass draws what VTK draws: assemblies, vtkDataSetMapper and composite data, scalar
 // colouring through the mapper (field data by name, colour transfer functions, out-of-range
 // colours, colours interpolated before mapping), culling flags, no lights, lines and points.

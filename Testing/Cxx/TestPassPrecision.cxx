@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The software renderer far from the origin and at extreme scales (camera-relative rendering),
 // VTK's per-fragment "Gouraud" under VTKCompatible, and meshes with non-finite points. Runs
 // vtkPhongSoftwareRenderer on a window-less vtkRenderer (no X needed), as

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What the rasteriser does not draw itself (volumes, image slices, point-Gaussian splats,
 // glyph mappers, 3D props that are not actors) is drawn by VTK's own passes into the pass's
 // frame, depth-tested against its surfaces: each scene against VTK's own image of it.

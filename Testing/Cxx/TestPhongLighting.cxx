@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The lighting core against hand-derived values and an independent long-double evaluation.
 #include "PhongLighting.h"
 

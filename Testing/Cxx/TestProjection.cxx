@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The rasteriser's vertex projection (no VTK): the SSE2 path against the one-vertex reference,
 // bit for bit, and the reference against a double-precision evaluation.
 #include "Projection.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Rasteriser properties (no VTK): watertight coverage, perspective-correct interpolation against
 // analytic ray-plane intersections, near-plane clipping, and thread-count independence.
 #include "Rasterizer.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSoftwarePhongPass against VTK's own OpenGL lighting (strict metric), regression baselines
 // (vtkTesting), HDR and depth outputs, overlays, determinism and unsupported props.
 // Needs an X server: the test command runs CTest under xvfb-run.

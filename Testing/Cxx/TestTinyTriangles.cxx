@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Coverage, visibility and barycentrics of dense small triangles (no VTK) against a brute-force
 // reference with exact integer edge functions (RasterReference.h, shared with the fuzzer): the
 // rasteriser's SIMD path for tiny triangles and its general path must both follow the top-left

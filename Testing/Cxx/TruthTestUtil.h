@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the analytic-truth tests: long-double types and a tilted torus.
 #pragma once
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets (clang only; Testing/Fuzz/README.md): configure the project with
 #   -DCMAKE_CXX_COMPILER=clang++-14 -DPHONGSHADING_FUZZ=ON
 #   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: arbitrary bytes → a vtkPolyData (points with NaN/Inf/huge/denormal
 // coordinates; vertices, lines, polygons and strips with empty cells and out-of-range ids) →
 // vtkOpenMeshNormals → vtkPhongIntensityFilter with random material, lights, viewer and modes,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: up to 64 random triangles on a small screen (1–80 × 1–80 pixels) through
 // the rasteriser (Rendering/Core/Rasterizer.h), in one or two draws, checked pixel by pixel
 // against the brute-force exact-integer reference of TestTinyTriangles (Testing/Cxx/

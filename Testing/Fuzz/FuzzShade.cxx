@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: random one-light scenes through the equation (phong::shade and shadeVTK,
 // Filters/Core/PhongLighting.h) in double against long double. The double result must be
 // finite and within the first-order bound from the problem's conditioning that the

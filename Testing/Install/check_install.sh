@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The install as a user gets it, away from the build tree (no PYTHONPATH, LD_LIBRARY_PATH or
 # PV_PLUGIN_PATH into it):
 #   tree  cmake --install into a temporary prefix;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Run inside the paraview GUI (run_gui.sh: paraview --script=gui_test.py --exit, plugin on
 PV_PLUGIN_PATH): Phong Intensity applies, its default display is the "Phong Colors"
 representation, and a screenshot shows the computed colours exactly: flat, after a change of

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Run inside the paraview GUI (run_gui.sh: paraview --script=gui_view_test.py --exit, plugin on
 PV_PLUGIN_PATH): the layout split into Render View | Render View (Software Phong) with their
 cameras linked, a screenshot of both (the README's showcase, docs/software-phong-view.png), the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """mpirun -np N pvbatch --mpi mpi_pipelines.py <PhongShading.so> <scratch folder>: Phong Intensity
 and Phong Normals on the pipelines users run, which deliver no ghost cells, equal the serial
 filters at every corner of every face (1e-12), for the three weightings, with and without crease

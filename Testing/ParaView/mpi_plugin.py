@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """mpirun -np 2|3 pvbatch --mpi mpi_plugin.py <PhongShading.so>: the ghost-cell path. Phong
 Intensity on data split over the ranks equals the serial result. The source gives each rank a
 wedge of a sphere and, when a filter asks for ghost levels, a ring of ghost cells around it (as a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch: render Phong Intensity with the default display (Show() picks the plugin's "Phong
 Colors" representation: PhongColor unlit, no lookup table) and check the image against a
 baseline, and that every covered pixel shows one of the cells' PhongColor values.

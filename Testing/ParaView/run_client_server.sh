@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # pvserver under MPI with a pvpython client on this machine's loopback: starts the server on a
 # free port, runs the client script against it, and stops the server however the client ends.
 # Usage: run_client_server.sh <mpirun> <ranks> <pvserver> <pvpython> <client.py> [args...]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The paraview GUI starts with the plugin on PV_PLUGIN_PATH, runs a test script (gui_test.py:
 # Phong Intensity's colours; gui_view_test.py: the Software Phong view) and exits cleanly.
 # Usage: run_gui.sh <paraview> <plugin dir> <script> <work dir>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython: the plugin's proxies against the Python-wrapped VTK filters (1e-12), re-execution on
 property changes, relight without recomputing normals, bad input without a crash, and what the
 colour toolbar reads under the Phong Colors representation (PhongColor, direct).

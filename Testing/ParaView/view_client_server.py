@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython client of `mpirun -np N pvserver` (run_client_server.sh): the Software Phong view
 renders on the server's ranks, each drawing its own piece (the first rank's triangle count,
 read through the view's information property, is below the total), ParaView composites and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Scenes and image comparison shared by the Software Phong view's pvbatch tests.
 
 The same scene is shown in ParaView's own Render View and in the plugin's "Render View

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvbatch (serial or --mpi): the plugin's "Render View (Software Phong)" against ParaView's own
 Render View on the same scenes, and what the view's pass drew.
 

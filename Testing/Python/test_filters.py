@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The wrapped filters driven from Debian's /usr/bin/python3 with ParaView's vtkmodules.
 
 Run: PYTHONPATH=<build>/lib/python3.11/site-packages /usr/bin/python3 -m unittest test_filters

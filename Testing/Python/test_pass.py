@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkSoftwarePhongPass driven from /usr/bin/python3 (needs X: run under xvfb-run -a)."""
 import os
 import unittest

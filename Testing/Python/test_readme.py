@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Every fenced ```python block of README.md and docs/*.md runs as written.
 
 A block that imports paraview.simple runs in pvpython, the others in Debian's /usr/bin/python3

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The main job end to end: phongshade's report on a tiny sweep, its figures, and its errors.
 
 Run by CTest under Xvfb with PHONGSHADE (the executable) and REPORT_TMP (a scratch folder).

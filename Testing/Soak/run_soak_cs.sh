@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The client-server soak: `mpirun -np <ranks> pvserver` on a free loopback port (no connection
 # timeout: the long soak runs for hours) and soak_view.py as its pvpython client, which watches
 # every rank's resident memory; the server is stopped however the client ends, and its output

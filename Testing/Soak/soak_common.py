@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Resident-memory bookkeeping shared by the soak tests (Testing/Soak/README.md).
 
 A soak samples every watched process's VmRSS after each frame. The first `warm_up` frames

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Issue 24's loop, as a new user would try it: three rounds of 20 new ~180K-triangle polydata
 drawn through vtkSoftwarePhongPass (one window, one pass for the whole run), each round's
 datasets freed before the next; the process's RSS after each round.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Soak: a time series of distinct datasets through ParaView's "Render View (Software Phong)",
 in pvbatch (the server is this process) or as a pvpython client of `mpirun -np N pvserver`
 (run_soak_cs.sh), with the server's resident memory watched (soak_common.py).

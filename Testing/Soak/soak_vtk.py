@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Soak: a time series of distinct datasets through the software pass, Phong Software Image and
 the intensity filter, in one process, with resident memory watched (soak_common.py).
 

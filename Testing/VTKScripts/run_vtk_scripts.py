@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Runs VTK's own Python rendering test scripts twice — plain VTK OpenGL2, then with a fresh
 vtkSoftwarePhongPass on every renderer — and compares the two final images pixel by pixel.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Child process of run_vtk_scripts.py: runs one VTK test script in one mode and grabs its image.
 
 python3 script_child.py --mode vtk|pass --script S --out DIR execs S as __main__ with the
