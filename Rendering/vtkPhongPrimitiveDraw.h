@@ -1,19 +1,35 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * \file vtkPhongPrimitiveDraw.h
- * \brief Lines and points of the software pass, drawn as the screen-space quads OpenGL's
- *        rasterisation rules describe, through the same rasteriser and fragment shader.
+ * \brief Lines and points of the software pass, drawn as the screen-space pixels and quads
+ *        OpenGL's rasterisation rules describe, through the same rasteriser and fragment shader.
  *
  * Private to PhongShading::Rendering (not installed). What VTK's OpenGL2 draws as GL_LINES
  * and GL_POINTS (vertex and line cells; the faces in the wireframe and points
- * representations) becomes, per frame, two triangles per segment or point:
- * - a segment of width w is the parallelogram of OpenGL's non-antialiased wide-line rule
- *   (section 14.5.2.2 of the 4.6 spec): the segment displaced by ±w/2 pixels along the minor
- *   axis (y for an x-major line), ends perpendicular to the major axis. Its pixels are those
- *   whose centres it covers, with the rasteriser's top-left rule: for w = 1 exactly one pixel
- *   per column (x-major) between the ends, the documented stand-in for the diamond-exit rule
- *   (which differs at most in the end pixels). Mesa draws VTK's wide lines by the same rule;
+ * representations) becomes, per frame, triangles:
+ * - a segment of width 1 (any width below 1.5: OpenGL rounds non-antialiased widths, at least
+ *   1) gives exactly the pixels of the diamond-exit rule (section 14.5.1 of the 4.6 spec, as
+ *   Mesa draws it): those whose diamond |x − xc| + |y − yc| < 1/2 the segment leaves, so
+ *   one per column (x-major) and not the one whose diamond holds the end; ends and lines on
+ *   diamond boundaries settled as the spec's perturbation of the ends by −(ε, ε²) settles
+ *   them. Decided exactly in integers on the rasteriser's 1/256-px grid (the ends snapped as
+ *   its vertices are) and drawn, when it covers exactly those pixels (or all but the first,
+ *   then drawn alone), as the width-1 quad through the snapped ends, its corners on the grid
+ *   (the rasteriser's fill rule settles centres on its long edges as the spec does, with a
+ *   horizontal quad one sub-pixel step down); else as one rectangle per run of pixels in a row
+ *   (column, y-major), its edges between pixel centres;
+ * - a wider segment is the parallelogram of OpenGL's non-antialiased wide-line rule
+ *   (section 14.5.2.2): the segment displaced by ±w/2 pixels along the minor axis (y for an
+ *   x-major line), ends perpendicular to the major axis, two triangles; its pixels are those
+ *   whose centres it covers, with the rasteriser's top-left rule. Mesa draws VTK's wide lines
+ *   by the same rule;
+ * - attributes (depth, colour, normal) vary along the major axis only, as Mesa interpolates
+ *   lines: each pixel gets the segment's values at its centre's major-axis coordinate
+ *   (perspective-correct; beyond an end, by up to half a pixel, extrapolated unless the depth
+ *   would leave the depth range, then the end's);
  * - a point of size s is the s × s square centred on it (OpenGL's non-antialiased points);
- * - segments are clipped to the near plane first (in clip space, attributes with them);
+ * - segments are clipped to the near plane first (in clip space, attributes with them), width-1
+ *   ones to the rasteriser's guard band too;
  * - depth: as projected, plus VTK's coincident-topology offset units/65000 when the mapper
  *   resolves by polygon offset (or the surface is drawn with edges): lines −4, points −8 by
  *   default (vtkMapper's parameters), so they win against coincident faces as in VTK.
@@ -69,7 +85,8 @@ struct PrimitiveDraw
   bool AlphaPass = false; ///< also each corner's colour opacity (Out.Alpha), for translucency
 
   /// Fills In.Out (clip, corner points, normals, colours) and In.Triangles: two triangles per
-  /// segment or point that survives near-plane clipping.
+  /// point, wide segment, width-1 segment's quad or run of pixels, for what survives near-plane
+  /// clipping.
   void Build();
   std::size_t Vertices() const { return this->In.Out.Clip.size(); }
 };
