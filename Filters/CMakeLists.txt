@@ -6,11 +6,16 @@ set(classes
 set(nowrap_classes
   vtkPhongBoundaryExchange
   vtkPhongFaceSet
+  vtkPhongLightSelection
   vtkPhongScene)
+# The intensity filter's kernel: not installed.
+set(private_classes
+  vtkPhongIntensityKernel)
 
 vtk_module_add_module(PhongShading::Filters
   CLASSES ${classes}
-  NOWRAP_CLASSES ${nowrap_classes})
+  NOWRAP_CLASSES ${nowrap_classes}
+  PRIVATE_CLASSES ${private_classes})
 vtk_module_link(PhongShading::Filters PUBLIC PhongShading::Core PRIVATE TBB::tbb)
 
 # vtkAlgorithm::SetContainerAlgorithm and CheckAbort came after VTK 9.2.0 (ParaView 5.11's VTK

@@ -5,6 +5,8 @@
 #include "PhongLighting.h"
 #include "vtkOpenMeshNormals.h"
 #include "vtkPhongFaceSet.h"
+#include "vtkPhongIntensityKernel.h"
+#include "vtkPhongLightSelection.h"
 #include "vtkPhongScene.h"
 
 #include "vtkCallbackCommand.h"
@@ -24,9 +26,6 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWeakPointer.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -43,35 +42,43 @@ inline Vec3 Load(const double* a, vtkIdType i)
   return { a[3 * i], a[3 * i + 1], a[3 * i + 2] };
 }
 
-/// Everything the per-element kernel reads: built once per execution.
-struct ShadingSetup
+/// A named RGB array of `tuples` tuples.
+template <typename Array>
+vtkSmartPointer<Array> NewRGB(const char* name, vtkIdType tuples)
 {
-  phong::Material<double> Material;
-  std::vector<phong::Light<double>> Lights;
-  phong::Scene<double> Scene;
-  bool VTKCompatible = false;
-  bool ParallelProjection = false;
-  Vec3 Ambient{ 0 }; ///< what an element without a normal gets
+  auto a = vtkSmartPointer<Array>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->SetNumberOfTuples(tuples);
+  return a;
+}
 
-  /// I at point p with normal n (zero: ambient only); VTK mode lights back faces flipped.
-  Vec3 Evaluate(const Vec3& p, Vec3 n) const
-  {
-    if (n.x == 0.0 && n.y == 0.0 && n.z == 0.0)
-    {
-      return this->Ambient;
-    }
-    if (this->VTKCompatible)
-    {
-      const Vec3 toEye =
-        this->ParallelProjection ? this->Scene.Eye.Direction : this->Scene.Eye.Position - p;
-      if (glm::dot(n, toEye) < 0.0)
-      {
-        n = -n; // gl_FrontFacing == false
-      }
-    }
-    return phong::evaluate(this->VTKCompatible, this->Material, this->Scene, p, n);
-  }
-};
+/// The material, the lights and the eye of an execution, once.
+vtkPhongShadingSetup MakeSetup(
+  vtkPhongIntensityFilter* f, vtkCamera* camera, vtkPhongLightSelection::Lights lights)
+{
+  vtkPhongShadingSetup setup;
+  setup.Material.Ambient = f->GetAmbient();
+  setup.Material.Diffuse = f->GetDiffuse();
+  setup.Material.Specular = f->GetSpecular();
+  setup.Material.SpecularPower = f->GetSpecularPower();
+  setup.Material.AmbientColor = Load(f->GetAmbientColor(), 0);
+  setup.Material.DiffuseColor = Load(f->GetDiffuseColor(), 0);
+  setup.Material.SpecularColor = Load(f->GetSpecularColor(), 0);
+  setup.Lights = std::move(lights);
+  setup.Scene.AmbientLight = Load(f->GetAmbientLightColor(), 0);
+  setup.Scene.Eye = vtkPhongScene::ConvertCamera(camera, f->GetLocalViewer() != 0);
+  setup.Scene.Model = f->GetSpecularModel() == vtkPhongIntensityFilter::PHONG
+    ? phong::SpecularModel::Phong
+    : phong::SpecularModel::BlinnPhong;
+  setup.VTKCompatible = f->GetVTKCompatible() != 0;
+  setup.ParallelProjection = camera->GetParallelProjection() != 0;
+  setup.Ambient = setup.VTKCompatible
+    ? setup.Material.Ambient * setup.Material.AmbientColor
+    : setup.Material.Ambient * setup.Scene.AmbientLight * setup.Material.AmbientColor;
+  return setup; // Scene.Lights is set where the lights stay put (vtkPhongIntensityKernel)
+}
+
 }
 
 //------------------------------------------------------------------------------
@@ -82,7 +89,8 @@ struct vtkPhongIntensityFilter::vtkInternals
   vtkNew<vtkCamera> DefaultCamera;
   vtkNew<vtkLight> DefaultHeadlight;
   vtkNew<vtkOpenMeshNormals> Normals;
-  std::string NormalsError; ///< the inner filter's last error, repeated in ours
+  std::string NormalsError;         ///< the inner filter's last error, repeated in ours
+  vtkPhongLightSelection Selection; ///< this execution's switched-on lights
 
   // Geometry cache: what a relight reuses.
   vtkSmartPointer<vtkPolyData> Structure; ///< output minus the intensity arrays
@@ -99,6 +107,7 @@ struct vtkPhongIntensityFilter::vtkInternals
   int Mode = -1, Weighting = -1, GhostLevels = -1;
   int Piece = 0, Pieces = 1; ///< this execution's request, passed on to the inner filter
   bool Split = false;
+  bool NeedNormals = true; ///< false: the input's structure, no normals (nothing reads them)
   double Angle = -1.0;
 
   vtkCamera* ActiveCamera()
@@ -124,6 +133,7 @@ vtkPhongIntensityFilter::vtkPhongIntensityFilter()
   , VertexNormalWeighting(0)
   , Splitting(0)
   , FeatureAngle(30.0)
+  , LightCulling(1)
   , Internals(new vtkInternals)
 {
   this->Internals->DefaultHeadlight->SetLightTypeToHeadlight();
@@ -248,14 +258,101 @@ bool vtkPhongIntensityFilter::ValidateParameters()
 }
 
 //------------------------------------------------------------------------------
+// Flat needs face normals and centroids only: no halfedge mesh, no vertex normals.
+bool vtkPhongIntensityFilter::BuildFlatGeometry(vtkPolyData* input)
+{
+  vtkInternals& in = *this->Internals;
+  vtkPhongFaceSet faces;
+  std::string error;
+  if (!faces.Extract(input, error))
+  {
+    vtkErrorMacro("Cannot shade: " << error << ".");
+    return false;
+  }
+  phong::FaceGeometry geometry;
+  phong::computeFaceGeometry(faces.View(), true, geometry);
+  in.Structure = vtkSmartPointer<vtkPolyData>::New();
+  faces.CopyStructureAndData(input, in.Structure);
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(faces.GetFirstFaceCell() + faces.GetNumberOfFaces());
+  std::fill_n(normals->GetPointer(0), 3 * faces.GetFirstFaceCell(), 0.0);
+  std::copy(geometry.Normals.begin(), geometry.Normals.end(),
+    normals->GetPointer(3 * faces.GetFirstFaceCell()));
+  in.Structure->GetCellData()->SetNormals(normals);
+  in.PositionCopy = std::move(geometry.Centroids);
+  in.Positions = in.PositionCopy.data();
+  in.ElementNormals = normals->GetPointer(3 * faces.GetFirstFaceCell());
+  in.FirstElement = faces.GetFirstFaceCell();
+  in.NumberOfElements = faces.GetNumberOfFaces();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Gouraud: the inner vtkOpenMeshNormals (vertex normals, optional crease splitting).
+bool vtkPhongIntensityFilter::BuildGouraudGeometry(vtkPolyData* input, int ghostLevels)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenMeshNormals* normals = in.Normals;
+  normals->SetVertexNormalWeighting(this->VertexNormalWeighting);
+  normals->SetSplitting(this->Splitting != 0);
+  normals->SetFeatureAngle(this->FeatureAngle);
+  normals->SetComputePointNormals(true);
+  normals->SetComputeCellNormals(false);
+  normals->SetInputData(input);
+  in.NormalsError.clear();
+  // Keep the ghost levels our consumer asked for; the extra one is dropped at the end. The
+  // piece request tells it whether to exchange boundary normals with the other ranks (MPI).
+  normals->UpdatePiece(in.Piece, in.Pieces, ghostLevels);
+  normals->SetInputData(nullptr);
+  if (vtkPhongFaceSet::CheckAbort(this))
+  {
+    in.Input = nullptr; // not a result: the next execution rebuilds
+    return false;       // aborted, not failed: RequestData leaves the output empty
+  }
+  if (input->GetNumberOfPoints() == 0)
+  {
+    return false; // an empty piece: it ran only to take part in the other ranks' exchange
+  }
+  vtkPolyData* out = normals->GetOutput();
+  auto* pointNormals = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetNormals());
+  if (!pointNormals || normals->GetErrorCode() || out->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("Cannot shade: " << (in.NormalsError.empty() ? std::string("no vertex normals")
+                                                               : in.NormalsError));
+    return false;
+  }
+  in.Structure = vtkSmartPointer<vtkPolyData>::New();
+  in.Structure->ShallowCopy(out);
+  vtkDataArray* points = in.Structure->GetPoints()->GetData();
+  if (auto* d = vtkDoubleArray::FastDownCast(points))
+  {
+    in.Positions = d->GetPointer(0);
+  }
+  else
+  {
+    const auto range = vtk::DataArrayValueRange<3>(points);
+    in.PositionCopy.assign(range.begin(), range.end());
+    in.Positions = in.PositionCopy.data();
+  }
+  in.ElementNormals = pointNormals->GetPointer(0);
+  in.FirstElement = 0;
+  in.NumberOfElements = in.Structure->GetNumberOfPoints();
+  return true;
+}
+
+//------------------------------------------------------------------------------
 // Normals and topology: recomputed only when the input or a normals parameter changed.
-bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input, int ghostLevels)
+bool vtkPhongIntensityFilter::UpdateGeometryCache(
+  vtkPolyData* input, int ghostLevels, bool needNormals)
 {
   vtkInternals& in = *this->Internals;
   const bool split = this->Splitting != 0;
   const bool sameKeys = in.Input.GetPointer() == input && in.InputMTime == input->GetMTime() &&
     in.Mode == this->ShadingMode && in.GhostLevels == ghostLevels &&
-    (this->ShadingMode == FLAT ||
+    in.NeedNormals == needNormals &&
+    (!needNormals || this->ShadingMode == FLAT ||
       (in.Weighting == this->VertexNormalWeighting && in.Split == split &&
         (!split || in.Angle == this->FeatureAngle)));
   // In pieces (MPI) a rank rebuilds only when the input or a setting changed, never because of
@@ -279,88 +376,71 @@ bool vtkPhongIntensityFilter::UpdateGeometryCache(vtkPolyData* input, int ghostL
   in.Split = split;
   in.Angle = this->FeatureAngle;
   in.GhostLevels = ghostLevels;
-  if (input->GetNumberOfPoints() == 0 && this->ShadingMode == FLAT)
+  in.NeedNormals = needNormals;
+  if (input->GetNumberOfPoints() == 0 && (this->ShadingMode == FLAT || !needNormals))
   {
-    return false; // an empty piece: flat shading exchanges nothing
+    return false; // an empty piece: flat shading (or no normals) exchanges nothing
   }
-  if (this->ShadingMode == FLAT)
+  if (!needNormals)
   {
-    // Flat needs face normals and centroids only: no halfedge mesh, no vertex normals.
-    vtkPhongFaceSet faces;
-    std::string error;
-    if (!faces.Extract(input, error))
-    {
-      vtkErrorMacro("Cannot shade: " << error << ".");
-      return false;
-    }
-    phong::FaceGeometry geometry;
-    phong::computeFaceGeometry(faces.View(), true, geometry);
-    in.Structure = vtkSmartPointer<vtkPolyData>::New();
-    faces.CopyStructureAndData(input, in.Structure);
-    vtkNew<vtkDoubleArray> normals;
-    normals->SetName("Normals");
-    normals->SetNumberOfComponents(3);
-    normals->SetNumberOfTuples(faces.GetFirstFaceCell() + faces.GetNumberOfFaces());
-    std::fill_n(normals->GetPointer(0), 3 * faces.GetFirstFaceCell(), 0.0);
-    std::copy(geometry.Normals.begin(), geometry.Normals.end(),
-      normals->GetPointer(3 * faces.GetFirstFaceCell()));
-    in.Structure->GetCellData()->SetNormals(normals);
-    in.PositionCopy = std::move(geometry.Centroids);
-    in.Positions = in.PositionCopy.data();
-    in.ElementNormals = normals->GetPointer(3 * faces.GetFirstFaceCell());
-    in.FirstElement = faces.GetFirstFaceCell();
-    in.NumberOfElements = faces.GetNumberOfFaces();
+    return this->PassStructure(input);
   }
-  else
+  if (!(this->ShadingMode == FLAT ? this->BuildFlatGeometry(input)
+                                  : this->BuildGouraudGeometry(input, ghostLevels)))
   {
-    vtkOpenMeshNormals* normals = in.Normals;
-    normals->SetVertexNormalWeighting(this->VertexNormalWeighting);
-    normals->SetSplitting(split);
-    normals->SetFeatureAngle(this->FeatureAngle);
-    normals->SetComputePointNormals(true);
-    normals->SetComputeCellNormals(false);
-    normals->SetInputData(input);
-    in.NormalsError.clear();
-    // Keep the ghost levels our consumer asked for; the extra one is dropped at the end. The
-    // piece request tells it whether to exchange boundary normals with the other ranks (MPI).
-    normals->UpdatePiece(in.Piece, in.Pieces, ghostLevels);
-    normals->SetInputData(nullptr);
-    if (vtkPhongFaceSet::CheckAbort(this))
-    {
-      in.Input = nullptr; // not a result: the next execution rebuilds
-      return false;       // aborted, not failed: RequestData leaves the output empty
-    }
-    if (input->GetNumberOfPoints() == 0)
-    {
-      return false; // an empty piece: it ran only to take part in the other ranks' exchange
-    }
-    vtkPolyData* out = normals->GetOutput();
-    auto* pointNormals = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetNormals());
-    if (!pointNormals || normals->GetErrorCode() || out->GetNumberOfPoints() == 0)
-    {
-      vtkErrorMacro("Cannot shade: " << (in.NormalsError.empty() ? std::string("no vertex normals")
-                                                                 : in.NormalsError));
-      return false;
-    }
-    in.Structure = vtkSmartPointer<vtkPolyData>::New();
-    in.Structure->ShallowCopy(out);
-    vtkDataArray* points = in.Structure->GetPoints()->GetData();
-    if (auto* d = vtkDoubleArray::FastDownCast(points))
-    {
-      in.Positions = d->GetPointer(0);
-    }
-    else
-    {
-      const auto range = vtk::DataArrayValueRange<3>(points);
-      in.PositionCopy.assign(range.begin(), range.end());
-      in.Positions = in.PositionCopy.data();
-    }
-    in.ElementNormals = pointNormals->GetPointer(0);
-    in.FirstElement = 0;
-    in.NumberOfElements = in.Structure->GetNumberOfPoints();
+    return false;
   }
   ++this->NumberOfNormalComputations;
   return true;
+}
+
+//------------------------------------------------------------------------------
+// Nothing reads normals: the input's structure and arrays as they are, every element ambient.
+bool vtkPhongIntensityFilter::PassStructure(vtkPolyData* input)
+{
+  vtkInternals& in = *this->Internals;
+  const vtkIdType faces = input->GetNumberOfPolys() + input->GetNumberOfStrips();
+  if (faces == 0)
+  {
+    vtkErrorMacro("Cannot shade: the input has no polygons or triangle strips.");
+    return false;
+  }
+  in.Structure = vtkSmartPointer<vtkPolyData>::New();
+  in.Structure->ShallowCopy(input);
+  in.Positions = in.ElementNormals = nullptr;
+  const bool flat = this->ShadingMode == FLAT;
+  in.FirstElement = flat ? input->GetNumberOfVerts() + input->GetNumberOfLines() : 0;
+  in.NumberOfElements = flat ? faces : input->GetNumberOfPoints();
+  return true;
+}
+
+// Whether any element can show a light: kd or ks > 0 and a light that can reach the input. In
+// pieces every rank must decide alike (a rebuild may exchange normals): then not by bounds.
+bool vtkPhongIntensityFilter::NeedsNormals(vtkPolyData* input)
+{
+  if (!this->LightCulling)
+  {
+    return true;
+  }
+  if (this->Diffuse == 0.0 && this->Specular == 0.0)
+  {
+    return false;
+  }
+  const bool pieces = this->Internals->Pieces > 1;
+  return !this->Internals->Selection.Reaching(pieces ? nullptr : input->GetBounds()).empty();
+}
+
+// An empty input: nothing to shade. In pieces the other ranks may be exchanging boundary normals
+// now: take part, with nothing.
+void vtkPhongIntensityFilter::ShadeNothing(vtkPolyData* input, int ghostLevels)
+{
+  vtkDebugMacro("Empty input: nothing to shade.");
+  vtkInternals& in = *this->Internals;
+  if (input && in.Pieces > 1 && this->ValidateParameters())
+  {
+    in.Selection.Collect(in.Lights, in.DefaultHeadlight, in.ActiveCamera());
+    this->UpdateGeometryCache(input, ghostLevels, this->NeedsNormals(input));
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -372,17 +452,13 @@ int vtkPhongIntensityFilter::RequestData(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const int ghostLevels =
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
-  this->Internals->Piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
-  this->Internals->Pieces =
+  vtkInternals& in = *this->Internals;
+  in.Piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+  in.Pieces =
     std::max(1, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
   if (!input || input->GetNumberOfPoints() == 0)
   {
-    vtkDebugMacro("Empty input: nothing to shade.");
-    // In pieces the other ranks may be exchanging boundary normals now: take part, with nothing.
-    if (input && this->Internals->Pieces > 1 && this->ValidateParameters())
-    {
-      this->UpdateGeometryCache(input, ghostLevels);
-    }
+    this->ShadeNothing(input, ghostLevels);
     return 1;
   }
   if (!this->ValidateParameters())
@@ -390,117 +466,43 @@ int vtkPhongIntensityFilter::RequestData(
     return 0;
   }
   this->UpdateProgress(0.0);
+  in.Selection.Collect(in.Lights, in.DefaultHeadlight, in.ActiveCamera());
+  const bool needNormals = this->NeedsNormals(input);
   const vtkIdType computations = this->NumberOfNormalComputations;
-  if (!this->UpdateGeometryCache(input, ghostLevels))
+  if (!this->UpdateGeometryCache(input, ghostLevels, needNormals))
   {
-    this->Internals->Structure = nullptr;
+    in.Structure = nullptr;
     return vtkPhongFaceSet::CheckAbort(this) ? 1 : 0;
   }
   this->UpdateProgress(0.7);
-  vtkInternals& in = *this->Internals;
 
-  // The scene, once.
-  vtkCamera* camera = in.ActiveCamera();
-  ShadingSetup setup;
-  setup.Material.Ambient = this->Ambient;
-  setup.Material.Diffuse = this->Diffuse;
-  setup.Material.Specular = this->Specular;
-  setup.Material.SpecularPower = this->SpecularPower;
-  setup.Material.AmbientColor = Load(this->AmbientColor, 0);
-  setup.Material.DiffuseColor = Load(this->DiffuseColor, 0);
-  setup.Material.SpecularColor = Load(this->SpecularColor, 0);
-  std::vector<vtkLight*> on;
-  vtkCollectionSimpleIterator it;
-  in.Lights->InitTraversal(it);
-  while (vtkLight* light = in.Lights->GetNextLight(it))
-  {
-    if (light->GetSwitch())
-    {
-      on.push_back(light);
-    }
-  }
-  if (in.Lights->GetNumberOfItems() == 0)
-  {
-    on.push_back(in.DefaultHeadlight);
-  }
-  for (vtkLight* light : on)
-  {
-    setup.Lights.push_back(vtkPhongScene::ConvertLight(light, camera));
-  }
-  setup.Scene.Lights = setup.Lights.data();
-  setup.Scene.NumberOfLights = setup.Lights.size();
-  setup.Scene.AmbientLight = Load(this->AmbientLightColor, 0);
-  setup.Scene.Eye = vtkPhongScene::ConvertCamera(camera, this->LocalViewer != 0);
-  setup.Scene.Model =
-    this->SpecularModel == PHONG ? phong::SpecularModel::Phong : phong::SpecularModel::BlinnPhong;
-  setup.VTKCompatible = this->VTKCompatible != 0;
-  setup.Scene.VTKHeadlightOnly =
-    setup.VTKCompatible && vtkPhongScene::IsHeadlightOnly(on.data(), static_cast<int>(on.size()));
-  setup.ParallelProjection = camera->GetParallelProjection() != 0;
-  setup.Ambient = setup.VTKCompatible
-    ? setup.Material.Ambient * setup.Material.AmbientColor
-    : setup.Material.Ambient * setup.Scene.AmbientLight * setup.Material.AmbientColor;
-
-  // Output arrays; the shaded elements follow FirstElement unshaded ones (verts, lines).
+  // The scene, once, with the lights that can reach the input (none when no normals are needed).
+  vtkPhongShadingSetup setup = MakeSetup(this, in.ActiveCamera(),
+    !this->LightCulling ? in.Selection.GetSwitchedOn()
+                        : (needNormals ? in.Selection.Reaching(input->GetBounds())
+                                       : vtkPhongLightSelection::Lights()));
+  // Decided on the switched-on lights: leaving a light out never turns the shortcut on.
+  setup.Scene.VTKHeadlightOnly = setup.VTKCompatible && in.Selection.GetHeadlightOnly();
   const vtkIdType first = in.FirstElement, n = in.NumberOfElements;
-  const auto lights = static_cast<vtkIdType>(setup.Lights.size());
-  const auto directional = static_cast<vtkIdType>(std::count_if(setup.Lights.begin(),
-    setup.Lights.end(), [](const phong::Light<double>& l) { return !l.Positional; }));
-  this->LastNormalsReused = this->NumberOfNormalComputations == computations;
-  this->LastNumberOfShadedElements = n;
-  this->LastNumberOfLightEvaluations = n * lights;
-  this->LastNumberOfSkippedSpecularTerms = setup.Material.Specular == 0 ? n * lights : 0;
-  this->LastNumberOfSkippedAttenuations = n * directional;
-  vtkNew<vtkDoubleArray> intensity;
-  intensity->SetName("PhongIntensity");
-  intensity->SetNumberOfComponents(3);
-  intensity->SetNumberOfTuples(first + n);
-  vtkNew<vtkUnsignedCharArray> color;
-  color->SetName("PhongColor");
-  color->SetNumberOfComponents(3);
-  color->SetNumberOfTuples(first + n);
-  double* I = intensity->GetPointer(0);
-  unsigned char* C = color->GetPointer(0);
-  auto write = [&](vtkIdType t, const Vec3& v)
+  auto intensity = NewRGB<vtkDoubleArray>("PhongIntensity", first + n);
+  auto color = NewRGB<vtkUnsignedCharArray>("PhongColor", first + n);
+  vtkPhongIntensityKernel kernel;
+  kernel.Setup = &setup;
+  kernel.P = in.Positions;
+  kernel.N = in.ElementNormals;
+  kernel.First = first;
+  kernel.Count = n;
+  kernel.I = intensity->GetPointer(0);
+  kernel.C = color->GetPointer(0);
+  kernel.CullSlices = this->LightCulling != 0;
+  if (!kernel.Run(this))
   {
-    for (int c = 0; c < 3; ++c)
-    {
-      I[3 * t + c] = v[c];
-      C[3 * t + c] = phong::toByte(v[c]);
-    }
-  };
-  for (vtkIdType t = 0; t < first; ++t)
-  {
-    write(t, setup.Ambient);
+    return 1; // aborted: no half-written intensities; the geometry cache stays valid
   }
-
-  // The kernel, in ten slices so progress and abort are honoured on long runs.
-  const double* P = in.Positions;
-  const double* N = in.ElementNormals;
-  const vtkIdType slices = n > 100000 ? 10 : 1;
-  bool aborted = false;
-  for (vtkIdType s = 0; s < slices && !(aborted = vtkPhongFaceSet::CheckAbort(this)); ++s)
-  {
-    const vtkIdType b = n * s / slices, e = n * (s + 1) / slices;
-    tbb::parallel_for(tbb::blocked_range<vtkIdType>(b, e, 1024),
-      [&](const tbb::blocked_range<vtkIdType>& r)
-      {
-        for (vtkIdType i = r.begin(); i != r.end(); ++i)
-        {
-          write(first + i, setup.Evaluate(Load(P, i), Load(N, i)));
-        }
-      });
-    this->UpdateProgress(0.7 + 0.3 * double(s + 1) / double(slices));
-  }
-  if (aborted)
-  {
-    return 1; // no half-written intensities; the geometry cache stays valid
-  }
+  this->RecordStatistics(kernel, needNormals, this->NumberOfNormalComputations == computations);
   // Finite but huge parameters can overflow double inside the equation (∞, ∞·0, ∞ − ∞): an
   // error, never a silent NaN or Inf (found by Testing/Fuzz/FuzzPolyData and TestBadInput).
-  const vtkIdType overflowed =
-    std::count_if(I, I + 3 * (first + n), [](double v) { return !std::isfinite(v); });
-  if (overflowed)
+  if (const vtkIdType overflowed = kernel.CountNonFinite())
   {
     vtkErrorMacro("The lighting overflows double ("
       << overflowed
@@ -521,16 +523,38 @@ int vtkPhongIntensityFilter::RequestData(
   return 1;
 }
 
+void vtkPhongIntensityFilter::RecordStatistics(
+  const vtkPhongIntensityKernel& kernel, bool needNormals, bool noneComputed)
+{
+  const auto on = static_cast<vtkIdType>(this->Internals->Selection.GetSwitchedOn().size());
+  const vtkIdType n = kernel.Count;
+  this->LastNormalsNeeded = needNormals;
+  this->LastNormalsReused = needNormals && noneComputed;
+  this->LastNumberOfShadedElements = n;
+  this->LastNumberOfSkippedLights = on - static_cast<vtkIdType>(kernel.Setup->Lights.size());
+  this->LastNumberOfLightEvaluations = kernel.Evaluations;
+  this->LastNumberOfCulledLightEvaluations = n * on - kernel.Evaluations;
+  this->LastNumberOfCulledInSlices = kernel.CulledInSlices;
+  this->LastNumberOfSkippedSpecularTerms = this->Specular == 0 ? kernel.Evaluations : 0;
+  this->LastNumberOfSkippedAttenuations = kernel.DirectionalEvaluations;
+}
+
 std::string vtkPhongIntensityFilter::GetLastStatistics() const
 {
   std::ostringstream s;
   s << "shaded " << this->LastNumberOfShadedElements
     << (this->ShadingMode == FLAT ? " faces" : " points") << ", "
-    << this->LastNumberOfLightEvaluations << " light evaluations; skipped "
+    << this->LastNumberOfLightEvaluations << " light evaluations, culled "
+    << this->LastNumberOfCulledLightEvaluations << " (" << this->LastNumberOfCulledInSlices
+    << " per slice by spot cones; " << this->LastNumberOfSkippedLights
+    << " lights left out for the whole input: black or cone missing it"
+    << (this->LastNormalsNeeded ? "" : ", or nothing to show them") << "); skipped "
     << this->LastNumberOfSkippedSpecularTerms << " specular terms (ks = 0), "
     << this->LastNumberOfSkippedAttenuations << " attenuations (directional lights)"
     << (this->ShadingMode == FLAT ? ", all vertex normals (flat)" : "") << "; normals "
-    << (this->LastNormalsReused ? "reused (lighting-only change)" : "computed");
+    << (!this->LastNormalsNeeded
+           ? "not needed (ambient only: no Normals array, input structure)"
+           : (this->LastNormalsReused ? "reused (lighting-only change)" : "computed"));
   return s.str();
 }
 
@@ -566,5 +590,6 @@ void vtkPhongIntensityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VertexNormalWeighting: " << weightings[this->VertexNormalWeighting] << "\n";
   os << indent << "Splitting: " << (this->Splitting ? "On" : "Off") << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "LightCulling: " << (this->LightCulling ? "On" : "Off") << "\n";
   os << indent << "NumberOfNormalComputations: " << this->NumberOfNormalComputations << "\n";
 }

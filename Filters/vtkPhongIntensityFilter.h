@@ -9,7 +9,8 @@
  * - Gouraud: at every point with its vertex normal (vtkOpenMeshNormals: weighting and optional
  *   crease splitting); the arrays go on point data.
  * Output arrays: "PhongIntensity" (double RGB, unclamped) and "PhongColor" (unsigned char RGB,
- * clamped and rounded as an 8-bit framebuffer does), plus the "Normals" used. Every input array
+ * clamped and rounded as an 8-bit framebuffer does), plus the "Normals" used (none when no
+ * normals are needed: see LightCulling below). Every input array
  * passes through; strips become triangles as in vtkOpenMeshNormals.
  *
  * Lights use vtkLight semantics (Headlight and CameraLight are resolved with the camera); with no
@@ -24,6 +25,18 @@
  * Changing only lighting parameters (material, lights, camera, viewer, model) reuses the normals
  * and topology of the previous execution; GetNumberOfNormalComputations() counts the
  * executions that had to compute them.
+ *
+ * What the material cannot show costs nothing (LightCulling, on by default): before any
+ * per-element work, lights that add exactly nothing are left out (switched off, black, or a spot
+ * light whose cone misses the input's bounds), and again per slice of elements (a spot cone
+ * against the slice's bounds); the intensities are the same bits as with every light evaluated.
+ * When no element can show a light (kd = ks = 0, or no light left) no normals are computed at
+ * all (no vtkOpenMeshNormals run, no halfedge mesh, no face normals) and the output is the
+ * input as it is, every array passed through, with PhongIntensity / PhongColor = the ambient term
+ * on every point (Gouraud) or cell (Flat). It then lacks what normals bring: no "Normals" array is
+ * added, no crease splitting (the input's points), strips stay strips, and points and
+ * connectivity are not checked (nothing reads them). In pieces (MPI) only the material and the
+ * lights, not a piece's bounds, decide this, so all ranks decide alike.
  *
  * In parallel (one piece per MPI rank) Gouraud values at piece boundaries equal the serial ones,
  * as vtkOpenMeshNormals' normals do; the normals are rebuilt on all ranks or none (decided by
@@ -49,6 +62,7 @@ class vtkCamera;
 class vtkLight;
 class vtkLightCollection;
 class vtkOpenMeshNormals;
+class vtkPhongIntensityKernel;
 
 class PHONGSHADINGFILTERS_EXPORT vtkPhongIntensityFilter : public vtkPolyDataAlgorithm
 {
@@ -184,19 +198,36 @@ public:
   vtkGetMacro(FeatureAngle, double);
   ///@}
 
+  ///@{
+  /// Leave out, before the per-element work, the lights that add nothing (black, spot cone
+  /// missing the input or a slice of it) and skip normals when nothing can show a light. Off:
+  /// every switched-on light at every element and normals always (the reference the culling
+  /// must match bit for bit). The default value is On.
+  vtkSetMacro(LightCulling, vtkTypeBool);
+  vtkGetMacro(LightCulling, vtkTypeBool);
+  vtkBooleanMacro(LightCulling, vtkTypeBool);
+  ///@}
+
   /// Executions that computed normals and topology (the others only relit). Starts at 0.
   vtkGetMacro(NumberOfNormalComputations, vtkIdType);
 
   ///@{
   /// What the last execution did and left out: elements (faces or points) shaded, light
-  /// evaluations (elements × switched-on lights), specular terms not computed because ks = 0,
-  /// attenuations not computed because the light is directional, and whether the normals and
+  /// evaluations (elements × lights evaluated there), culled light evaluations (elements ×
+  /// switched-on lights left out: black, out of a spot cone, or no normals needed), those culled
+  /// per slice only (spot cone against a slice's bounds), switched-on lights left out for the
+  /// whole input, specular terms not computed because ks = 0, attenuations not computed because
+  /// the light is directional, whether normals were needed at all and whether the normals and
   /// topology were reused (a lighting-only change). GetLastStatistics() says it in one line.
   vtkGetMacro(LastNumberOfShadedElements, vtkIdType);
   vtkGetMacro(LastNumberOfLightEvaluations, vtkIdType);
+  vtkGetMacro(LastNumberOfCulledLightEvaluations, vtkIdType);
+  vtkGetMacro(LastNumberOfCulledInSlices, vtkIdType);
+  vtkGetMacro(LastNumberOfSkippedLights, vtkIdType);
   vtkGetMacro(LastNumberOfSkippedSpecularTerms, vtkIdType);
   vtkGetMacro(LastNumberOfSkippedAttenuations, vtkIdType);
   vtkGetMacro(LastNormalsReused, bool);
+  vtkGetMacro(LastNormalsNeeded, bool);
   std::string GetLastStatistics() const;
   ///@}
 
@@ -221,17 +252,26 @@ protected:
   int VertexNormalWeighting;
   vtkTypeBool Splitting;
   double FeatureAngle;
+  vtkTypeBool LightCulling;
   vtkIdType NumberOfNormalComputations = 0;
   vtkIdType LastNumberOfShadedElements = 0, LastNumberOfLightEvaluations = 0;
   vtkIdType LastNumberOfSkippedSpecularTerms = 0, LastNumberOfSkippedAttenuations = 0;
-  bool LastNormalsReused = false;
+  vtkIdType LastNumberOfCulledLightEvaluations = 0, LastNumberOfCulledInSlices = 0;
+  vtkIdType LastNumberOfSkippedLights = 0;
+  bool LastNormalsReused = false, LastNormalsNeeded = true;
 
 private:
   vtkPhongIntensityFilter(const vtkPhongIntensityFilter&) = delete;
   void operator=(const vtkPhongIntensityFilter&) = delete;
 
   bool ValidateParameters();
-  bool UpdateGeometryCache(vtkPolyData* input, int ghostLevels);
+  bool UpdateGeometryCache(vtkPolyData* input, int ghostLevels, bool needNormals);
+  bool BuildFlatGeometry(vtkPolyData* input);
+  bool BuildGouraudGeometry(vtkPolyData* input, int ghostLevels);
+  bool PassStructure(vtkPolyData* input);
+  bool NeedsNormals(vtkPolyData* input);
+  void ShadeNothing(vtkPolyData* input, int ghostLevels);
+  void RecordStatistics(const vtkPhongIntensityKernel& kernel, bool needNormals, bool noneComputed);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

@@ -9,7 +9,8 @@ add_executable(TestCore Cxx/TestPhongLighting.cxx Cxx/TestMeshNormals.cxx Cxx/Te
 target_link_libraries(TestCore PRIVATE PhongShading::Core PhongShading::Raster OpenMeshCore TBB::tbb GTest::gtest_main)
 gtest_discover_tests(TestCore TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
-add_executable(TestFilters Cxx/TestFilters.cxx Cxx/TestFiltersPipeline.cxx)
+add_executable(TestFilters Cxx/TestFilters.cxx Cxx/TestFiltersPipeline.cxx
+  Cxx/TestFiltersCulling.cxx)
 target_link_libraries(TestFilters PRIVATE PhongShading::Filters PhongShading::Core
   VTK::FiltersSources VTK::FiltersCore VTK::FiltersGeneral VTK::CommonComputationalGeometry
   GTest::gtest_main)

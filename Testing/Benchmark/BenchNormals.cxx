@@ -5,14 +5,19 @@
 #include "vtkPhongIntensityFilter.h"
 
 #include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkSphereSource.h"
 #include "vtkTypeInt64Array.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
@@ -51,7 +56,57 @@ struct Row
 {
   vtkIdType triangles;
   double cold1, cold2, relight1, relight2, flatCold, flatRelight, vtkNormals, omBuild, omNormals;
+  double ambientCold, diffuseCold, writeOnly; ///< Gouraud, a new filter each run; the arrays alone
 };
+
+/// Gouraud from a new filter (nothing cached), ambient-only (kd = ks = 0) or with diffuse on.
+double NewFilterGouraud(int reps, vtkPolyData* sphere, bool ambientOnly)
+{
+  vtkSmartPointer<vtkPhongIntensityFilter> filter;
+  return Best(
+    reps,
+    [&]
+    {
+      filter = vtkSmartPointer<vtkPhongIntensityFilter>::New();
+      filter->SetInputData(sphere);
+      filter->SetShadingModeToGouraud();
+      filter->SetDiffuse(ambientOnly ? 0.0 : 0.7);
+      filter->SetSpecular(ambientOnly ? 0.0 : 0.2);
+    },
+    [&] { filter->Update(); });
+}
+
+/// The floor of an ambient-only run: the input's structure and the two arrays, written.
+double WriteArraysOnly(int reps, vtkPolyData* sphere)
+{
+  return Best(
+    reps, [] {},
+    [&]
+    {
+      vtkNew<vtkPolyData> out;
+      out->ShallowCopy(sphere);
+      const vtkIdType n = sphere->GetNumberOfPoints();
+      vtkNew<vtkDoubleArray> intensity;
+      intensity->SetNumberOfComponents(3);
+      intensity->SetNumberOfTuples(n);
+      vtkNew<vtkUnsignedCharArray> color;
+      color->SetNumberOfComponents(3);
+      color->SetNumberOfTuples(n);
+      double* I = intensity->GetPointer(0);
+      unsigned char* C = color->GetPointer(0);
+      tbb::parallel_for(tbb::blocked_range<vtkIdType>(0, 3 * n, 3072),
+        [&](const tbb::blocked_range<vtkIdType>& r)
+        {
+          for (vtkIdType i = r.begin(); i != r.end(); ++i)
+          {
+            I[i] = 0.1;
+            C[i] = 26;
+          }
+        });
+      out->GetPointData()->AddArray(intensity);
+      out->GetPointData()->AddArray(color);
+    });
+}
 }
 
 int main(int argc, char* argv[])
@@ -133,6 +188,9 @@ int main(int argc, char* argv[])
         m.request_vertex_normals();
         m.update_normals();
       });
+    row.ambientCold = NewFilterGouraud(reps, sphere, true);
+    row.diffuseCold = NewFilterGouraud(reps, sphere, false);
+    row.writeOnly = WriteArraysOnly(reps + 2, sphere);
     rows.push_back(row);
   }
 
@@ -153,5 +211,19 @@ int main(int argc, char* argv[])
     "only; vtkPDNormals = vtkPolyDataNormals, Consistency and Splitting off; OM = OpenMesh\n"
     "add_face for every face of a TriMesh and its update_normals. Ratios use the\n"
     "2-thread cold run.\n");
+
+  std::printf("\n%10s | %13s %13s %11s | %13s %14s\n", "triangles", "ambient cold", "diffuse cold",
+    "arrays only", "ambient/arrays", "ambient/diffuse");
+  for (const Row& r : rows)
+  {
+    std::printf("%10lld | %13.2f %13.1f %11.2f | %13.2f %14.3f\n",
+      static_cast<long long>(r.triangles), r.ambientCold, r.diffuseCold, r.writeOnly,
+      r.ambientCold / r.writeOnly, r.ambientCold / r.diffuseCold);
+  }
+  std::printf(
+    "\nGouraud from a new intensity filter (nothing cached), all threads: ambient-only (kd = ks\n"
+    "= 0: no normals computed) and with diffuse on (kd 0.7, ks 0.2: vertex normals + lighting);\n"
+    "arrays only = shallow copy of the input plus PhongIntensity and PhongColor allocated and\n"
+    "written (the floor of an ambient-only run).\n");
   return 0;
 }
