@@ -56,11 +56,13 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME "${phongshading_lib_package}")
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION "libs")
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA "${CMAKE_CURRENT_LIST_DIR}/deb/triggers"
   "${CPACK_PHONGSHADING_DEB_SHLIBS}")
-set(CPACK_DEBIAN_RUNTIME_DESCRIPTION "Phong lighting for VTK and ParaView - shared libraries
-PhongShading computes Phong lighting for VTK: OpenMesh vertex normals,
+# The paragraph every package's long description opens with (then what that package holds).
+set(phongshading_deb_about "PhongShading computes Phong lighting for VTK: OpenMesh vertex normals,
 flat and Gouraud Phong intensities as cell or point colours, and a
 software Phong render pass for any VTK scene.
-.
+.")
+set(CPACK_DEBIAN_RUNTIME_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY} - shared libraries
+${phongshading_deb_about}
 This package contains the shared libraries: the VTK modules
 PhongShading::Filters and PhongShading::Rendering, and ParaView's
 Software Phong render view.")
@@ -78,11 +80,8 @@ endif ()
 string(REPLACE ";" ", " CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "${phongshading_dev_depends}")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME "libphongshading-dev")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION "libdevel")
-set(CPACK_DEBIAN_DEVELOPMENT_DESCRIPTION "Phong lighting for VTK and ParaView - development files
-PhongShading computes Phong lighting for VTK: OpenMesh vertex normals,
-flat and Gouraud Phong intensities as cell or point colours, and a
-software Phong render pass for any VTK scene.
-.
+set(CPACK_DEBIAN_DEVELOPMENT_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY} - development files
+${phongshading_deb_about}
 This package contains the headers, the CMake package
 (find_package(PhongShading) gives PhongShading::Filters, ::Rendering,
 ::Core and ::Raster), the static VTK-free cores, the VTK wrapping
@@ -106,11 +105,8 @@ if (PHONGSHADING_WRAP_PYTHON)
   # Byte-compiled on install, cleaned on removal (py3compile/py3clean, as dh_python3 does).
   set(CPACK_DEBIAN_PYTHON_PACKAGE_CONTROL_EXTRA "${CMAKE_CURRENT_LIST_DIR}/deb/postinst"
     "${CMAKE_CURRENT_LIST_DIR}/deb/prerm")
-  set(CPACK_DEBIAN_PYTHON_DESCRIPTION "Phong lighting for VTK and ParaView - Python 3 package
-PhongShading computes Phong lighting for VTK: OpenMesh vertex normals,
-flat and Gouraud Phong intensities as cell or point colours, and a
-software Phong render pass for any VTK scene.
-.
+  set(CPACK_DEBIAN_PYTHON_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY} - Python 3 package
+${phongshading_deb_about}
 This package contains the Python 3 package phongshading (import
 phongshading): the PhongShading VTK classes, wrapped beside ParaView's
 vtkmodules.")
@@ -121,11 +117,8 @@ if (PHONGSHADING_USE_PARAVIEW)
   set(CPACK_DEBIAN_PLUGIN_PACKAGE_NAME "paraview-plugin-phongshading")
   set(CPACK_DEBIAN_PLUGIN_PACKAGE_SECTION "science")
   set(CPACK_DEBIAN_PLUGIN_PACKAGE_DEPENDS "${phongshading_lib_depends}")
-  set(CPACK_DEBIAN_PLUGIN_DESCRIPTION "Phong lighting for VTK and ParaView - ParaView plugin
-PhongShading computes Phong lighting for VTK: OpenMesh vertex normals,
-flat and Gouraud Phong intensities as cell or point colours, and a
-software Phong render pass for any VTK scene.
-.
+  set(CPACK_DEBIAN_PLUGIN_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY} - ParaView plugin
+${phongshading_deb_about}
 This package contains the plugin PhongShading for ParaView ${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}: the
 Phong Normals, Phong Intensity and Phong Software Image filters, the
 Phong Colors representation and the Software Phong render view.")
