@@ -6,20 +6,12 @@
 set -eu
 mpirun=$1 ranks=$2 pvserver=$3 pvpython=$4 script=$5
 shift 5
-port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+. "$(cd "$(dirname "$0")" && pwd)/start_pvserver.sh"
 # Each rank's ParaView log, rendering messages included, goes to $PHONGSHADING_SERVER_LOG.<rank>
 # (pvserver --log), for the client to read; the server's own output to $log.
 work=$(mktemp -d)
-log=$work/pvserver.out
 export PHONGSHADING_SERVER_LOG=$work/rank.log
-PARAVIEW_LOG_RENDERING_VERBOSITY=INFO "$mpirun" --allow-run-as-root --oversubscribe -np "$ranks" \
-  -x PARAVIEW_LOG_RENDERING_VERBOSITY "$pvserver" --hostname=localhost --server-port="$port" \
-  --timeout=5 --log="$PHONGSHADING_SERVER_LOG" >"$log" 2>&1 &
-server=$!
-trap 'kill $server 2>/dev/null || true; wait $server 2>/dev/null || true; rm -rf "$work"' EXIT
-for _ in $(seq 1 100); do
-  grep -q "Accepting connection" "$log" && break
-  kill -0 $server 2>/dev/null || { cat "$log"; echo "FAIL: pvserver did not start"; exit 1; }
-  sleep 0.2
-done
+mpirun_options=(-x PARAVIEW_LOG_RENDERING_VERBOSITY=INFO)
+pvserver_options=(--timeout=5 --log="$PHONGSHADING_SERVER_LOG")
+start_pvserver "$mpirun" "$ranks" "$pvserver"
 "$pvpython" "$script" "localhost:$port" "$@"
