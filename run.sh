@@ -56,8 +56,11 @@ check_format() {
 }
 
 # Everything that renders needs an X server; xvfb-run provides one (Mesa llvmpipe draws).
+# -noreset: by default the X server resets when its last client disconnects, and a client
+# connecting during the reset fails ("bad X server connection"): the ParaView tests run one
+# at a time, each often the only client (2 of 9 client-server runs failed so; 0 of 10 with it).
 with_x() {
-  if [ -n "${DISPLAY:-}" ]; then "$@"; else xvfb-run -a -s "-screen 0 1920x1080x24" "$@"; fi
+  if [ -n "${DISPLAY:-}" ]; then "$@"; else xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" "$@"; fi
 }
 
 # test-standalone: Debian 12's own VTK 9.1 (libvtk9-dev, python3-vtk9) conflicts with
@@ -209,7 +212,7 @@ case "$cmd" in
       cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release -DPHONGSHADING_USE_PARAVIEW=OFF \
         -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
       cmake --build /build -j "$1"
-      xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir /build --output-on-failure -j "$1"
+      xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" ctest --test-dir /build --output-on-failure -j "$1"
     ' test-standalone "$jobs"
     ;;
   coverage)

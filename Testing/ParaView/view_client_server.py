@@ -81,6 +81,19 @@ for _ in range(300):
     time.sleep(0.1)
 last = logged_renders()
 print("server ranks' passes, last still render:", last)
+if len(last) != ranks:  # what the ranks left, to tell a missing line from a missing log
+    alive = subprocess.run(["pgrep", "-af", "pvserver.*--server-port=%s" % port],
+                           capture_output=True, text=True).stdout.strip()
+    print("server processes still running:", alive or "none")
+    for rank in range(ranks):
+        name = "%s.%d" % (os.environ["PHONGSHADING_SERVER_LOG"], rank)
+        if not os.path.exists(name):
+            print("rank %d: no log %s" % (rank, name))
+            continue
+        with open(name, errors="replace") as f:
+            lines = f.readlines()
+        print("rank %d: %d log lines, the last ones:" % (rank, len(lines)))
+        print("".join(lines[-8:]))
 check(len(last) == ranks and all(0 < n < total for n in last.values()),
       "each of the %d server ranks drew only its piece (%s of %d triangles)" % (ranks, last, total))
 if failures:
