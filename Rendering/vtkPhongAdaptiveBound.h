@@ -25,9 +25,9 @@
  * segment, u' = m_i − u(w) (|u'| ≤ Du, the vertex normals' diameter) and X' = p_i − X(w) (|X'| ≤
  * Dx, the longest edge); u'' = X'' = 0. sup |g''| comes from second-order interval arithmetic
  * ("jets": a value interval, a bound on |q'| and one on |q''|) through the equation: for N = u/|u|,
- * |N'| ≤ |u'|/|u| and |N''| ≤ 3|u'|²/|u|² with |u| ≥ min_i m_i·a over the cone (axis a); the same
- * for L and V (t = Q − X, |t| ≥ dist(Q, ball) ), and d = |t| with |d'| ≤ |X'|, |d''| ≤ |X'|²/d;
- *    dots |(a·b)'| ≤ |a'| + |b'|, |(a·b)''| ≤ |a''| + 2|a'||b'| + |b''| (unit vectors);
+ * |N'| ≤ |u'|/|u| and |N''| ≤ (2/√3)|u'|²/|u|² with |u| ≥ min_i m_i·a over the cone (axis a); the
+ * same for L and V (t = Q − X, |t| ≥ dist(Q, ball) ), and d = |t| with |d'| ≤ |X'|, |d''| ≤
+ * |X'|²/d; dots |(a·b)'| ≤ |a'| + |b'|, |(a·b)''| ≤ |a''| + 2|a'||b'| + |b''| (unit vectors);
  *    products by Leibniz; φ(q) by |φ'(q)| |q''| + |φ''(q)| |q'|² with sup |φ'|, |φ''| over q's
  *    interval (x^n, 1/x, √x).
  *
@@ -140,6 +140,36 @@ inline Jet power(const Jet& q, double e, double* slope = nullptr)
   }
   return apply(q, powd(lo, e), hiE, s1, s2);
 }
+/// sup of x^a (1 − x²)^b over [lo, hi] ∩ [0, 1] (a, b ≥ 0, not both 0): the function rises to
+/// its one maximum at x* = √(a/(a + 2b)) and falls after it.
+inline double supPowTimesSine(double lo, double hi, double a, double b)
+{
+  lo = std::clamp(lo, 0.0, 1.0);
+  hi = std::clamp(hi, 0.0, 1.0);
+  const double x = std::clamp(std::sqrt(a / (a + 2 * b)), lo, hi);
+  const double c = std::max(0.0, 1 - x * x); // (b is ½ or 1 here: no pow call)
+  return powd(x, a) * (b == 0.5 ? std::sqrt(c) : b == 1.0 ? c : std::pow(c, b));
+}
+
+/// The lobe x^e (e ≥ 2) of x = A·B for two unit fields A, B turning at most at angular speed
+/// `omega` together: |x'| = sin∠(A,B) |∠'| ≤ √(1 − x²) ω, so |(x^e)'| ≤ e ω sup x^{e−1}√(1 − x²)
+/// and |(x^e)''| ≤ e(e − 1) ω² sup x^{e−2}(1 − x²) + e sup x^{e−1} |x''|. Near-sharp at the
+/// highlight, where the generic rule pairs the largest |x'| with x^{e−2} = 1 (n times too
+/// much). Tightens `lobe` (the generic power(x, e)) with these when they are smaller.
+inline void tightenLobe(Jet& lobe, const Jet& x, double e, double omega)
+{
+  if (!(e >= 2) || !std::isfinite(omega))
+  {
+    return;
+  }
+  const double hi = std::clamp(x.Hi, 0.0, 1.0);
+  const double d1 = e * omega * supPowTimesSine(x.Lo, x.Hi, e - 1, 0.5);
+  const double d2 = e * (e - 1) * omega * omega * supPowTimesSine(x.Lo, x.Hi, e - 2, 1.0) +
+    mulSafe(e * powd(hi, e - 1), x.D2);
+  lobe.D1 = std::min(lobe.D1, d1);
+  lobe.D2 = std::min(lobe.D2, d2);
+}
+
 inline Jet reciprocal(const Jet& q) // q.Lo > 0
 {
   return apply(q, 1 / q.Hi, 1 / q.Lo, 1 / (q.Lo * q.Lo), 2 / (q.Lo * q.Lo * q.Lo));
@@ -162,8 +192,23 @@ struct Direction
 {
   dvec3 Axis{ 0, 0, 1 };
   double Cos = 1, Sin = 0, D1 = 0, D2 = 0;
-  Direction flipped() const { return { -this->Axis, this->Cos, this->Sin, this->D1, this->D2 }; }
+  /// For v = u/|u| with u linear along the segment: a bound on |r'/r| (r = |u|), which gives
+  /// v'' = −|v'|² v − 2 (r'/r) v' its structure (see curvatureAlong). ∞: not known.
+  double Radial = Inf;
+  Direction flipped() const
+  {
+    return { -this->Axis, this->Cos, this->Sin, this->D1, this->D2, this->Radial };
+  }
 };
+
+/// |v''·b| for a unit b with |v·b| ≤ maxDot: at most |v''| (D2), and for v = u/|u| with u'' = 0,
+/// from v'' = −|v'|² v − 2 (r'/r) v', at most |v'|² maxDot + 2 |r'/r| |v'|. Near-sharp where the
+/// second form is smaller: where |u| barely changes along the segment (a normal field whose
+/// vertex normals have about one length), r'/r is of second order and v''·b ≈ −|v'|² (v·b).
+inline double curvatureAlong(const Direction& v, double maxDot)
+{
+  return std::min(v.D2, mulSafe(v.D1 * v.D1, maxDot) + 2 * mulSafe(v.Radial, v.D1));
+}
 
 inline Direction fixedDirection(const dvec3& v)
 {
@@ -180,8 +225,16 @@ inline Jet dot(const Direction& a, const Direction& b)
   // spread ≥ π − α  ⇔  cos(spread) ≤ −cos α (both angles in [0, π]; spread < π since each < π/2).
   const double lo = cs <= -ca ? -1.0 : ca * cs - sa * ss;
   const double hiv = cs <= ca ? 1.0 : ca * cs + sa * ss;
-  return { std::max(-1.0, lo), std::min(1.0, hiv), a.D1 + b.D1, a.D2 + 2 * a.D1 * b.D1 + b.D2 };
+  const double l = std::max(-1.0, lo), h = std::min(1.0, hiv);
+  const double most = std::max(std::abs(l), std::abs(h));
+  return { l, h, a.D1 + b.D1, curvatureAlong(a, most) + 2 * a.D1 * b.D1 + curvatureAlong(b, most) };
 }
+
+/// |N''| ≤ NormalizeCurvature·|u'|²/|u|² for N = u/|u| along a line u(s) (u'' = 0): from
+/// u = rN, 0 = r''N + 2r'N' + rN'' with r' = N·u', r'' = r|N'|², N'' = −|N'|²N − 2(r'/r)N'; with
+/// φ the angle between u' and N, |N''|² = (|u'|/r)⁴ sin²φ (1 + 3cos²φ), whose maximum over φ is
+/// 4/3 (at sin²φ = 2/3).
+constexpr double NormalizeCurvature = 1.1547005383792517; // 2/√3
 
 /// The triangle as the bound sees it, in the lighting frame.
 struct Patch
@@ -228,7 +281,19 @@ inline bool makePatch(const dvec3 p[3], const dvec3 m[3], Patch& out)
   const double du =
     std::sqrt(std::max({ len2(m[0] - m[1]), len2(m[1] - m[2]), len2(m[2] - m[0]) }));
   const double sigma = du / uMin;
-  out.N = { axis, cosT, std::sqrt(std::max(0.0, 1 - cosT * cosT)), sigma, 3 * sigma * sigma };
+  // r' = N·u' with u' = Σ_j w_j (m_i − m_j) and N in the cone (N = cos α a + sin α t, t ⟂ a,
+  // α ≤ θ): |N·(m_i − m_j)| ≤ |a·(m_i − m_j)| + sin θ |m_i − m_j|, so |r'| ≤ (1 − w_i) ρ.
+  const double sinT = std::sqrt(std::max(0.0, 1 - cosT * cosT));
+  double along = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = i + 1; j < 3; ++j)
+    {
+      along = std::max(along, std::abs(glm::dot(axis, m[i] - m[j])));
+    }
+  }
+  const double rho = along + sinT * du;
+  out.N = { axis, cosT, sinT, sigma, NormalizeCurvature * sigma * sigma, rho / uMin };
   out.Centre = (p[0] + p[1] + p[2]) / 3.0;
   out.Radius = std::sqrt(std::max(
                  { len2(p[0] - out.Centre), len2(p[1] - out.Centre), len2(p[2] - out.Centre) })) *
@@ -251,7 +316,7 @@ inline bool towards(const Patch& t, const dvec3& q, Direction& dir, Jet& dist)
   }
   const double s = t.Radius / dc;
   const double k = t.Dx / near;
-  dir = { v / dc, std::sqrt(std::max(0.0, 1 - s * s)), s, k, 3 * k * k };
+  dir = { v / dc, std::sqrt(std::max(0.0, 1 - s * s)), s, k, NormalizeCurvature * k * k, k };
   dist = { near, dc + t.Radius, t.Dx, t.Dx * t.Dx / near };
   return true;
 }
@@ -274,6 +339,20 @@ struct Bound
   void add(const dvec3& coef, const Jet& q, double extra = 0, double rounding = 0)
   {
     const double e = std::min(q.Range(), (2.0 / 9.0) * q.D2) + extra + rounding + 1e-5 * q.Mag();
+    this->Error += glm::abs(coef) * (std::isnan(e) ? Inf : e);
+  }
+  /// One term coef·max(q, 0) with q smooth (|q'| ≤ D1, |q''| ≤ D2 along the segments), where q
+  /// can cross 0 on the triangle (the diffuse gate at the terminator). With Δ_i = q_i − q(w):
+  /// max(q_i, 0) ≤ max(q(w), 0) + max(Δ_i, 0), so G − g ≤ Σ w_i max(Δ_i, 0)
+  /// = ½ (Σ w_i Δ_i + Σ w_i |Δ_i|) ≤ ½ ((2/9) D2 + (2/3) D1) (Σ w_i Δ_i is q's own interpolation
+  /// error, |Δ_i| ≤ (1 − w_i) D1 and Σ w_i (1 − w_i) ≤ 2/3); and by convexity and the
+  /// 1-Lipschitz max, G − g ≥ max(Σ w_i q_i, 0) − max(q(w), 0) ≥ −(2/9) D2. The range
+  /// [0, max(q.Hi, 0)] bounds it too; the smaller is taken.
+  void addKink(const dvec3& coef, const Jet& q)
+  {
+    const double range = std::max(q.Hi, 0.0);
+    const double kink = std::max(q.D2 / 9 + q.D1 / 3, (2.0 / 9.0) * q.D2);
+    const double e = std::min(range, kink) + 1e-5 * q.Mag();
     this->Error += glm::abs(coef) * (std::isnan(e) ? Inf : e);
   }
   double Max() const { return std::max({ this->Error.x, this->Error.y, this->Error.z }); }
@@ -312,13 +391,24 @@ struct Evaluator
       }
       else
       {
-        df = { floorD, std::max(floorD, nz.Hi), Inf, Inf }; // the floor's kink: range only
+        df = { floorD, std::max(floorD, nz.Hi), Inf, Inf }; // the floor's kink (for the lobe)
       }
-      b.add(ip * kdCd, df);
+      if (std::isfinite(df.D1) || !std::isfinite(nz.D1))
+      {
+        b.add(ip * kdCd, df);
+      }
+      else // max(N·z, floor) = floor + max(N·z − floor, 0): a kink
+      {
+        b.addKink(ip * kdCd, constant(-floorD) + nz);
+      }
       if (spec)
       {
         double slope = 0;
-        const Jet sf = power(df, n, &slope);
+        Jet sf = power(df, n, &slope);
+        if (df.D1 == nz.D1) // (not the floor): the lobe of N·z, both unit
+        {
+          tightenLobe(sf, df, n, t.N.D1);
+        }
         b.add(ip * ksCs, sf, 0, roundingOf(slope, n));
       }
       return b.Max();
@@ -397,9 +487,11 @@ struct Evaluator
       if (spec)
       {
         Jet x;
+        double omega; // angular speed of the lobe's two unit vectors (R and V, or N and H)
         if (this->VTKCompatible || s.Model == phong::SpecularModel::Phong)
         {
           x = clampedTo(scaled(nl * dot(t.N, v), 2.0) + scaled(dot(l, v), -1.0), -1.0, 1.0); // R·V
+          omega = 2 * t.N.D1 + l.D1 + v.D1; // |R'| ≤ 2|N'| + |L'| (a reflection about N)
         }
         else
         {
@@ -409,6 +501,7 @@ struct Evaluator
             return Inf;
           }
           x = clampedTo((nl + dot(t.N, v)) * reciprocal(squareRoot(h2)), -1.0, 1.0); // N·H
+          omega = t.N.D1 + (l.D1 + v.D1) / std::sqrt(h2.Lo); // |H'| ≤ |(L + V)'| / |L + V|
         }
         const double floorS = this->VTKCompatible ? 1e-5 : 0.0;
         double slope =
@@ -421,10 +514,12 @@ struct Evaluator
         else if (x.Lo > floorS || n == 0)
         {
           lobe = power(x, n, &slope);
+          tightenLobe(lobe, x, n, omega);
         }
         else if (n >= 2) // max(x,0)^n is C¹ with bounded x''; VTK's floor adds ≤ 1e-5^n
         {
           lobe = power(clampedTo(x, 0.0, 1.0), n, &slope);
+          tightenLobe(lobe, x, n, omega);
           lobe.Lo = 0;
           lobeExtra = this->VTKCompatible ? 2 * std::pow(floorS, n) : 0.0;
         }
@@ -436,12 +531,19 @@ struct Evaluator
         lobeRounding = roundingOf(slope, n);
       }
       Jet diffuse = att * nl, specular = att * lobe;
-      if (!(nl.Lo > 1e-5)) // N·L can cross 0 (the gates): range only
+      const bool crosses = !(nl.Lo > 1e-5); // N·L can cross 0 on the triangle (the gates)
+      if (crosses)                          // the specular gate is a step there: range only
       {
-        diffuse = { 0.0, std::max(0.0, diffuse.Hi), Inf, Inf };
         specular = { 0.0, std::max(0.0, specular.Hi), Inf, Inf };
       }
-      b.add(ip * kdCd, diffuse);
+      if (crosses) // the diffuse max(att·N·L, 0) a kink (att > 0)
+      {
+        b.addKink(ip * kdCd, diffuse);
+      }
+      else
+      {
+        b.add(ip * kdCd, diffuse);
+      }
       if (spec)
       {
         b.add(ip * ksCs, specular, att.Hi * lobeExtra, att.Hi * lobeRounding);

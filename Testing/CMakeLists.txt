@@ -64,6 +64,12 @@ target_link_libraries(TestPassPrecision PRIVATE PhongShading::Rendering VTK::Ren
 vtk_module_autoinit(TARGETS TestPassPrecision MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 gtest_discover_tests(TestPassPrecision TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
 
+# ADAPTIVE's bound against the true |Gouraud - Phong| of one triangle (long double, VTK-free).
+add_executable(TestAdaptiveBound Cxx/TestAdaptiveBound.cxx)
+target_include_directories(TestAdaptiveBound PRIVATE ${PROJECT_SOURCE_DIR}/Rendering)
+target_link_libraries(TestAdaptiveBound PRIVATE PhongShading::Core GTest::gtest_main)
+gtest_discover_tests(TestAdaptiveBound TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
+
 # ADAPTIVE shading against PHONG over random scenes (window-less renderer; the pass with X).
 add_executable(TestAdaptiveShading Cxx/TestAdaptiveShading.cxx)
 target_link_libraries(TestAdaptiveShading PRIVATE PhongShading::Rendering VTK::RenderingOpenGL2
@@ -198,7 +204,9 @@ if (PHONGSHADING_USE_PARAVIEW AND PHONGSHADING_WRAP_PYTHON)
   endif ()
   # Two ParaView processes started together on one X server sometimes fail to connect to it
   # ("bad X server connection", 4 of 8 runs of these two tests side by side under load; never
-  # with the C++ render tests): ParaView's tests run one at a time.
+  # with the C++ render tests): ParaView's tests run one at a time. (Run one at a time, each is
+  # often the X server's only client: run.sh starts Xvfb with -noreset, since a client that
+  # connects while the server resets after its last client fails the same way.)
   get_property(pv_tests DIRECTORY PROPERTY TESTS)
   list(FILTER pv_tests INCLUDE REGEX "^(paraview\\.|docs\\.readme$)")
   set_tests_properties(${pv_tests} PROPERTIES RESOURCE_LOCK paraview)
