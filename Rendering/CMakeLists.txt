@@ -12,6 +12,7 @@ set(nowrap_classes
 set(private_headers
   vtkPhongActorDraw.h
   vtkPhongAdaptiveBound.h
+  vtkPhongAdaptiveRefinement.h
   vtkPhongDrawList.h
   vtkPhongImageCompositing.h
   vtkPhongBlockLights.h
@@ -27,7 +28,7 @@ set(private_headers
 vtk_module_add_module(PhongShading::Rendering
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes}
-  SOURCES vtkPhongActorDraw.cxx vtkPhongDrawList.cxx vtkPhongMeshCache.cxx
+  SOURCES vtkPhongActorDraw.cxx vtkPhongAdaptiveDecision.cxx vtkPhongDrawList.cxx vtkPhongMeshCache.cxx
     vtkPhongPrimitiveDraw.cxx vtkPhongTranslucency.cxx vtkPhongBlockLights.cxx
     vtkPhongSurfaceEdges.cxx vtkPhongSurfaceSetup.cxx vtkPhongImageCompositing.cxx vtkPhongSceneCaches.cxx
   PRIVATE_HEADERS ${private_headers})

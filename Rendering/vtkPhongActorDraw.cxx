@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhongActorDraw.h"
 
-#include "vtkPhongAdaptiveBound.h"
-
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -102,7 +100,7 @@ void ActorDraw::CullLights(vtkDataArray* pointNormals)
   // The shortcut of VTK's lone headlight lights every point; one light per block changes
   // nothing in any case.
   const phong::Scene<float>& scene = *this->Lighting.Scene;
-  this->LightsCulled = this->Mode == PHONG && this->Lighting.Lighting &&
+  this->LightsCulled = (this->Mode == PHONG || this->Mode == ADAPTIVE) && this->Lighting.Lighting &&
     !phong::usesVTKHeadlight(scene) && scene.NumberOfLights > 0 &&
     this->In.Lights.Build(this->Mesh.ShadingCones(pointNormals != nullptr), scene,
       this->T.ToLighting, this->Lighting.TwoSided, this->Raster.SkipBlocks);
@@ -392,139 +390,6 @@ void ActorDraw::LightFaces()
     });
 }
 
-namespace
-{
-/// What ADAPTIVE's bound reads of a draw: its triangles, their points and normals, and the
-/// maps to the lighting frame in double (converted once, not per triangle).
-struct DecisionInputs
-{
-  const std::vector<Triangle>& Triangles;
-  const Vec3* P;
-  const Vec3* N;
-  glm::dmat4 ToLighting;
-  glm::dmat3 NormalMatrix;
-
-  explicit DecisionInputs(const ActorDraw& d)
-    : Triangles(d.Shared ? d.Mesh.Shared : d.In.Triangles)
-    , P(d.Shared ? d.Mesh.Points.data() : d.In.Out.CornerPoints.data())
-    , N(d.Shared ? d.Mesh.Normals.data() : d.In.Out.CornerNormals.data())
-    , ToLighting(d.T.ToLighting)
-    , NormalMatrix(d.T.Normal)
-  {
-  }
-};
-
-/// ADAPTIVE: the bound for triangle t (vtkPhongAdaptiveBound.h) within the tolerance on each
-/// side that can be seen: 1, else 0.
-std::uint8_t TriangleWithin(const ActorDraw& d, const DecisionInputs& in, std::size_t t,
-  const adaptive::Evaluator& bound, double tolerance)
-{
-  if (!d.Lighting.Lighting)
-  {
-    return 1; // the unlit colour is constant
-  }
-  const Triangle& tri = in.Triangles[t];
-  glm::dvec3 p[3], m[3];
-  for (int k = 0; k < 3; ++k)
-  {
-    p[k] = glm::dvec3(in.ToLighting * glm::dvec4(glm::dvec3(in.P[tri.Index[k]]), 1.0));
-    m[k] = in.NormalMatrix * glm::dvec3(in.N[tri.Index[k]]);
-  }
-  adaptive::Patch patch;
-  if (!adaptive::makePatch(p, m, patch))
-  {
-    return 0;
-  }
-  double error = bound(d.Lighting.Front, patch);
-  if (d.BackFaces() && error <= tolerance)
-  {
-    if (d.Lighting.TwoSided)
-    {
-      patch.N = patch.N.flipped();
-    }
-    error = std::max(error, bound(d.Lighting.Back, patch));
-  }
-  return error <= tolerance ? 1 : 0;
-}
-} // namespace
-
-/// ADAPTIVE, before deciding: the share of the drawn triangles' screen area (a sample of at
-/// most ~1K, every 8th or sparser, of the drawn blocks' triangles, weighted by its projected area;
-/// back faces only when they are drawn) within the tolerance. Occlusion is not known here: hidden
-/// triangles count too.
-double ActorDraw::InterpolatedShare(double tolerance) const
-{
-  const DecisionInputs in(*this);
-  const std::vector<Triangle>& triangles = in.Triangles;
-  adaptive::Evaluator bound{ this->Lighting.Scene, this->Lighting.VTKCompatible, tolerance };
-  double within = 0, all = 0;
-  const std::size_t stride = std::max<std::size_t>(8, triangles.size() / 1024); // ≤ ~1K samples
-  for (std::size_t t = 0; t < triangles.size(); t += stride)
-  {
-    if (this->Raster.SkipBlocks && this->Raster.SkipBlocks[t >> Options::BlockShift])
-    {
-      continue;
-    }
-    glm::vec2 s[3];
-    bool front = true;
-    for (int k = 0; k < 3; ++k)
-    {
-      const glm::vec4 c = this->T.ToClip * glm::vec4(in.P[triangles[t].Index[k]], 1.f);
-      front = front && c.w > 0.f;
-      s[k] = glm::vec2(c) / c.w;
-    }
-    // Counter-clockwise on screen: front-facing. Culled back faces cover nothing.
-    const double signedArea =
-      front ? double(glm::determinant(glm::mat2(s[1] - s[0], s[2] - s[0]))) : 0.0;
-    const double area = this->Raster.CullBackFaces ? signedArea : std::fabs(signedArea);
-    if (!(area > 0) || !std::isfinite(area))
-    {
-      continue;
-    }
-    all += area;
-    within += TriangleWithin(*this, in, t, bound, tolerance) ? area : 0.0;
-  }
-  return all > 0 ? within / all : 0.0;
-}
-
-/// ADAPTIVE: which faces Gouraud's colours may draw. A triangle qualifies when the bound of
-/// vtkPhongAdaptiveBound.h for each side that can be seen is within the tolerance; a face when
-/// all its triangles do. Triangles of skipped blocks are not examined (never drawn).
-void ActorDraw::Decide(double tolerance, vtkPhongSoftwareRenderer::Report& report)
-{
-  const DecisionInputs in(*this);
-  const std::vector<Triangle>& triangles = in.Triangles;
-  const std::size_t nt = triangles.size();
-  std::vector<std::uint8_t>& ok = this->In.TriangleOK;
-  ok.assign(nt, 0);
-  adaptive::Evaluator bound{ this->Lighting.Scene, this->Lighting.VTKCompatible, tolerance };
-  ParallelFor(nt,
-    [&](std::size_t t)
-    {
-      const bool skipped =
-        this->Raster.SkipBlocks && this->Raster.SkipBlocks[t >> Options::BlockShift];
-      ok[t] = skipped ? 2 : TriangleWithin(*this, in, t, bound, tolerance); // 2: not drawn
-    });
-  std::vector<std::uint8_t>& face = this->In.FaceOK;
-  face.assign(this->Mesh.CellOf.size(), 1);
-  for (std::size_t t = 0; t < nt; ++t)
-  {
-    if (ok[t] == 2)
-    {
-      continue;
-    }
-    if (ok[t] == 1)
-    {
-      ++report.AdaptiveGouraudTriangles;
-    }
-    else
-    {
-      ++report.AdaptivePhongTriangles;
-      face[static_cast<std::size_t>(triangles[t].Face)] = 0;
-    }
-  }
-}
-
 PassShader ActorDraw::Shader() const
 {
   PassShader shader{ this->Mode, &this->Lighting, this->In.FaceColors.data(), &this->In.Out,
@@ -534,7 +399,9 @@ PassShader ActorDraw::Shader() const
   shader.FaceAlpha = this->AlphaPass && this->Mode == FLAT ? this->In.FaceAlpha.data() : nullptr;
   if (this->PerPixel())
   {
-    shader.Interpolated = this->In.FaceOK.data();
+    shader.Interpolated = this->In.TriangleOK.data();
+    shader.Refined = &this->In.Refined;
+    shader.AdaptiveTriangles = this->Shared ? this->Mesh.Shared.data() : this->In.Triangles.data();
     shader.Points = this->Lighting.ReadsPosition()
       ? (this->Shared ? this->Mesh.Points.data() : this->In.Out.CornerPoints.data())
       : nullptr;

@@ -13,6 +13,7 @@
 
 #include "BackFaceCones.h"
 #include "Rasterizer.h"
+#include "vtkPhongAdaptiveRefinement.h"
 #include "vtkPhongBlockLights.h"
 #include "vtkPhongMeshCache.h"
 #include "vtkPhongPassShading.h"
@@ -126,12 +127,12 @@ struct DrawBuffers
   std::vector<Triangle> Triangles;
   std::vector<Vec3> FaceColors;
   std::vector<std::uint8_t> SkipBlocks;
-  std::vector<std::uint8_t> Needed; ///< faces (flat) or points (Gouraud) a drawn triangle uses
-  std::vector<std::uint8_t> TriangleOK,
-    FaceOK;                     ///< ADAPTIVE: within the tolerance (per triangle, per face)
-  BlockLights Lights;           ///< PHONG: the lights of each block's fragments
-  SurfaceEdges Edges;           ///< EdgeVisibility: the widened triangles' edges
-  std::vector<float> FaceAlpha; ///< translucent colours, flat: each face's opacity
+  std::vector<std::uint8_t> Needed;     ///< faces (flat) or points (Gouraud) a drawn triangle uses
+  std::vector<std::uint8_t> TriangleOK; ///< ADAPTIVE: per triangle, an AdaptiveState
+  AdaptiveRefinement Refined;           ///< ADAPTIVE: the refined triangles' parts
+  BlockLights Lights;                   ///< PHONG: the lights of each block's fragments
+  SurfaceEdges Edges;                   ///< EdgeVisibility: the widened triangles' edges
+  std::vector<float> FaceAlpha;         ///< translucent colours, flat: each face's opacity
 };
 
 template <typename F>
@@ -172,9 +173,14 @@ struct ActorDraw
   /// In.FaceAlpha when flat), not its colour.
   bool AlphaPass = false;
   float AlphaScale = 1.f; ///< the alpha pass: the actor's opacity
+  /// ADAPTIVE: parts of triangles covering at least this many pixels are decided on their own
+  /// (0: whole triangles only), in a viewport of this size.
+  double AdaptivePartPixels = 0;
+  int ViewportWidth = 0, ViewportHeight = 0;
   bool FaceIsTriangle() const
   {
-    return this->TriangleNormals || this->LightsCulled || this->EdgesOn;
+    return this->TriangleNormals || this->LightsCulled || this->EdgesOn ||
+      this->Mode == ADAPTIVE; // ADAPTIVE decides per triangle
   }
   /// Leaves out of each block the lights that cannot reach it (call after Cull()).
   void CullLights(vtkDataArray* pointNormals);
@@ -227,7 +233,14 @@ struct ActorDraw
   void LightVertices(vtkDataArray* pointNormals);
   void LightFaces();
   void Decide(double tolerance, vtkPhongSoftwareRenderer::Report& report);
-  double InterpolatedShare(double tolerance) const;
+  /// ADAPTIVE's sample (vtkPhongAdaptiveDecision.cxx): the share of the drawn area that would
+  /// be interpolated, that area (pixels, hidden parts included), and per drawn triangle the
+  /// bound evaluations and the interpolated parts (three lit corners each) a decision takes.
+  struct AdaptiveSample
+  {
+    double Share = 0, AreaPixels = 0, BoundsPerTriangle = 0, PartsPerTriangle = 0;
+  };
+  AdaptiveSample SampleDecision(double tolerance) const;
   PassShader Shader() const;
 };
 

@@ -14,6 +14,7 @@
 
 #include "PhongLighting.h"
 #include "Rasterizer.h"
+#include "vtkPhongAdaptiveRefinement.h"
 #include "vtkPhongSurfaceEdges.h"
 
 #include <tbb/enumerable_thread_specific.h>
@@ -231,12 +232,30 @@ struct PassShader
   /// Per-pixel light evaluations whose specular term is not computed (the fragment's side has
   /// ks = 0), counted per thread; set only when a side has ks = 0.
   Counts* SkippedSpecular = nullptr;
-  /// ADAPTIVE: per face, 1 where Gouraud's interpolated colours are within the tolerance.
+  /// ADAPTIVE: per triangle (a fragment's Face), its AdaptiveState; the refined triangles'
+  /// parts, and the draw's triangles (the order of their vertices is the parts').
   const std::uint8_t* Interpolated = nullptr;
+  const AdaptiveRefinement* Refined = nullptr;
+  const raster::Triangle* AdaptiveTriangles = nullptr;
   /// ADAPTIVE: fragments drawn interpolated and per pixel, counted per thread (a shared atomic
   /// per batch bounced its cache line between the cores: ~1 ms a frame at 1080p).
   using PixelCounts = tbb::enumerable_thread_specific<std::array<std::size_t, 2>>;
   PixelCounts* AdaptivePixels = nullptr;
+
+  /// ADAPTIVE: the fragment's interpolated colour when its triangle, or its part of it, is
+  /// within the tolerance; false when it is shaded per pixel.
+  bool AdaptiveColor(const Fragment& f, Vec3& color) const
+  {
+    const std::size_t t = static_cast<std::size_t>(f.Face);
+    const std::uint8_t state = this->Interpolated[t];
+    if (state == AdaptiveInterpolated)
+    {
+      color = this->Interpolate(f);
+      return true;
+    }
+    return state == AdaptiveRefined &&
+      this->Refined->Color(t, f, this->AdaptiveTriangles[t], color);
+  }
 
   Vec3 Interpolate(const Fragment& f) const
   {
@@ -264,9 +283,10 @@ struct PassShader
     std::size_t skipped = 0;
     for (int j = 0; j < count; ++j)
     {
-      if (this->Mode == ADAPTIVE && this->Interpolated[static_cast<std::size_t>(f[j].Face)])
+      Vec3 interpolated;
+      if (this->Mode == ADAPTIVE && this->AdaptiveColor(f[j], interpolated))
       {
-        continue; // Gouraud's colours: no evaluation here
+        continue; // interpolated colours: no evaluation here
       }
       const phong::Material<float>& side =
         f[j].Front ? this->Lighting->Front : this->Lighting->Back;
@@ -289,6 +309,11 @@ struct PassShader
     {
       this->CountSkippedSpecular(f, count);
     }
+    if (this->Mode == ADAPTIVE && !this->AlphaOnly && !this->Edges)
+    {
+      this->ShadeAdaptive(f, count, colors); // (its per-pixel fragments through PHONG's path)
+      return;
+    }
     if (this->AlphaOnly || this->Edges || this->SceneOfBlock)
     {
       // One fragment at a time through operator() (opacities, edges, the block's lights, in
@@ -305,11 +330,6 @@ struct PassShader
       {
         this->CulledLightEvaluations->local() += culled;
       }
-      return;
-    }
-    if (this->Mode == ADAPTIVE)
-    {
-      this->ShadeAdaptive(f, count, colors);
       return;
     }
     if (this->Mode != PHONG || !this->Lighting->FrontHeadlight)
@@ -340,11 +360,7 @@ struct PassShader
     int n = 0;
     for (int j = 0; j < count; ++j)
     {
-      if (this->Interpolated[static_cast<std::size_t>(f[j].Face)])
-      {
-        colors[j] = this->Interpolate(f[j]);
-      }
-      else
+      if (!this->AdaptiveColor(f[j], colors[j]))
       {
         perPixel[n] = f[j];
         where[n++] = j;
@@ -495,10 +511,13 @@ struct PassShader
       case GOURAUD:
         return this->Interpolate(f);
       case ADAPTIVE:
-        if (this->Interpolated[static_cast<std::size_t>(f.Face)])
+      {
+        Vec3 interpolated;
+        if (this->AdaptiveColor(f, interpolated))
         {
-          return this->Interpolate(f);
+          return interpolated;
         }
+      }
         [[fallthrough]];
       default:
         if (this->Edges)

@@ -190,6 +190,9 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   {
     draw.TriangleNormals = mesh.TriangleNormals().data();
   }
+  draw.AdaptivePartPixels = settings.AdaptiveMinPartPixels;
+  draw.ViewportWidth = this->Target->Width;
+  draw.ViewportHeight = this->Target->Height;
   draw.EdgesOn = choice.Edges;
   draw.AlphaPass = this->AlphaPass;
   draw.AlphaScale = this->AlphaScale;
@@ -205,7 +208,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   {
     draw.Mode = PHONG;
   }
-  if (settings.CullLights) // (after ADAPTIVE's choice: PHONG culls, ADAPTIVE does not)
+  if (settings.CullLights) // (after ADAPTIVE's choice: PHONG and ADAPTIVE cull)
   {
     draw.CullLights(choice.PointNormals);
   }
@@ -213,18 +216,30 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
 }
 
 /// ADAPTIVE decides only where it can pay: not with many triangles per pixel, nor where a
-/// sample finds too little of the screen area within the tolerance (then per pixel).
+/// sample finds too little of the screen area within the tolerance, nor where it predicts that
+/// deciding costs more than interpolating saves (then per pixel). The prediction counts work in
+/// per-pixel shadings (deterministic: the same scene decides the same way on any machine).
 bool vtkPhongSoftwareRenderer::Internals::AdaptiveFallsBack(
   const ActorDraw& draw, std::size_t drawn, const Settings& settings, Report& report)
 {
-  const bool dense = double(drawn) > settings.AdaptiveMaxTrianglesPerPixel *
-      double(this->Target->Width) * double(this->Target->Height);
+  const double pixels = double(this->Target->Width) * double(this->Target->Height);
+  const bool dense = double(drawn) > settings.AdaptiveMaxTrianglesPerPixel * pixels;
   bool sparse = false;
   if (!dense && draw.Shared && settings.AdaptiveMinInterpolatedShare > 0)
   {
     const auto s0 = Clock::now();
-    sparse =
-      draw.InterpolatedShare(settings.AdaptiveTolerance) < settings.AdaptiveMinInterpolatedShare;
+    const ActorDraw::AdaptiveSample sample = draw.SampleDecision(settings.AdaptiveTolerance);
+    // In per-pixel shadings of the same lights (fitted to BenchAdaptive, two lights, 67 ns a
+    // shading): a bound evaluation ≈ 6; an interpolated part ≈ 16 (its three corners lit and
+    // its node ≈ 8 at decision time, the descent of its pixels ≈ 8 more); an interpolated whole
+    // triangle ≈ half a point lit.
+    constexpr double BoundInShadings = 6.0, PartInShadings = 16.0;
+    const double cost = double(drawn) *
+      (BoundInShadings * sample.BoundsPerTriangle + PartInShadings * sample.PartsPerTriangle +
+        0.5 * sample.Share);
+    const double saving = sample.Share * std::min(sample.AreaPixels, pixels);
+    sparse = sample.Share < settings.AdaptiveMinInterpolatedShare ||
+      saving < settings.AdaptiveMinSavingOverCost * cost;
     report.AdaptiveDecisionMs +=
       std::chrono::duration<double, std::milli>(Clock::now() - s0).count();
   }

@@ -15,9 +15,11 @@
  * - FLAT: one evaluation per face (centroid, face normal);
  * - GOURAUD: true Gouraud, evaluated per vertex, colour interpolated;
  * - PHONG: position and normal interpolated, evaluated per pixel;
- * - ADAPTIVE: per face, GOURAUD where a conservative bound (vtkPhongAdaptiveBound.h,
- *   docs/adaptive-shading.md) guarantees |Gouraud − Phong| ≤ AdaptiveTolerance at every point,
- *   PHONG elsewhere (and everywhere for actors with scalar colours).
+ * - ADAPTIVE: per triangle, GOURAUD where a conservative bound (vtkPhongAdaptiveBound.h,
+ *   docs/adaptive-shading.md) guarantees |Gouraud − Phong| ≤ AdaptiveTolerance at every point;
+ *   a triangle it rejects is split into parts decided alike, whose corners are lit by Phong's
+ *   per-pixel function and interpolated (vtkPhongAdaptiveRefinement.h); PHONG elsewhere (and
+ *   everywhere for actors with scalar colours).
  * VTK's OpenGL2 lights "Gouraud" properties (vtkProperty's default) per fragment, so with
  * VTKCompatible they are drawn as PHONG, as VTK draws them; true per-vertex Gouraud is the
  * textbook equation's (VTKCompatible off) or ShadingOverride = GOURAUD's.
@@ -54,8 +56,8 @@ public:
     FLAT = 0,
     GOURAUD = 1,
     PHONG = 2,
-    ADAPTIVE = 3 ///< per face Gouraud where a derived bound keeps |Gouraud − Phong| ≤
-                 ///< AdaptiveTolerance, else PHONG
+    ADAPTIVE = 3 ///< interpolated where a derived bound keeps |Gouraud − Phong| ≤
+                 ///< AdaptiveTolerance (per triangle, or per part of one), else PHONG
   };
 
   struct Settings
@@ -79,11 +81,19 @@ public:
     /// (its triangles cover a few pixels each, and Gouraud's vertex lighting would cost more
     /// than it saves). Either choice is within the tolerance; this only trades time.
     double AdaptiveMaxTrianglesPerPixel = 0.125;
-    /// ADAPTIVE decides per triangle only where that can pay: when a sample (≤ ~1K triangles,
-    /// weighted by their projected areas) finds less than this share of the draw's screen area
-    /// within the tolerance, the draw is per pixel without deciding (a decision costs about as
-    /// much as shading half the pixels it could spare). Either choice is within the tolerance.
-    double AdaptiveMinInterpolatedShare = 0.5;
+    /// ADAPTIVE decides only where that can pay: a sample (≤ ~1K triangles, weighted by their
+    /// projected areas) estimates the share of the draw's screen area that would be
+    /// interpolated and the work a decision takes (bound evaluations, interpolated parts), in
+    /// per-pixel shadings, so the choice is the same on every machine. The draw is per pixel
+    /// without deciding when that share is below AdaptiveMinInterpolatedShare, or when the
+    /// shadings saved would be below AdaptiveMinSavingOverCost × the decision's. ≤ 0: no
+    /// sample, always decide. Either choice is within the tolerance; these only trade time.
+    double AdaptiveMinInterpolatedShare = 0.2;
+    double AdaptiveMinSavingOverCost = 1.5;
+    /// ADAPTIVE below the triangle: a rejected triangle is split into four parts, decided on
+    /// their own, and rejected parts again, while each part covers at least this many pixels
+    /// (vtkPhongAdaptiveRefinement.h). ≤ 0: whole triangles only.
+    double AdaptiveMinPartPixels = 32;
     /// PHONG: leave out of each block of 64 triangles the lights that provably add nothing to
     /// it (spot cone missed, facing away, zero colour); the image is the same bit for bit.
     bool CullLights = true;
@@ -129,9 +139,11 @@ public:
     /// mesh was unchanged since the last render (the cache is kept while its MTime holds).
     double PrepareMs = 0;
     /// ADAPTIVE: triangles (of drawn blocks) found within the tolerance and drawn with Gouraud's
-    /// colours, and the others (per pixel); fragments shaded each way; time of the decision
-    /// (part of SetupMs).
+    /// colours, those drawn per pixel, and those split into parts (the parts within the
+    /// tolerance, drawn interpolated, in AdaptiveInterpolatedParts); fragments shaded each way
+    /// (interpolated, per pixel); time of the decision (part of SetupMs).
     std::size_t AdaptiveGouraudTriangles = 0, AdaptivePhongTriangles = 0;
+    std::size_t AdaptiveRefinedTriangles = 0, AdaptiveInterpolatedParts = 0;
     std::size_t AdaptiveGouraudPixels = 0, AdaptivePhongPixels = 0;
     double AdaptiveDecisionMs = 0;
     /// The caches after the frame: polydata with a mesh cache, the bytes kept (meshes and

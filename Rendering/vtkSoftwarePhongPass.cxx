@@ -202,6 +202,8 @@ void vtkSoftwarePhongPass::RenderInternal(const vtkRenderState* s)
   settings.CullLights = this->CullLights != 0;
   settings.ShadingOverride = this->ShadingOverride;
   settings.AdaptiveTolerance = this->AdaptiveTolerance;
+  settings.AdaptiveMinPartPixels = this->AdaptiveMinPartPixels;
+  settings.AdaptiveMinSavingOverCost = this->AdaptiveMinSavingOverCost;
   settings.CacheLimitBytes = static_cast<std::size_t>(this->CacheMemoryLimit) << 20;
   const auto start = std::chrono::steady_clock::now();
   const vtkPhongSoftwareRenderer::Report report = in.Software.Render(ren, width, height, settings);
@@ -245,6 +247,10 @@ void vtkSoftwarePhongPass::vtkInternals::KeepStatistics(
   pass.LastNumberOfAdaptiveGouraudTriangles =
     static_cast<vtkIdType>(report.AdaptiveGouraudTriangles);
   pass.LastNumberOfAdaptivePhongTriangles = static_cast<vtkIdType>(report.AdaptivePhongTriangles);
+  pass.LastNumberOfAdaptiveRefinedTriangles =
+    static_cast<vtkIdType>(report.AdaptiveRefinedTriangles);
+  pass.LastNumberOfAdaptiveInterpolatedParts =
+    static_cast<vtkIdType>(report.AdaptiveInterpolatedParts);
   pass.LastNumberOfAdaptiveGouraudPixels = static_cast<vtkIdType>(report.AdaptiveGouraudPixels);
   pass.LastNumberOfAdaptivePhongPixels = static_cast<vtkIdType>(report.AdaptivePhongPixels);
   pass.LastAdaptiveDecisionTime = report.AdaptiveDecisionMs;
@@ -487,11 +493,15 @@ std::string vtkSoftwarePhongPass::GetLastStatistics() const
     << " fragments shaded, " << this->LastNumberOfCulledLightEvaluations
     << " light evaluations left out (lights that cannot reach a block), "
     << this->LastNumberOfSkippedSpecularTerms << " specular terms (ks = 0)";
-  if (this->LastNumberOfAdaptiveGouraudTriangles + this->LastNumberOfAdaptivePhongTriangles > 0)
+  if (this->LastNumberOfAdaptiveGouraudTriangles + this->LastNumberOfAdaptivePhongTriangles +
+      this->LastNumberOfAdaptiveRefinedTriangles >
+    0)
   {
     s << " (adaptive: " << this->LastNumberOfAdaptiveGouraudPixels << " interpolated, "
       << this->LastNumberOfAdaptivePhongPixels << " per pixel; "
       << this->LastNumberOfAdaptiveGouraudTriangles << " triangles within the tolerance, "
+      << this->LastNumberOfAdaptiveRefinedTriangles << " split into parts ("
+      << this->LastNumberOfAdaptiveInterpolatedParts << " parts within it), "
       << this->LastNumberOfAdaptivePhongTriangles << " not)";
   }
   s << "; " << this->LastNumberOfSegments << " segments, " << this->LastNumberOfPoints
@@ -529,11 +539,19 @@ void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastNumberOfPropsDrawnByVTK: " << this->LastNumberOfPropsDrawnByVTK << "\n";
   os << indent << "LastVTKDrawTime: " << this->LastVTKDrawTime << " ms\n";
   os << indent << "AdaptiveTolerance: " << this->AdaptiveTolerance << "\n";
+  os << indent << "AdaptiveMinPartPixels: " << this->AdaptiveMinPartPixels << "\n";
+  os << indent << "AdaptiveMinSavingOverCost: " << this->AdaptiveMinSavingOverCost << "\n";
   os << indent << "CacheMemoryLimit: " << this->CacheMemoryLimit << " MiB\n";
   os << indent
      << "LastNumberOfAdaptiveGouraudTriangles: " << this->LastNumberOfAdaptiveGouraudTriangles
      << "\n";
   os << indent << "LastNumberOfAdaptivePhongTriangles: " << this->LastNumberOfAdaptivePhongTriangles
+     << "\n";
+  os << indent
+     << "LastNumberOfAdaptiveRefinedTriangles: " << this->LastNumberOfAdaptiveRefinedTriangles
+     << "\n";
+  os << indent
+     << "LastNumberOfAdaptiveInterpolatedParts: " << this->LastNumberOfAdaptiveInterpolatedParts
      << "\n";
   os << indent << "LastNumberOfAdaptiveGouraudPixels: " << this->LastNumberOfAdaptiveGouraudPixels
      << "\n";

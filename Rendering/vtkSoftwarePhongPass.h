@@ -111,8 +111,10 @@ public:
   /// VTKCompatible, Gouraud is per pixel, as in VTK). ADAPTIVE (3): each face is drawn with
   /// Gouraud's interpolated vertex colours where a conservative, derived bound guarantees
   /// |Gouraud − Phong| ≤ AdaptiveTolerance at every point of it (for whichever equation
-  /// VTKCompatible selects), and per pixel elsewhere: see docs/adaptive-shading.md. Actors with
-  /// scalar colours are drawn per pixel. The default value is FROM_PROPERTY.
+  /// VTKCompatible selects); a triangle it rejects is split into parts decided alike (their
+  /// corners lit by the per-pixel function, then interpolated), the rest per pixel: see
+  /// docs/adaptive-shading.md. Actors with scalar colours are drawn per pixel. The default
+  /// value is FROM_PROPERTY.
   vtkSetClampMacro(ShadingOverride, int, FROM_PROPERTY, ADAPTIVE);
   vtkGetMacro(ShadingOverride, int);
   ///@}
@@ -126,11 +128,29 @@ public:
   ///@}
 
   ///@{
-  /// ADAPTIVE's choices in the last render: triangles (of drawn blocks) and fragments drawn with
-  /// Gouraud's colours and per pixel, and the decision's time in milliseconds (part of
-  /// LastCPUTime).
+  /// ADAPTIVE's parts: a triangle the bound rejects is split while each part covers at least
+  /// this many pixels; ≤ 0 decides whole triangles only. The default value is 32.
+  vtkSetMacro(AdaptiveMinPartPixels, double);
+  vtkGetMacro(AdaptiveMinPartPixels, double);
+  ///@}
+
+  ///@{
+  /// ADAPTIVE decides an actor only where a sample predicts that interpolating saves at least
+  /// this many times the decision's work (docs/adaptive-shading.md, "Cost"); else it is drawn
+  /// per pixel. 0 decides wherever the sample finds enough to interpolate. The default value
+  /// is 1.5.
+  vtkSetMacro(AdaptiveMinSavingOverCost, double);
+  vtkGetMacro(AdaptiveMinSavingOverCost, double);
+  ///@}
+
+  ///@{
+  /// ADAPTIVE's choices in the last render: triangles (of drawn blocks) drawn with Gouraud's
+  /// colours, per pixel, and split into parts (and the parts interpolated); fragments
+  /// interpolated and per pixel; the decision's time in milliseconds (part of LastCPUTime).
   vtkGetMacro(LastNumberOfAdaptiveGouraudTriangles, vtkIdType);
   vtkGetMacro(LastNumberOfAdaptivePhongTriangles, vtkIdType);
+  vtkGetMacro(LastNumberOfAdaptiveRefinedTriangles, vtkIdType);
+  vtkGetMacro(LastNumberOfAdaptiveInterpolatedParts, vtkIdType);
   vtkGetMacro(LastNumberOfAdaptiveGouraudPixels, vtkIdType);
   vtkGetMacro(LastNumberOfAdaptivePhongPixels, vtkIdType);
   vtkGetMacro(LastAdaptiveDecisionTime, double);
@@ -233,7 +253,10 @@ protected:
   int LastNumberOfTranslucentLayers = 0;
   vtkIdType LastNumberOfCulledLightEvaluations = 0, LastNumberOfSkippedSpecularTerms = 0;
   double AdaptiveTolerance = 0.5 / 255.0;
+  double AdaptiveMinPartPixels = 32;
+  double AdaptiveMinSavingOverCost = 1.5;
   vtkIdType LastNumberOfAdaptiveGouraudTriangles = 0, LastNumberOfAdaptivePhongTriangles = 0;
+  vtkIdType LastNumberOfAdaptiveRefinedTriangles = 0, LastNumberOfAdaptiveInterpolatedParts = 0;
   vtkIdType LastNumberOfAdaptiveGouraudPixels = 0, LastNumberOfAdaptivePhongPixels = 0;
   double LastAdaptiveDecisionTime = 0.0;
   vtkIdType CacheMemoryLimit = 1024;

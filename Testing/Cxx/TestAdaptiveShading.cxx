@@ -46,10 +46,13 @@ struct Result
 };
 
 Result Draw(vtkRenderer* renderer, int shading, double tolerance, bool vtkCompatible, bool blinn,
-  bool decideEverywhere = true)
+  bool decideEverywhere = true, double partPixels = 32,
+  double savingOverCost = Renderer::Settings().AdaptiveMinSavingOverCost)
 {
   Renderer software;
   Renderer::Settings s;
+  s.AdaptiveMinPartPixels = partPixels;
+  s.AdaptiveMinSavingOverCost = savingOverCost;
   s.ShadingOverride = shading;
   s.AdaptiveTolerance = tolerance;
   s.VTKCompatible = vtkCompatible;
@@ -177,16 +180,19 @@ struct RandomScene
 TEST(AdaptiveShading, WithinToleranceOfPhongOverRandomScenes)
 {
   std::mt19937 rng(20261215);
-  std::size_t gouraud = 0, phong = 0, gouraudPixels = 0, phongPixels = 0;
+  std::size_t gouraud = 0, phong = 0, gouraudPixels = 0, phongPixels = 0, refined = 0, parts = 0;
   double worst = 0; // largest |ADAPTIVE − PHONG| / tolerance seen
+  double decisionMs = 0;
   for (int i = 0; i < 60; ++i)
   {
     const double tolerance = (i % 3 == 2 ? 4.0 : 0.5) / 255.0; // the default, and a looser one
     RandomScene scene(rng);
     const Result p =
       Draw(scene.Renderer, Renderer::PHONG, tolerance, scene.VTKCompatible, scene.Blinn);
-    const Result a =
-      Draw(scene.Renderer, Renderer::ADAPTIVE, tolerance, scene.VTKCompatible, scene.Blinn);
+    // Parts down to a pixel or two on every other scene (at 200x160 few triangles are large
+    // enough for the default's 32 pixels a part): the guarantee holds however deep they go.
+    const Result a = Draw(scene.Renderer, Renderer::ADAPTIVE, tolerance, scene.VTKCompatible,
+      scene.Blinn, true, i % 2 ? 1.0 : 32.0);
     ASSERT_EQ(p.Depth, a.Depth) << scene.Describe;
     const double difference = MaxDifference(a, p);
     EXPECT_LE(difference, tolerance) << scene.Describe;
@@ -194,17 +200,22 @@ TEST(AdaptiveShading, WithinToleranceOfPhongOverRandomScenes)
     gouraud += a.Report.AdaptiveGouraudTriangles;
     phong += a.Report.AdaptivePhongTriangles;
     gouraudPixels += a.Report.AdaptiveGouraudPixels;
+    refined += a.Report.AdaptiveRefinedTriangles;
+    parts += a.Report.AdaptiveInterpolatedParts;
+    decisionMs += a.Report.AdaptiveDecisionMs;
     phongPixels += a.Report.AdaptivePhongPixels;
     // Shaded fragments (the visible ones) are at most the rasterised ones (depth-test passes).
     EXPECT_LE(a.Report.AdaptiveGouraudPixels + a.Report.AdaptivePhongPixels, a.Report.Fragments)
       << scene.Describe;
   }
-  std::printf("random scenes: %zu triangles interpolated, %zu per pixel; %zu pixels interpolated, "
-              "%zu per pixel; "
+  std::printf("random scenes: %zu triangles interpolated, %zu per pixel, %zu split into parts "
+              "(%zu parts interpolated); %zu pixels interpolated, %zu per pixel; decision %.1f ms; "
               "largest |ADAPTIVE - PHONG| = %.3f x tolerance\n",
-    gouraud, phong, gouraudPixels, phongPixels, worst);
+    gouraud, phong, refined, parts, gouraudPixels, phongPixels, decisionMs, worst);
   EXPECT_GT(gouraud, 0u); // not vacuous
   EXPECT_GT(phong, 0u);
+  EXPECT_GT(refined, 0u);
+  EXPECT_GT(parts, refined);
   EXPECT_GT(gouraudPixels, 0u);
 }
 
@@ -249,13 +260,26 @@ TEST(AdaptiveShading, DenseMeshSkipsTheDecision)
 /// bit for bit; a finer diffuse one is decided, and partly interpolated.
 TEST(AdaptiveShading, ASampleDecidesWhetherToDecide)
 {
-  for (bool shiny : { true, false })
+  // A shiny coarse sphere at a tolerance nothing but per-pixel shading meets (the sample's share
+  // is too small: PHONG bit for bit); the same at 2/255, whose triangles the bound rejects whole
+  // but whose parts it accepts, decided when the predicted saving need not exceed the cost; a
+  // dull finer one at 8/255, mostly whole triangles. Whatever is chosen is within the tolerance.
+  struct Case
+  {
+    bool Shiny;
+    double Tolerance;
+    double SavingOverCost;
+    bool Decides;
+  };
+  const double byDefault = Renderer::Settings().AdaptiveMinSavingOverCost;
+  for (const Case& c : { Case{ true, 0.01 / 255, 0.0, false }, Case{ true, 2.0 / 255, 0.0, true },
+         Case{ true, 2.0 / 255, byDefault, false }, Case{ false, 8.0 / 255, 0.0, true } })
   {
     vtkNew<vtkRenderer> renderer;
-    const double c[3] = { 0, 0, 0 };
-    vtkSmartPointer<vtkActor> actor = SphereActor(shiny ? 24 : 56, shiny ? 12 : 28, c, 1.0);
-    const double tolerance = (shiny ? 2.0 : 8.0) / 255;
-    actor->GetProperty()->SetSpecular(shiny ? 0.6 : 0.0);
+    const double centre[3] = { 0, 0, 0 };
+    vtkSmartPointer<vtkActor> actor =
+      SphereActor(c.Shiny ? 24 : 56, c.Shiny ? 12 : 28, centre, 1.0);
+    actor->GetProperty()->SetSpecular(c.Shiny ? 0.6 : 0.0);
     actor->GetProperty()->SetSpecularPower(40);
     renderer->AddActor(actor);
     renderer->GetActiveCamera()->SetPosition(0, 0, 4);
@@ -264,19 +288,31 @@ TEST(AdaptiveShading, ASampleDecidesWhetherToDecide)
     light->SetLightTypeToSceneLight();
     light->SetPosition(1, 1, 3);
     renderer->AddLight(light);
-    const Result p = Draw(renderer, Renderer::PHONG, tolerance, true, false, false);
-    const Result a = Draw(renderer, Renderer::ADAPTIVE, tolerance, true, false, false);
-    EXPECT_GT(a.Report.AdaptiveDecisionMs, 0.0) << "the sample ran";
-    EXPECT_LE(MaxDifference(a, p), tolerance);
-    if (shiny)
+    const Result p = Draw(renderer, Renderer::PHONG, c.Tolerance, true, false, false);
+    const Result a =
+      Draw(renderer, Renderer::ADAPTIVE, c.Tolerance, true, false, false, 32, c.SavingOverCost);
+    const std::string what = (c.Shiny ? "shiny, tolerance " : "dull, tolerance ") +
+      std::to_string(255 * c.Tolerance) + "/255, saving over cost " +
+      std::to_string(c.SavingOverCost);
+    EXPECT_GT(a.Report.AdaptiveDecisionMs, 0.0) << "the sample ran: " << what;
+    EXPECT_LE(MaxDifference(a, p), c.Tolerance) << what;
+    if (!c.Decides) // (at 200x160 the shiny sphere's parts cover too few pixels to pay)
     {
-      EXPECT_EQ(a.Report.AdaptiveGouraudTriangles, 0u);
-      EXPECT_EQ(0, std::memcmp(p.Color.data(), a.Color.data(), p.Color.size() * sizeof(float)));
+      EXPECT_EQ(a.Report.AdaptiveGouraudTriangles + a.Report.AdaptiveRefinedTriangles, 0u) << what;
+      EXPECT_EQ(0, std::memcmp(p.Color.data(), a.Color.data(), p.Color.size() * sizeof(float)))
+        << what;
+      continue;
+    }
+    // (at 200x160 the shiny sphere's triangles are small: parts of 32 pixels or more only)
+    EXPECT_GT(4 * a.Report.AdaptiveGouraudPixels, a.Report.AdaptivePhongPixels) << what;
+    if (c.Shiny)
+    {
+      EXPECT_GT(a.Report.AdaptiveRefinedTriangles, 0u) << what;
+      EXPECT_GT(a.Report.AdaptiveInterpolatedParts, a.Report.AdaptiveRefinedTriangles) << what;
     }
     else
     {
-      EXPECT_GT(a.Report.AdaptiveGouraudTriangles, 0u);
-      EXPECT_GT(a.Report.AdaptiveGouraudPixels, 0u);
+      EXPECT_GT(a.Report.AdaptiveGouraudTriangles, 0u) << what;
     }
   }
 }
@@ -359,6 +395,25 @@ TEST(AdaptiveShading, PassGettersInAWindow)
     0);
   EXPECT_GT(
     pass->GetLastNumberOfAdaptiveGouraudPixels() + pass->GetLastNumberOfAdaptivePhongPixels(), 0);
+  // A coarse shiny sphere filling the window at a loose tolerance: triangles split into parts,
+  // and none with parts off.
+  EXPECT_DOUBLE_EQ(pass->GetAdaptiveMinPartPixels(), 32.0);
+  renderer->RemoveAllViewProps();
+  auto coarse = SphereActor(24, 12, c, 1.0);
+  coarse->GetProperty()->SetSpecular(0.5);
+  coarse->GetProperty()->SetSpecularPower(20);
+  renderer->AddActor(coarse);
+  renderer->ResetCamera();
+  window->SetSize(800, 600);
+  pass->SetAdaptiveTolerance(4.0 / 255);
+  window->Render();
+  EXPECT_GT(pass->GetLastNumberOfAdaptiveRefinedTriangles(), 0);
+  EXPECT_GT(pass->GetLastNumberOfAdaptiveInterpolatedParts(),
+    pass->GetLastNumberOfAdaptiveRefinedTriangles());
+  pass->SetAdaptiveMinPartPixels(0);
+  window->Render();
+  EXPECT_EQ(pass->GetLastNumberOfAdaptiveRefinedTriangles(), 0);
+  EXPECT_EQ(pass->GetLastNumberOfAdaptiveInterpolatedParts(), 0);
   renderer->SetPass(nullptr);
 }
 
@@ -368,13 +423,13 @@ TEST(AdaptiveShading, PassGettersInAWindow)
 TEST(AdaptiveShading, SoftwareImageFilterShadingMode3)
 {
   vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(160);
-  sphere->SetPhiResolution(80);
+  sphere->SetThetaResolution(96); // ~9K triangles: large enough for a decision to pay
+  sphere->SetPhiResolution(48);
   auto image = [&](int mode, double tolerance)
   {
     vtkNew<vtkPhongSoftwareImageFilter> f;
     f->SetInputConnection(sphere->GetOutputPort());
-    f->SetWidth(640); // 25K triangles: under 1/8 per pixel, so the faces are decided
+    f->SetWidth(640);
     f->SetHeight(480);
     f->SetCameraPosition(0, -3, 1);
     f->SetCameraViewUp(0, 0, 1);

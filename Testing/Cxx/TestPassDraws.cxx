@@ -393,6 +393,7 @@ TEST_F(RenderTest, PassDraws_DepthPeelingBlendsSorted)
   vtkNew<vtkSoftwarePhongPass> adaptive;
   adaptive->SetShadingOverride(vtkSoftwarePhongPass::ADAPTIVE);
   adaptive->SetAdaptiveTolerance(8.0 / 255);
+  adaptive->SetAdaptiveMinSavingOverCost(0); // (small spheres: the prediction would say no)
   ExpectMatchesVTK(
     "depth peeling, adaptive", [](vtkRenderer* r) { DepthPeelingScene(r, 64); },
     vtkSoftwarePhongPass::ADAPTIVE, 0.1, 1.3, adaptive);
