@@ -12,8 +12,10 @@ target_link_libraries(BenchRender PRIVATE PhongShading::Rendering VTK::Rendering
 vtk_module_autoinit(TARGETS BenchRender MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 add_test(NAME benchmark.render.smoke COMMAND BenchRender --quick)
 
-# ADAPTIVE vs PHONG vs GOURAUD (the report's scene, ReportScene.cxx compiled in; window-less).
-add_executable(BenchAdaptive BenchAdaptive.cxx ${PROJECT_SOURCE_DIR}/Apps/Report/ReportScene.cxx)
+# ADAPTIVE vs PHONG vs GOURAUD per tolerance (the report's scene, ReportScene.cxx compiled in, a
+# 1M-triangle sphere and a coarse scene; window-less).
+add_executable(BenchAdaptive BenchAdaptive.cxx BenchAdaptiveScenes.cxx
+  ${PROJECT_SOURCE_DIR}/Apps/Report/ReportScene.cxx)
 target_include_directories(BenchAdaptive PRIVATE ${PROJECT_SOURCE_DIR}/Apps/Report)
 target_link_libraries(BenchAdaptive PRIVATE phongshade_truth PhongShading::Filters PhongShading::Rendering
   PhongShading::Core VTK::RenderingOpenGL2 VTK::FiltersSources VTK::FiltersGeneral VTK::FiltersCore
