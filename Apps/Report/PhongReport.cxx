@@ -13,10 +13,9 @@ namespace report
 {
 const char* CsvHeader()
 {
-  return "method,segments,triangles,width,height,preprocess_ms,render_ms,total_ms,rmse,max_abs,p99_"
-         "abs,"
-         "interior_rmse,highlight_peak_ratio,highlight_shift_px,edge_jump,edge_kink,coverage_"
-         "mismatch";
+  return "method,segments,triangles,width,height,preprocess_ms,render_ms,total_ms,rmse,max_abs,"
+         "p99_abs,interior_rmse,highlight_peak_ratio,highlight_shift_px,edge_jump,edge_kink,"
+         "coverage_mismatch,max_abs_to_phong";
 }
 
 std::string Usage()
@@ -43,7 +42,8 @@ std::string Usage()
   {
     os << " " << m.Name;
   }
-  os << "\n                  (default: all; with --textbook all but the vtk_ ones)\n"
+  os << "\n                  (default: all; with --textbook all but the vtk_ ones);\n"
+        "                  pass_adaptive's tolerance is 0.5/255, pass_adaptive_4's 4/255\n"
         "  --size WxH      window size (default 800x500)\n"
         "  --textbook      the textbook equation (ambient light, no VTK floors) for our methods "
         "and\n"

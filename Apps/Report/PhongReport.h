@@ -36,6 +36,19 @@ struct ReportRow
   ErrorFigures Error;
   bool FromHDR = false;
   std::string Statistics; ///< what the method left out (filter and pass rows)
+  double Tolerance = 0;   ///< adaptive's tolerance (MethodSpec::Tolerance), 0 for the others
+  /// max e against the pass's per-pixel Phong image of the same level (pass_phong's image), over
+  /// the pixels both cover: adaptive's guarantee, seen in the image (column max_abs_to_phong).
+  double MaxAbsToPhong = NAN;
+  long AdaptiveGouraudPixels = -1, AdaptivePhongPixels = -1; ///< adaptive's split, else -1
+  /// The share of adaptive's fragments drawn with Gouraud's colours; NaN for other methods.
+  double InterpolatedShare() const
+  {
+    const long all = this->AdaptiveGouraudPixels + this->AdaptivePhongPixels;
+    return this->AdaptiveGouraudPixels >= 0 && all > 0
+      ? static_cast<double>(this->AdaptiveGouraudPixels) / all
+      : NAN;
+  }
 };
 
 /// The exact CSV header.

@@ -68,7 +68,9 @@ const std::vector<MethodSpec>& AllMethods()
     { "pass_flat", MethodSpec::Pass, 0, 0 },
     { "pass_gouraud", MethodSpec::Pass, 1, 0 },
     { "pass_phong", MethodSpec::Pass, 2, 0 },
-    { "pass_adaptive", MethodSpec::Pass, 3, 0 }, // Gouraud where a bound allows, else Phong
+    // Gouraud where a bound keeps it within the tolerance of Phong, else per pixel.
+    { "pass_adaptive", MethodSpec::Pass, 3, 0, 0.5 / 255 },
+    { "pass_adaptive_4", MethodSpec::Pass, 3, 0, 4.0 / 255 },
     { "vtk_flat", MethodSpec::VTK, 0, 0 },
     { "vtk_phong", MethodSpec::VTK, 2, 0 },
     { "vtk_phong_msaa8", MethodSpec::VTK, 2, 8 },
@@ -293,6 +295,10 @@ void MethodRunner::Internals::RunPass(const MethodSpec& method, vtkPolyData* mes
   vtkNew<vtkSoftwarePhongPass> pass;
   pass->SetVTKCompatible(this->VTKEquation);
   pass->SetShadingOverride(method.Shading);
+  if (method.Shading == vtkSoftwarePhongPass::ADAPTIVE)
+  {
+    pass->SetAdaptiveTolerance(method.Tolerance);
+  }
   this->Lit(w, mesh, VTK_PHONG);
   w.Renderer->SetPass(pass);
   std::vector<double> t;
@@ -308,6 +314,11 @@ void MethodRunner::Internals::RunPass(const MethodSpec& method, vtkPolyData* mes
   this->FromPass(pass, run.Picture, nullptr);
   run.FromHDR = true;
   run.Statistics = pass->GetLastStatistics();
+  if (method.Shading == vtkSoftwarePhongPass::ADAPTIVE)
+  {
+    run.AdaptiveGouraudPixels = static_cast<long>(pass->GetLastNumberOfAdaptiveGouraudPixels());
+    run.AdaptivePhongPixels = static_cast<long>(pass->GetLastNumberOfAdaptivePhongPixels());
+  }
   this->Grab(w, run);
   w.Renderer->SetPass(nullptr);
 }

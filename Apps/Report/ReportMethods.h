@@ -20,7 +20,7 @@ namespace report
 {
 
 /// A method by its CSV name: filter_flat filter_gouraud pass_flat pass_gouraud pass_phong
-/// vtk_flat vtk_phong vtk_phong_msaa8.
+/// pass_adaptive pass_adaptive_4 vtk_flat vtk_phong vtk_phong_msaa8.
 struct MethodSpec
 {
   enum Kind
@@ -31,8 +31,11 @@ struct MethodSpec
   };
   std::string Name;
   Kind Type = Filter;
-  int Shading = 0; ///< 0 flat, 1 Gouraud, 2 Phong
+  int Shading = 0; ///< 0 flat, 1 Gouraud, 2 Phong, 3 adaptive (the pass only)
   int MultiSamples = 0;
+  /// Adaptive's tolerance on |Gouraud − Phong| (vtkSoftwarePhongPass::SetAdaptiveTolerance,
+  /// HDR units): 0.5/255 for pass_adaptive, 4/255 for pass_adaptive_4; 0 for other methods.
+  double Tolerance = 0;
   bool NeedsVTKEquation() const { return this->Type == VTK; }
 };
 
@@ -54,6 +57,8 @@ struct MethodRun
   std::vector<unsigned char> Rgb8;                       ///< the image as written to PNG
   bool FromHDR = false;   ///< unclamped float source (no 8-bit quantisation)
   std::string Statistics; ///< what the filter or the pass left out (GetLastStatistics())
+  /// Adaptive's split of the last frame's fragments (-1 for other methods).
+  long AdaptiveGouraudPixels = -1, AdaptivePhongPixels = -1;
 };
 
 /// The renderer, windows and timing shared by all runs of one report.

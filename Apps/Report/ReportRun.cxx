@@ -7,6 +7,7 @@
 #include "ReportFigures.h"
 #include "ReportMesh.h"
 #include "ReportMethods.h"
+#include "ReportOrders.h"
 #include "ReportScene.h"
 #include "ReportWriter.h"
 
@@ -133,13 +134,12 @@ public:
     , Tty(isatty(fileno(stdout)) != 0)
   {
   }
-  void Step(int k, int n, const std::string& method, int segments, double weight)
+  void Step(int k, int n, const std::string& method, const std::string& level, double weight)
   {
     const double elapsed = Seconds(this->Start);
     const double left = this->Done > 0 ? elapsed * (this->Total - this->Done) / this->Done : 0.0;
     std::cout << (this->Tty ? "\r\033[K" : "") << "[" << k << "/" << n << "] " << method << " at "
-              << segments << " segments, " << std::fixed << std::setprecision(1) << elapsed
-              << " s elapsed";
+              << level << ", " << std::fixed << std::setprecision(1) << elapsed << " s elapsed";
     if (this->Done > 0)
     {
       std::cout << ", about " << left << " s left";
@@ -218,6 +218,7 @@ struct Run
   Reference Ref;
   std::vector<ReportRow> Rows;
   std::map<std::string, std::vector<unsigned char>> Coarse; ///< images at the figure's level
+  Image Phong; ///< the pass's per-pixel Phong image of the level being swept
   int FigureLevel = 0;
   fs::path Staging;
   std::string Error;
@@ -226,6 +227,9 @@ struct Run
     : O(o)
   {
   }
+
+  /// "16 segments", or with a mesh file "25% of triangles".
+  std::string Name(int level) const { return LevelName(level, !this->O.Mesh.empty()); }
 
   vtkSmartPointer<vtkPolyData> Level(int segments) const
   {
@@ -252,7 +256,11 @@ struct Run
     row.TotalMs = r.PreprocessMs + r.RenderMs;
     row.FromHDR = r.FromHDR;
     row.Statistics = r.Statistics;
+    row.Tolerance = method.Tolerance;
+    row.AdaptiveGouraudPixels = r.AdaptiveGouraudPixels;
+    row.AdaptivePhongPixels = r.AdaptivePhongPixels;
     row.Error = compare(r.Picture, this->Ref.Picture, this->Ref.Info, edges.Edges, edges.Shows);
+    row.MaxAbsToPhong = compare(r.Picture, this->Phong, TruthInfo(), {}, nullptr).MaxAbs;
     this->Rows.push_back(row);
 
     const std::string name = method.Name + "_" + std::to_string(segments) + ".png";
@@ -267,7 +275,8 @@ struct Run
       v *= 255.0f;
     }
     if (!writeHeatmap(map, this->O.Width, this->O.Height, 16.0,
-          "|" + method.Name + " - truth|, " + std::to_string(segments) + " segments",
+          "|" + method.Name + " - " + (this->O.Mesh.empty() ? "truth" : "reference") + "|, " +
+            this->Name(segments),
           (this->Staging / "heatmaps" / name).string(), this->Error, "1/255"))
     {
       return false;
@@ -296,12 +305,14 @@ struct Run
     for (int s : this->O.Segments)
     {
       vtkSmartPointer<vtkPolyData> mesh = this->Level(s);
+      MethodRunner::PassImage phong = this->Runner->RenderPhong(mesh, false);
       const EdgeSet edges = BuildEdges(
         mesh, rays, [this](const double* w, double* p) { this->Runner->Project(w, p); },
-        this->Runner->RenderPhong(mesh, false).Depth);
+        phong.Depth);
+      this->Phong = std::move(phong.Picture);
       for (const MethodSpec& m : methods)
       {
-        progress.Step(++k, n, m.Name, s, 2e4 + 8.0 * s * s);
+        progress.Step(++k, n, m.Name, this->Name(s), 2e4 + 8.0 * s * s);
         if (!this->Row(m, mesh, s, edges))
         {
           return false;
@@ -318,10 +329,10 @@ struct Run
     for (const ReportRow& r : this->Rows)
     {
       Curve& curve = curves[r.Method];
-      curve.Name = r.Method;
+      curve.Name = MethodLabel(r.Method, r.Tolerance);
       curve.X.push_back(r.TotalMs);
       curve.Y.push_back(r.Error.Rmse);
-      curve.Labels.push_back(std::to_string(r.Segments));
+      curve.Labels.push_back(std::to_string(r.Segments) + (this->O.Mesh.empty() ? "" : "%"));
     }
     std::vector<Curve> list;
     for (const MethodSpec& m : AllMethods())
@@ -331,15 +342,19 @@ struct Run
         list.push_back(curves[m.Name]);
       }
     }
-    if (!writeLogLogPlot(list, "Error against run time (points: segments)",
-          "total time per frame (ms)", "RMSE against the truth (display units)",
+    const std::string points = this->O.Mesh.empty() ? "segments" : "% of triangles kept";
+    if (!writeLogLogPlot(list, "Error against run time (points: " + points + ")",
+          "total time per frame (ms)",
+          std::string("RMSE against the ") + (this->O.Mesh.empty() ? "truth" : "reference") +
+            " (display units)",
           (this->Staging / "error_vs_time.png").string(), 1000, 700, this->Error))
     {
       return false;
     }
     c.Figures.push_back("error_vs_time.png");
-    c.FigureCaptions.push_back(
-      "RMSE against total time (preprocess + render), log-log, one curve per method");
+    c.FigureCaptions.push_back("RMSE against total time (preprocess + render), log-log, one "
+                               "curve per method, each point labelled with its " +
+      points);
 
     std::vector<Panel> panels = { { this->O.Mesh.empty() ? "truth (ray-cast)"
                                                          : "reference (pass, full mesh)",
@@ -356,13 +371,14 @@ struct Run
     }
     if (panels.size() > 1)
     {
-      const std::string lvl = std::to_string(this->FigureLevel);
+      const std::string lvl = this->Name(this->FigureLevel);
       if (!writeSideBySide(panels, (this->Staging / "comparison.png").string(), this->Error))
       {
         return false;
       }
       c.Figures.push_back("comparison.png");
-      c.FigureCaptions.push_back("At " + lvl + " segments: truth | flat | Gouraud | Phong | VTK");
+      c.FigureCaptions.push_back("At " + lvl + ": " +
+        (this->O.Mesh.empty() ? "truth" : "reference") + " | flat | Gouraud | Phong | VTK");
       const int crop[4] = { this->O.Width / 8, this->O.Height / 4, this->O.Width / 4,
         this->O.Height / 2 };
       if (!writeSideBySide(
@@ -378,6 +394,43 @@ struct Run
     return true;
   }
 };
+
+/// What the markdown says about the run besides its rows.
+ReportContext Describe(Run& run)
+{
+  ReportContext c;
+  c.Scene = run.O.Mesh.empty()
+    ? run.Scene.Describe()
+    : "the mesh " + run.O.Mesh + " (" + std::to_string(run.MeshFile->GetNumberOfPolys()) +
+      " triangles), framed by its bounds, with the built-in "
+      "scene's lights and material";
+  c.Truth = run.O.Mesh.empty()
+    ? "the exact sphere and torus ray-cast at every pixel centre through the same camera (first "
+      "hit, exact normal; the torus quartic's smallest positive root, isolated by its "
+      "derivative's roots and polished), lit by the same equation in double."
+    : "no analytic surface exists for a mesh file: the reference is the software pass's per-pixel"
+      " Phong of the full mesh (so `pass_phong` at 100 % is the reference itself), and occlusion "
+      "contours are where its depth jumps.";
+  c.Equation = run.O.Textbook
+    ? "the textbook equation (phong::shade: ambient light Ia, Phong R·V) for our methods and the "
+      "truth. VTK's rows are left out: VTK computes its own equation, so their error would be "
+      "model difference, not discretisation."
+    : "VTK 9.2's OpenGL2 equation (phong::shadeVTK) for every method and for the truth, so each "
+      "error is discretisation, not a difference of models.";
+  c.LevelsMeaning = run.O.Mesh.empty()
+    ? "`segments` s: the sphere has 2s × s quads (vtkSphereSource theta 2s, phi s), the torus 2s "
+      "around the ring and s around the tube, each quad two triangles, with exact point normals "
+      "(as VTK's sources give them); the filter rows compute their own (OpenMesh, "
+      "angle-weighted)."
+    : "`segments` = the percentage of the mesh's triangles kept by vtkQuadricDecimation, with "
+      "angle-weighted normals (vtkOpenMeshNormals).";
+  c.Machine = std::to_string(std::thread::hardware_concurrency()) + " cores (" + CpuModel() +
+    "); OpenGL renderer:" + run.Runner->RendererString() + "; VTK " + vtkVersion::GetVTKVersion();
+  c.PercentLevels = !run.O.Mesh.empty();
+  c.Repetitions = run.O.Repetitions;
+  c.TruthMs = run.Ref.Ms;
+  return c;
+}
 }
 
 int RunReport(const Options& o)
@@ -434,59 +487,27 @@ int RunReport(const Options& o)
   {
     return fail(run.Error);
   }
-  ReportContext c;
-  c.Scene = o.Mesh.empty()
-    ? run.Scene.Describe()
-    : "the mesh " + o.Mesh + " (" + std::to_string(run.MeshFile->GetNumberOfPolys()) +
-      " triangles), framed by its bounds, with the built-in "
-      "scene's lights and material";
-  c.Truth = o.Mesh.empty() ? "the exact sphere and torus ray-cast at every pixel centre through "
-                             "the same camera (first hit, exact "
-                             "normal; the torus quartic's smallest positive root, isolated by its "
-                             "derivative's roots and polished), "
-                             "lit by the same equation in double."
-                           : "no analytic surface exists for a mesh file: the reference is the "
-                             "software pass's per-pixel Phong of "
-                             "the full mesh (so `pass_phong` at 100 % is the reference itself), "
-                             "and occlusion contours are where its "
-                             "depth jumps.";
-  c.Equation = o.Textbook ? "the textbook equation (phong::shade: ambient light Ia, Phong R·V) for "
-                            "our methods and the truth. VTK's "
-                            "rows are left out: VTK computes its own equation, so their error "
-                            "would be model difference, not "
-                            "discretisation."
-                          : "VTK 9.2's OpenGL2 equation (phong::shadeVTK) for every method and for "
-                            "the truth, so each error is "
-                            "discretisation, not a difference of models.";
-  c.LevelsMeaning = o.Mesh.empty() ? "`segments` s: the sphere has 2s × s quads (vtkSphereSource "
-                                     "theta 2s, phi s), the torus 2s around the ring "
-                                     "and s around the tube, each quad two triangles, with exact "
-                                     "point normals (as VTK's sources give them); "
-                                     "the filter rows compute their own (OpenMesh, angle-weighted)."
-                                   : "`segments` = the percentage of the mesh's triangles kept by "
-                                     "vtkQuadricDecimation, with angle-weighted "
-                                     "normals (vtkOpenMeshNormals).";
-  c.Machine = std::to_string(std::thread::hardware_concurrency()) + " cores (" + CpuModel() +
-    "); OpenGL renderer:" + run.Runner->RendererString() + "; VTK " + vtkVersion::GetVTKVersion();
-  c.Repetitions = o.Repetitions;
-  c.TruthMs = run.Ref.Ms;
+  ReportContext c = Describe(run);
   if (!run.Figures(c))
   {
     return fail(run.Error);
   }
   c.WallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   std::string error;
+  const std::vector<OrderFit> orders = FitOrders(run.Rows, c.PercentLevels);
   if (!WriteCsv(run.Rows, (run.Staging / "report.csv").string(), error) ||
+    !WriteOrdersCsv(orders, c.PercentLevels, (run.Staging / "convergence.csv").string(), error) ||
     !WriteMarkdown(run.Rows, c, (run.Staging / "report.md").string(), error) ||
     !Publish(run.Staging, out, error))
   {
     return fail(error);
   }
-  for (const std::string& line : ReadNumbers(run.Rows))
+  for (const std::string& line : ReadNumbers(run.Rows, c.PercentLevels))
   {
     std::cout << "  " << line << "\n";
   }
-  for (const std::string& line : LeftOut(run.Rows, false))
+  std::cout << "  " << OrdersLine(orders) << "\n";
+  for (const std::string& line : LeftOut(run.Rows, false, c.PercentLevels))
   {
     std::cout << "  " << line << "\n";
   }

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ReportWriter.h"
 
+#include "ReportMethods.h"
+#include "ReportOrders.h"
+
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -19,6 +22,11 @@ namespace phong
 {
 namespace report
 {
+std::string LevelName(int level, bool percent)
+{
+  return std::to_string(level) + (percent ? "% of triangles" : " segments");
+}
+
 namespace
 {
 std::string Num(double v, int digits = 4)
@@ -40,6 +48,20 @@ std::string In255(double v)
   return os.str();
 }
 
+/// A tolerance in 1/255 units as it was set: "0.5/255", "4/255".
+std::string Tolerance(double t)
+{
+  return Num(t * 255, 3) + "/255";
+}
+}
+
+std::string MethodLabel(const std::string& method, double tolerance)
+{
+  return tolerance > 0 ? method + " (" + Tolerance(tolerance) + ")" : method;
+}
+
+namespace
+{
 std::string Ms(double v)
 {
   std::ostringstream os;
@@ -69,7 +91,7 @@ const ReportRow* Find(const std::vector<ReportRow>& rows, const std::string& met
   return nullptr;
 }
 
-void CheapestFor(const std::vector<ReportRow>& rows, std::vector<std::string>& out)
+void CheapestFor(const std::vector<ReportRow>& rows, bool percent, std::vector<std::string>& out)
 {
   for (double target : { 4.0 / 255, 2.0 / 255, 1.0 / 255 })
   {
@@ -85,7 +107,7 @@ void CheapestFor(const std::vector<ReportRow>& rows, std::vector<std::string>& o
     os << "Interior RMSE ≤ " << In255(target) << ": ";
     if (best)
     {
-      os << "cheapest is `" << best->Method << "` at " << best->Segments << " segments ("
+      os << "cheapest is `" << best->Method << "` at " << LevelName(best->Segments, percent) << " ("
          << Ms(best->TotalMs) << " in all, interior RMSE " << In255(best->Error.InteriorRmse)
          << ").";
     }
@@ -98,7 +120,7 @@ void CheapestFor(const std::vector<ReportRow>& rows, std::vector<std::string>& o
 }
 
 void CoarsePhongAgainstFineGouraud(
-  const std::vector<ReportRow>& rows, std::vector<std::string>& out)
+  const std::vector<ReportRow>& rows, bool percent, std::vector<std::string>& out)
 {
   for (const auto& pair :
     { std::make_pair("pass_phong", "pass_gouraud"), std::make_pair("pass_phong", "filter_gouraud"),
@@ -121,17 +143,18 @@ void CoarsePhongAgainstFineGouraud(
     if (bestP)
     {
       std::ostringstream os;
-      os << "`" << bestP->Method << "` at " << bestP->Segments << " segments ("
+      os << "`" << bestP->Method << "` at " << LevelName(bestP->Segments, percent) << " ("
          << Ms(bestP->TotalMs) << ", RMSE " << In255(bestP->Error.Rmse)
          << ") is both cheaper and closer to the truth than `" << bestG->Method << "` at "
-         << bestG->Segments << " segments (" << Ms(bestG->TotalMs) << ", RMSE "
+         << LevelName(bestG->Segments, percent) << " (" << Ms(bestG->TotalMs) << ", RMSE "
          << In255(bestG->Error.Rmse) << ").";
       out.push_back(os.str());
     }
   }
 }
 
-void VTKAndHighlights(const std::vector<ReportRow>& rows, std::vector<std::string>& out)
+void VTKAndHighlights(
+  const std::vector<ReportRow>& rows, bool percent, std::vector<std::string>& out)
 {
   int coarsest = 1 << 30, finest = 0;
   for (const ReportRow& r : rows)
@@ -146,7 +169,7 @@ void VTKAndHighlights(const std::vector<ReportRow>& rows, std::vector<std::strin
     if (v)
     {
       std::ostringstream os;
-      os << "VTK's built-in lighting (`" << vtk << "`) at " << finest << " segments is "
+      os << "VTK's built-in lighting (`" << vtk << "`) at " << LevelName(finest, percent) << " is "
          << In255(v->Error.Rmse) << " RMSE / " << In255(v->Error.InteriorRmse)
          << " interior from the truth (the 8-bit floor is 1/510 per pixel, RMSE 0.29/255)";
       if (p)
@@ -163,7 +186,7 @@ void VTKAndHighlights(const std::vector<ReportRow>& rows, std::vector<std::strin
     const ReportRow* r = Find(rows, method, coarsest);
     if (r && std::isfinite(r->Error.HighlightPeakRatio))
     {
-      out.push_back("At " + std::to_string(coarsest) + " segments `" + method + "` reaches " +
+      out.push_back("At " + LevelName(coarsest, percent) + " `" + method + "` reaches " +
         Num(100 * r->Error.HighlightPeakRatio, 3) + "% of the truth's highlight peak" +
         " (shifted " + Num(r->Error.HighlightShiftPx, 3) + " px).");
     }
@@ -173,7 +196,7 @@ void VTKAndHighlights(const std::vector<ReportRow>& rows, std::vector<std::strin
     const ReportRow* r = Find(rows, method, coarsest);
     if (r && std::isfinite(r->Error.EdgeJump))
     {
-      out.push_back("Across the edges at " + std::to_string(coarsest) + " segments `" + method +
+      out.push_back("Across the edges at " + LevelName(coarsest, percent) + " `" + method +
         "` steps by " + In255(r->Error.EdgeJump) +
         " on average beyond the truth (edge_jump) and bends by " + In255(r->Error.EdgeKink) +
         " per pixel (edge_kink).");
@@ -183,46 +206,63 @@ void VTKAndHighlights(const std::vector<ReportRow>& rows, std::vector<std::strin
 }
 
 /// Where ADAPTIVE (Gouraud where its bound allows, else Phong) lands between the pass's Gouraud
-/// and Phong, in render time and RMSE, at the coarsest and the finest level.
-void AdaptiveBetween(const std::vector<ReportRow>& rows, std::vector<std::string>& out)
+/// and Phong at each tolerance, in render time and RMSE: at the coarsest level, at the level
+/// where it interpolates the largest share of its fragments, and at the finest.
+void AdaptiveBetween(
+  const std::vector<ReportRow>& rows, bool percent, std::vector<std::string>& out)
 {
-  int coarsest = 1 << 30, finest = 0;
-  for (const ReportRow& r : rows)
+  for (const char* method : { "pass_adaptive", "pass_adaptive_4" })
   {
-    coarsest = std::min(coarsest, r.Segments);
-    finest = std::max(finest, r.Segments);
-  }
-  std::ostringstream os;
-  for (int level : { coarsest, finest })
-  {
-    const ReportRow* a = Find(rows, "pass_adaptive", level);
-    const ReportRow* g = Find(rows, "pass_gouraud", level);
-    const ReportRow* p = Find(rows, "pass_phong", level);
-    if (!a || !g || !p)
+    std::vector<const ReportRow*> mine;
+    const ReportRow* most = nullptr;
+    for (const ReportRow& r : rows)
     {
-      return;
+      if (r.Method == method)
+      {
+        mine.push_back(&r);
+        most = !most || r.InterpolatedShare() > most->InterpolatedShare() ? &r : most;
+      }
     }
-    os << (level == coarsest ? "`pass_adaptive` (Gouraud where a derived bound keeps it within "
-                               "0.5/255 of Phong) at "
-                             : "; at ")
-       << level << " segments renders in " << Ms(a->RenderMs) << " (Gouraud " << Ms(g->RenderMs)
-       << ", Phong " << Ms(p->RenderMs) << ") with RMSE " << In255(a->Error.Rmse) << " (Gouraud "
-       << In255(g->Error.Rmse) << ", Phong " << In255(p->Error.Rmse) << ")";
-    if (level == finest)
+    if (mine.empty())
     {
-      os << ".";
+      continue;
+    }
+    std::sort(mine.begin(), mine.end(),
+      [](const ReportRow* a, const ReportRow* b) { return a->Segments < b->Segments; });
+    std::ostringstream os;
+    os << "`" << method << "` (Gouraud where a derived bound keeps it within "
+       << Tolerance(mine.front()->Tolerance) << " of Phong)";
+    int told = 0;
+    for (const ReportRow* a : mine)
+    {
+      const ReportRow* g = Find(rows, "pass_gouraud", a->Segments);
+      const ReportRow* p = Find(rows, "pass_phong", a->Segments);
+      if (!g || !p || (a != mine.front() && a != mine.back() && a != most))
+      {
+        continue;
+      }
+      const double share = a->InterpolatedShare();
+      os << (told++ ? "; at " : " at ") << LevelName(a->Segments, percent) << " interpolates "
+         << (std::isfinite(share) ? Num(100 * share, 3) + "%" : "n/a")
+         << " of its fragments, renders in " << Ms(a->RenderMs) << " (Gouraud " << Ms(g->RenderMs)
+         << ", Phong " << Ms(p->RenderMs) << ") with RMSE " << In255(a->Error.Rmse) << " (Gouraud "
+         << In255(g->Error.Rmse) << ", Phong " << In255(p->Error.Rmse) << ") and is at most "
+         << In255(a->MaxAbsToPhong) << " from Phong's image";
+    }
+    if (told)
+    {
+      out.push_back(os.str() + ".");
     }
   }
-  out.push_back(os.str());
 }
 
-std::vector<std::string> ReadNumbers(const std::vector<ReportRow>& rows)
+std::vector<std::string> ReadNumbers(const std::vector<ReportRow>& rows, bool percent)
 {
   std::vector<std::string> out;
-  CheapestFor(rows, out);
-  CoarsePhongAgainstFineGouraud(rows, out);
-  VTKAndHighlights(rows, out);
-  AdaptiveBetween(rows, out);
+  CheapestFor(rows, percent, out);
+  CoarsePhongAgainstFineGouraud(rows, percent, out);
+  VTKAndHighlights(rows, percent, out);
+  AdaptiveBetween(rows, percent, out);
   return out;
 }
 
@@ -238,7 +278,7 @@ bool WriteCsv(const std::vector<ReportRow>& rows, const std::string& path, std::
         << ',' << Num(e.Rmse, 6) << ',' << Num(e.MaxAbs, 6) << ',' << Num(e.P99Abs, 6) << ','
         << Num(e.InteriorRmse, 6) << ',' << Num(e.HighlightPeakRatio, 6) << ','
         << Num(e.HighlightShiftPx, 6) << ',' << Num(e.EdgeJump, 6) << ',' << Num(e.EdgeKink, 6)
-        << ',' << e.CoverageMismatch << "\n";
+        << ',' << e.CoverageMismatch << ',' << Num(r.MaxAbsToPhong, 6) << "\n";
   }
   csv.close();
   if (!csv)
@@ -277,6 +317,11 @@ void Definitions(std::ostream& md, const ReportContext& c)
 {
   md
     << "## What each figure is\n\n"
+    << "- `pass_adaptive` and `pass_adaptive_4` are the pass's ADAPTIVE shading at two "
+       "tolerances (vtkSoftwarePhongPass::SetAdaptiveTolerance): 0.5/255 (the default) and "
+       "4/255. Each face is drawn with Gouraud's interpolated colours where a derived, "
+       "conservative bound keeps it within the tolerance of Phong at every point, per pixel "
+       "elsewhere.\n"
     << "- Errors are in display units (each channel clamped to [0, 1]). The pass's rows use its "
        "unclamped float image, clamped; VTK's and the filters' rows read the window's 8-bit pixels "
        "divided by 255, which puts a quantisation floor of 1/510 per pixel (RMSE ≈ 0.29/255) under "
@@ -290,6 +335,9 @@ void Definitions(std::ostream& md, const ReportContext& c)
        "coverage edge of either image). `coverage_mismatch` = pixels covered by exactly one of the "
        "two "
        "(left out of every error).\n"
+    << "- `max_abs_to_phong` = max e against the pass's per-pixel Phong image of the same level "
+       "(`pass_phong`'s image: 0 on its row), over the pixels both cover. For the adaptive rows "
+       "it is at most the tolerance: the bound's guarantee, seen in the image.\n"
     << "- `highlight_peak_ratio` = the method's brightest pixel over the truth's brightest, both "
        "within "
        "the truth's specular lobe (pixels whose specular term exceeds half its maximum), intensity "
@@ -325,13 +373,13 @@ void Definitions(std::ostream& md, const ReportContext& c)
        "`total_ms` = preprocess + render.\n\n";
 }
 
-void Table(std::ostream& md, const std::vector<ReportRow>& rows)
+void Table(std::ostream& md, const std::vector<ReportRow>& rows, bool percent)
 {
-  md << "| method | segments | triangles | preprocess ms (min–max) | render ms (min–max) | total "
-        "ms | "
-        "rmse | interior rmse | max | p99 | peak ratio | shift px | edge jump | edge kink | "
-        "coverage mismatch "
-        "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  md << "| method | " << (percent ? "% of triangles" : "segments")
+     << " | triangles | preprocess ms (min–max) | render ms (min–max) | total ms | rmse | "
+        "interior rmse | max | p99 | peak ratio | shift px | edge jump | edge kink | coverage "
+        "mismatch | max to Phong |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const ReportRow& r : rows)
   {
     const ErrorFigures& e = r.Error;
@@ -341,14 +389,14 @@ void Table(std::ostream& md, const std::vector<ReportRow>& rows)
        << "–" << Num(r.RenderMaxMs, 3) << ") | " << Num(r.TotalMs, 3) << " | " << Num(e.Rmse, 3)
        << " | " << Num(e.InteriorRmse, 3) << " | " << Num(e.MaxAbs, 3) << " | " << Num(e.P99Abs, 3)
        << " | " << Num(e.HighlightPeakRatio, 3) << " | " << Num(e.HighlightShiftPx, 3) << " | "
-       << Num(e.EdgeJump, 3) << " | " << Num(e.EdgeKink, 3) << " | " << e.CoverageMismatch
-       << " |\n";
+       << Num(e.EdgeJump, 3) << " | " << Num(e.EdgeKink, 3) << " | " << e.CoverageMismatch << " | "
+       << Num(r.MaxAbsToPhong, 3) << " |\n";
   }
   md << "\n";
 }
 }
 
-std::vector<std::string> LeftOut(const std::vector<ReportRow>& rows, bool everyLevel)
+std::vector<std::string> LeftOut(const std::vector<ReportRow>& rows, bool everyLevel, bool percent)
 {
   std::vector<std::string> out;
   int finest = 0;
@@ -360,8 +408,8 @@ std::vector<std::string> LeftOut(const std::vector<ReportRow>& rows, bool everyL
   {
     if (!r.Statistics.empty() && (everyLevel || r.Segments == finest))
     {
-      out.push_back("left out by " + r.Method + " at " + std::to_string(r.Segments) +
-        " segments: " + r.Statistics);
+      out.push_back(
+        "left out by " + r.Method + " at " + LevelName(r.Segments, percent) + ": " + r.Statistics);
     }
   }
   return out;
@@ -381,7 +429,7 @@ bool WriteMarkdown(const std::vector<ReportRow>& rows, const ReportContext& c,
      << "; the whole report " << std::fixed << std::setprecision(1) << c.WallSeconds << " s.\n\n"
      << std::defaultfloat;
   md << "## Reading\n\n";
-  for (const std::string& line : ReadNumbers(rows))
+  for (const std::string& line : ReadNumbers(rows, c.PercentLevels))
   {
     md << "- " << line << "\n";
   }
@@ -391,12 +439,13 @@ bool WriteMarkdown(const std::vector<ReportRow>& rows, const ReportContext& c,
     md << "![" << c.FigureCaptions[i] << "](" << c.Figures[i] << ")\n\n*" << c.FigureCaptions[i]
        << "*\n\n";
   }
+  WriteOrdersMarkdown(md, FitOrders(rows, c.PercentLevels), c.PercentLevels);
   md << "## Rows\n\n";
-  Table(md, rows);
+  Table(md, rows, c.PercentLevels);
   md << "\n## What each method left out\n\n"
      << "From the filters' and the pass's statistics (GetLastStatistics()) of the timed "
         "runs.\n\n";
-  for (const std::string& line : LeftOut(rows, true))
+  for (const std::string& line : LeftOut(rows, true, c.PercentLevels))
   {
     md << "- " << line << "\n";
   }

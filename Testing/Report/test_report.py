@@ -7,6 +7,7 @@ Each assertion is a property the measured numbers must have, not a stored result
 import csv
 import math
 import os
+import re
 import shutil
 import subprocess
 import unittest
@@ -15,10 +16,11 @@ EXE = os.environ["PHONGSHADE"]
 TMP = os.environ["REPORT_TMP"]
 HEADER = ("method,segments,triangles,width,height,preprocess_ms,render_ms,total_ms,rmse,max_abs,"
           "p99_abs,interior_rmse,highlight_peak_ratio,highlight_shift_px,edge_jump,edge_kink,"
-          "coverage_mismatch")
+          "coverage_mismatch,max_abs_to_phong")
 METHODS = ["filter_flat", "filter_gouraud", "pass_flat", "pass_gouraud", "pass_phong", "pass_adaptive",
-           "vtk_flat", "vtk_phong", "vtk_phong_msaa8"]
-LEVELS = [8, 24]
+           "pass_adaptive_4", "vtk_flat", "vtk_phong", "vtk_phong_msaa8"]
+TOLERANCES = {"pass_adaptive": 0.5 / 255, "pass_adaptive_4": 4 / 255}
+LEVELS = [8, 16, 32]  # three levels: the order of convergence is a least-squares fit over them
 
 
 def read(path):
@@ -28,6 +30,18 @@ def read(path):
 
 def run(*args):
     return subprocess.run([EXE, *args], capture_output=True, text=True, timeout=600)
+
+
+def orders_of(folder):
+    with open(os.path.join(folder, "convergence.csv"), newline="") as f:
+        return {r["method"]: r for r in csv.DictReader(f)}
+
+
+def slope(xs, ys):
+    """Least-squares slope of ys against xs."""
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    return (sum((x - mx) * (y - my) for x, y in zip(xs, ys))
+            / sum((x - mx) ** 2 for x in xs))
 
 
 def rows_of(folder):
@@ -63,6 +77,7 @@ class DefaultScene(unittest.TestCase):
                     self.assertGreater(os.path.getsize(path), 1000, path)
         for name in ("report.md", "error_vs_time.png", "comparison.png", "comparison_zoom.png"):
             self.assertGreater(os.path.getsize(os.path.join(self.out, name)), 1000, name)
+        self.assertTrue(os.path.exists(os.path.join(self.out, "convergence.csv")))
         self.assertFalse(os.path.exists(os.path.join(self.out, ".phongshade-partial")))
         md = read(os.path.join(self.out, "report.md"))
         self.assertIn("![", md)
@@ -77,7 +92,7 @@ class DefaultScene(unittest.TestCase):
     def test_error_falls_with_segments(self):
         for m in ("filter_gouraud", "pass_gouraud", "pass_phong", "vtk_phong"):
             for column in ("rmse", "interior_rmse"):
-                coarse, fine = (self.value(m, s, column) for s in LEVELS)
+                coarse, fine = (self.value(m, s, column) for s in (LEVELS[0], LEVELS[-1]))
                 self.assertLess(fine, coarse, f"{m} {column}")
 
     def test_phong_beats_gouraud_at_each_level(self):
@@ -89,6 +104,51 @@ class DefaultScene(unittest.TestCase):
     def test_adaptive_no_worse_than_gouraud(self):
         for s in LEVELS:
             self.assertLessEqual(self.value("pass_adaptive", s, "rmse"), self.value("pass_gouraud", s, "rmse"))
+
+    def test_adaptive_at_two_tolerances(self):
+        md = read(os.path.join(self.out, "report.md"))
+        for m, tol in TOLERANCES.items():
+            # the markdown says which tolerance each row was drawn with
+            self.assertEqual(md.count(f"`{m}` (Gouraud where a derived bound keeps it within "
+                                      f"{tol * 255:g}/255 of Phong)"), 1, m)
+            for s in LEVELS:
+                # the guarantee, seen in the image: within the tolerance of pass_phong's image
+                self.assertLessEqual(self.value(m, s, "max_abs_to_phong"), tol + 1e-6, (m, s))
+                # so its error lands between Phong's and Gouraud's
+                self.assertGreaterEqual(self.value(m, s, "rmse"), self.value("pass_phong", s, "rmse") - 0.1 / 255)
+                self.assertLessEqual(self.value(m, s, "rmse"), self.value("pass_gouraud", s, "rmse") + 0.1 / 255)
+        for s in LEVELS:
+            self.assertEqual(self.value("pass_phong", s, "max_abs_to_phong"), 0.0)
+            # Gouraud's own distance from Phong is what adaptive keeps within its tolerance
+            self.assertGreater(self.value("pass_gouraud", s, "max_abs_to_phong"), 4 / 255)
+        # (Whether adaptive interpolates at all here is the pass's cost prediction's choice: at
+        # 400x250 deciding does not pay, so both rows may be Phong's image; the default report
+        # size is where they differ. Each row's tolerance is stated once, checked above.)
+
+    def test_orders_of_convergence(self):
+        orders = orders_of(self.out)
+        self.assertEqual(list(orders), METHODS)
+        md = read(os.path.join(self.out, "report.md"))
+        self.assertIn("## Order of convergence", md)
+        self.assertIn("order of convergence", self.proc.stdout)
+        for m, r in orders.items():
+            self.assertEqual(r["levels"], " ".join(map(str, LEVELS)), m)
+            self.assertEqual(r["h"], "1/segments")
+            self.assertEqual(int(r["expected_order"]), 1 if m.endswith("_flat") else 2, m)
+            # the least-squares slope of log(interior RMSE) against log(1/segments)
+            fitted = slope([-math.log(s) for s in LEVELS],
+                           [math.log(self.value(m, s, "interior_rmse")) for s in LEVELS])
+            self.assertAlmostEqual(float(r["order"]), fitted, delta=1e-4, msg=m)
+            expected = "O(h)" if m.endswith("_flat") else "O(h²)"
+            self.assertIn(f"| {m} | {float(r['order']):.2f} | {r['expected_order']} ({expected}) | "
+                          f"{', '.join(map(str, LEVELS))} |", md)
+        # The lecture's orders; the pass's rows are bit-identical on every machine. Measured at
+        # 8, 16, 32 segments, 400x250: pass_flat 0.94, filter_flat 0.93, pass_phong 2.00 (Gouraud
+        # 1.11: its highlight is still lost at these levels). A Phong that lost its per-pixel
+        # normals would fit ~1.1, a flat shaded per vertex ~2.
+        for m in ("pass_flat", "filter_flat"):
+            self.assertTrue(0.75 <= float(orders[m]["order"]) <= 1.25, (m, orders[m]["order"]))
+        self.assertTrue(1.75 <= float(orders["pass_phong"]["order"]) <= 2.35, orders["pass_phong"]["order"])
 
     def test_gouraud_loses_the_highlight(self):
         s = LEVELS[0]
@@ -131,7 +191,12 @@ class Options(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stderr)
         _, rows = rows_of(out)
         self.assertEqual({m for m, _ in rows}, {m for m in METHODS if not m.startswith("vtk_")})
-        self.assertIn("left out", read(os.path.join(out, "report.md")))
+        md = read(os.path.join(out, "report.md"))
+        self.assertIn("left out", md)
+        for m in TOLERANCES:  # one level: one sentence each, not the coarsest and finest twice
+            self.assertEqual(md.count(f"`{m}` (Gouraud where"), 1, m)
+        self.assertEqual(orders_of(out)["pass_phong"]["order"], "nan")  # one level: nothing to fit
+        self.assertIn("fewer than two levels to fit", md)
 
     def test_mesh_file_decimation_sweep(self):
         from vtkmodules.vtkFiltersSources import vtkSphereSource
@@ -145,15 +210,29 @@ class Options(unittest.TestCase):
         writer.SetFileName(mesh)
         writer.Write()
         out = os.path.join(TMP, "mesh")
-        p = run(mesh, "--segments", "10,100", "--methods", "pass_gouraud,pass_phong", "--size", "200x125",
+        p = run(mesh, "--segments", "10,50,100", "--methods", "pass_gouraud,pass_phong", "--size", "200x125",
                 "--repetitions", "1", "-o", out)
         self.assertEqual(p.returncode, 0, p.stderr)
         _, rows = rows_of(out)
-        self.assertEqual(set(rows), {(m, s) for m in ("pass_gouraud", "pass_phong") for s in (10, 100)})
+        self.assertEqual(set(rows), {(m, s) for m in ("pass_gouraud", "pass_phong") for s in (10, 50, 100)})
         self.assertLess(int(rows[("pass_phong", 10)]["triangles"]), int(rows[("pass_phong", 100)]["triangles"]))
         self.assertEqual(float(rows[("pass_phong", 100)]["rmse"]), 0.0)  # the reference itself
         self.assertGreater(float(rows[("pass_phong", 10)]["rmse"]), 0.0)
-        self.assertIn("no analytic surface", read(os.path.join(out, "report.md")))
+        md = read(os.path.join(out, "report.md"))
+        self.assertIn("no analytic surface", md)
+        # levels named as what they are: decimations, not segments (the CSV column keeps its name)
+        self.assertIn("10% of triangles", md)
+        self.assertIn("| method | % of triangles |", md)
+        self.assertIsNone(re.search(r"\b[Aa]t \d+ segments", md))
+        self.assertIn("10% of triangles", p.stdout)
+        # h from the triangle count; the 100% level (the reference mesh itself) is not fitted
+        orders = orders_of(out)
+        for m in ("pass_gouraud", "pass_phong"):
+            self.assertEqual((orders[m]["levels"], orders[m]["h"]), ("10 50", "sqrt(1/triangles)"), m)
+            h = [math.sqrt(1 / int(rows[(m, s)]["triangles"])) for s in (10, 50)]
+            e = [float(rows[(m, s)]["interior_rmse"]) for s in (10, 50)]
+            self.assertAlmostEqual(float(orders[m]["order"]), slope([math.log(x) for x in h],
+                                                                    [math.log(x) for x in e]), delta=1e-4)
 
     def test_bad_input_exits_2_with_one_message(self):
         cases = [
