@@ -430,6 +430,9 @@ struct Evaluator
         v = fixedDirection(dvec3(s.Eye.Direction));
       }
     }
+    // What does not depend on the light, once: N·V and VTK's floor of the lobe, 1e-5^n.
+    const Jet nv = spec ? dot(t.N, v) : Jet{};
+    const double floorPow = this->VTKCompatible ? powd(1e-5, n) : 0.0;
     for (std::size_t i = 0; i < s.NumberOfLights; ++i)
     {
       const phong::Light<float>& light = s.Lights[i];
@@ -490,7 +493,7 @@ struct Evaluator
         double omega; // angular speed of the lobe's two unit vectors (R and V, or N and H)
         if (this->VTKCompatible || s.Model == phong::SpecularModel::Phong)
         {
-          x = clampedTo(scaled(nl * dot(t.N, v), 2.0) + scaled(dot(l, v), -1.0), -1.0, 1.0); // R·V
+          x = clampedTo(scaled(nl * nv, 2.0) + scaled(dot(l, v), -1.0), -1.0, 1.0); // R·V
           omega = 2 * t.N.D1 + l.D1 + v.D1; // |R'| ≤ 2|N'| + |L'| (a reflection about N)
         }
         else
@@ -500,7 +503,7 @@ struct Evaluator
           {
             return Inf;
           }
-          x = clampedTo((nl + dot(t.N, v)) * reciprocal(squareRoot(h2)), -1.0, 1.0); // N·H
+          x = clampedTo((nl + nv) * reciprocal(squareRoot(h2)), -1.0, 1.0); // N·H
           omega = t.N.D1 + (l.D1 + v.D1) / std::sqrt(h2.Lo); // |H'| ≤ |(L + V)'| / |L + V|
         }
         const double floorS = this->VTKCompatible ? 1e-5 : 0.0;
@@ -508,7 +511,7 @@ struct Evaluator
           0; // sup of the lobe's slope: float rounding of x (≤ 4e-6) moves it by that much
         if (x.Hi <= floorS)
         {
-          lobe = constant(this->VTKCompatible ? std::pow(floorS, n) : (n == 0 ? 1.0 : 0.0));
+          lobe = constant(this->VTKCompatible ? floorPow : (n == 0 ? 1.0 : 0.0));
           power(constant(std::max(x.Hi, 0.0) + 1e-5), n, &slope);
         }
         else if (x.Lo > floorS || n == 0)
@@ -521,7 +524,7 @@ struct Evaluator
           lobe = power(clampedTo(x, 0.0, 1.0), n, &slope);
           tightenLobe(lobe, x, n, omega);
           lobe.Lo = 0;
-          lobeExtra = this->VTKCompatible ? 2 * std::pow(floorS, n) : 0.0;
+          lobeExtra = this->VTKCompatible ? 2 * floorPow : 0.0;
         }
         else
         {

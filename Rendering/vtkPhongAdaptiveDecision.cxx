@@ -49,8 +49,8 @@ struct TriangleDecision
   const DecisionInputs& In;
   const adaptive::Evaluator& Bound;
   double Tolerance;
-  double PixelsPerNDC2 = 0; ///< pixels per unit of NDC area (W·H/4)
-  double MinPartPixels = 0; ///< ≤ 0: whole triangles only
+  double PixelsPerNDC2 = 0;          ///< pixels per unit of NDC area (W·H/4)
+  double MinPartPixels = 0;          ///< ≤ 0: whole triangles only
   const PassShader* Phong = nullptr; ///< the leaves' corner colours (null: decide only)
   dvec3 P[3], N[3];
   Triangle Tri{};
@@ -76,8 +76,9 @@ struct TriangleDecision
     if (this->D.LightsCulled)
     {
       const BlockLights& lights = this->D.In.Lights;
-      e.Scene = &lights.Scenes[lights.SceneOf[2 * (this->Index >> Options::BlockShift) +
-        std::size_t(side)]];
+      e.Scene =
+        &lights
+           .Scenes[lights.SceneOf[2 * (this->Index >> Options::BlockShift) + std::size_t(side)]];
     }
     return e;
   }
@@ -90,7 +91,8 @@ struct TriangleDecision
     {
       const dvec3 x = b[k].x * this->P[0] + b[k].y * this->P[1] + b[k].z * this->P[2];
       p[k] = dvec3(this->In.ToLighting * glm::dvec4(x, 1.0));
-      m[k] = this->In.NormalMatrix * (b[k].x * this->N[0] + b[k].y * this->N[1] + b[k].z * this->N[2]);
+      m[k] =
+        this->In.NormalMatrix * (b[k].x * this->N[0] + b[k].y * this->N[1] + b[k].z * this->N[2]);
     }
     adaptive::Patch patch;
     if (!adaptive::makePatch(p, m, patch))
@@ -172,7 +174,8 @@ struct TriangleDecision
       Refinement::Child(b, c, child);
       std::uint32_t entry = Refinement::Entry(Refinement::PerPixel, 0);
       bool outside = false;
-      const double area = std::min(std::abs(this->ScreenArea(child, &outside)), 4 * this->PixelsPerNDC2);
+      const double area =
+        std::min(std::abs(this->ScreenArea(child, &outside)), 4 * this->PixelsPerNDC2);
       if (outside)
       {
         // beyond the viewport: never drawn, not decided

@@ -57,12 +57,12 @@ struct AdaptiveRefinement
   struct Arena
   {
     std::vector<std::uint32_t> Entries; ///< 4 per node: corner 0, 1, 2, then the middle part
-    std::vector<Vec3> Colors;           ///< per leaf: 3 front colours, then 3 back ones if Sides = 2
+    std::vector<Vec3> Colors; ///< per leaf: 3 front colours, then 3 back ones if Sides = 2
   };
   std::vector<Arena> Arenas;
-  std::vector<std::uint32_t> Root;  ///< per refined triangle: its root node
+  std::vector<std::uint32_t> Root;    ///< per refined triangle: its root node
   std::vector<std::uint16_t> ArenaOf; ///< per refined triangle: the arena holding its tree
-  int Sides = 1;                     ///< 2 when back faces can be drawn (leaves hold both)
+  int Sides = 1;                      ///< 2 when back faces can be drawn (leaves hold both)
 
   /// The part's corners as barycentric points of the triangle: corner k of child c of the part
   /// with corners b (see Descend for the matching weights).
@@ -70,8 +70,8 @@ struct AdaptiveRefinement
   {
     const glm::dvec3 m01 = 0.5 * (b[0] + b[1]), m12 = 0.5 * (b[1] + b[2]),
                      m20 = 0.5 * (b[2] + b[0]);
-    const glm::dvec3 corners[4][3] = { { b[0], m01, m20 }, { m01, b[1], m12 },
-      { m20, m12, b[2] }, { m12, m20, m01 } };
+    const glm::dvec3 corners[4][3] = { { b[0], m01, m20 }, { m01, b[1], m12 }, { m20, m12, b[2] },
+      { m12, m20, m01 } };
     for (int k = 0; k < 3; ++k)
     {
       out[k] = corners[c][k];

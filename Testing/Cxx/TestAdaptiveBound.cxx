@@ -62,8 +62,8 @@ LD Shade(const phong::Scene<float>& s, const phong::Material<float>& m, V3 p, V3
       const V3 t = FromF(light.Position) - p;
       const LD d = std::sqrt(Dot(t, t));
       l = (1 / d) * t;
-      att = 1 / (LD(light.Attenuation.x) + LD(light.Attenuation.y) * d +
-                  LD(light.Attenuation.z) * d * d);
+      att = 1 /
+        (LD(light.Attenuation.x) + LD(light.Attenuation.y) * d + LD(light.Attenuation.z) * d * d);
     }
     else
     {
@@ -77,8 +77,8 @@ LD Shade(const phong::Scene<float>& s, const phong::Material<float>& m, V3 p, V3
     LD spec = 0;
     if (m.Specular != 0.f)
     {
-      const LD x = s.Model == phong::SpecularModel::Phong ? Dot((2 * nl) * n - l, v)
-                                                          : Dot(n, Unit(l + v));
+      const LD x =
+        s.Model == phong::SpecularModel::Phong ? Dot((2 * nl) * n - l, v) : Dot(n, Unit(l + v));
       spec = x > 0 ? std::pow(x, LD(m.SpecularPower)) : 0;
     }
     sum += att * LD(light.Color.x) * (LD(m.Diffuse) * nl + LD(m.Specular) * spec);
@@ -182,8 +182,9 @@ TEST(AdaptiveBound, NeverBelowTheTrueError)
       const LD gouraud = w0 * g[0] + w1 * g[1] + w2 * g[2];
       worst = std::max(worst, std::abs(gouraud - phongValue));
     }
-    ASSERT_GE(b + 1e-15, double(worst)) << "trial " << trial << ", " << segments << " segments, n "
-                                << m.SpecularPower << (light.Positional ? ", positional" : "");
+    ASSERT_GE(b + 1e-15, double(worst))
+      << "trial " << trial << ", " << segments << " segments, n " << m.SpecularPower
+      << (light.Positional ? ", positional" : "");
     ++checked;
     if (worst > 1e-4)
     {
