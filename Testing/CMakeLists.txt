@@ -64,10 +64,13 @@ target_link_libraries(TestPassPrecision PRIVATE PhongShading::Rendering VTK::Ren
 vtk_module_autoinit(TARGETS TestPassPrecision MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 gtest_discover_tests(TestPassPrecision TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
 
-# ADAPTIVE's bound against the true |Gouraud - Phong| of one triangle (long double, VTK-free).
+# ADAPTIVE's bound against the true |Gouraud - Phong| of one triangle (long double, VTK-free),
+# and the geometry of its parts.
 add_executable(TestAdaptiveBound Cxx/TestAdaptiveBound.cxx)
-target_include_directories(TestAdaptiveBound PRIVATE ${PROJECT_SOURCE_DIR}/Rendering)
-target_link_libraries(TestAdaptiveBound PRIVATE PhongShading::Core GTest::gtest_main)
+target_include_directories(TestAdaptiveBound PRIVATE ${PROJECT_SOURCE_DIR}/Rendering
+  ${PROJECT_SOURCE_DIR}/Rendering/Core)
+target_link_libraries(TestAdaptiveBound PRIVATE PhongShading::Core PhongShading::Raster TBB::tbb
+  GTest::gtest_main)
 gtest_discover_tests(TestAdaptiveBound TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
 # ADAPTIVE shading against PHONG over random scenes (window-less renderer; the pass with X).

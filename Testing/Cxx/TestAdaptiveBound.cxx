@@ -6,6 +6,7 @@
 // Phong and Blinn lobes, shininess 1…1000. The bound must never be exceeded; how tight it is
 // (bound / true error, median over the triangles) is printed, and held below a ceiling.
 #include "vtkPhongAdaptiveBound.h"
+#include "vtkPhongAdaptiveRefinement.h"
 
 #include <gtest/gtest.h>
 
@@ -202,4 +203,59 @@ TEST(AdaptiveBound, NeverBelowTheTrueError)
   // √(1 − x²) rule).
   EXPECT_LT(d, 4.0);
   EXPECT_LT(sp, 6.0);
+}
+
+// The parts' geometry (vtkPhongAdaptiveRefinement.h): descending from a triangle with a point's
+// weights finds the part holding it, and the part's weights rebuild the point from the part's
+// corners (Child), level after level; the four parts tile the triangle (their areas sum to it).
+TEST(AdaptiveParts, DescendFindsThePartHoldingThePoint)
+{
+  using phong::pass::AdaptiveRefinement;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double worst = 0;
+  int counts[4] = { 0, 0, 0, 0 };
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    double a = u(rng), b = u(rng);
+    if (a + b > 1)
+    {
+      a = 1 - a, b = 1 - b;
+    }
+    const glm::dvec3 point(a, b, 1 - a - b);
+    float w[3] = { float(point.x), float(point.y), float(point.z) };
+    glm::dvec3 corners[3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+    for (int level = 0; level < 6; ++level)
+    {
+      const int c = AdaptiveRefinement::Descend(w);
+      ++counts[c];
+      glm::dvec3 child[3];
+      AdaptiveRefinement::Child(corners, c, child);
+      for (int k = 0; k < 3; ++k)
+      {
+        corners[k] = child[k];
+        EXPECT_GE(w[k], -1e-5f) << "the point lies in the part it descends to";
+      }
+      const glm::dvec3 rebuilt =
+        double(w[0]) * corners[0] + double(w[1]) * corners[1] + double(w[2]) * corners[2];
+      worst = std::max(worst, glm::length(rebuilt - point) * double(1 << level));
+    }
+  }
+  std::printf(
+    "parts: largest |rebuilt - point| %.2g (in the part's own size), children %d %d %d %d\n", worst,
+    counts[0], counts[1], counts[2], counts[3]);
+  EXPECT_LT(worst, 1e-4); // float weights, doubled each level
+  for (int c : counts)
+  {
+    EXPECT_GT(c, 10000); // every child is reached
+  }
+  const glm::dvec3 e[3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  double area = 0;
+  for (int c = 0; c < 4; ++c)
+  {
+    glm::dvec3 child[3];
+    AdaptiveRefinement::Child(e, c, child);
+    area += glm::length(glm::cross(child[1] - child[0], child[2] - child[0]));
+  }
+  EXPECT_NEAR(area, glm::length(glm::cross(e[1] - e[0], e[2] - e[0])), 1e-15);
 }
