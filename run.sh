@@ -147,9 +147,9 @@ case "$cmd" in
       -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
       >/dev/null
     cmake --build "$build-vtk" -j "$jobs" --target TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases TestBadInput \
-      TestPassCaches >/dev/null
+      TestPassCaches TestAdaptiveBound >/dev/null
     for t in TestCore TestFilters TestSoftwarePass TestPassPrecision TestExtremeCases TestBadInput \
-      TestPassCaches; do
+      TestPassCaches TestAdaptiveBound; do
       echo "sanitized standalone-VTK build: $t"
       # LeakSanitizer on: a leak at exit fails the test (exit code 1) unless Testing/lsan.supp
       # suppresses it (VTK's, ParaView's or the GL driver's own only, each with its why).
