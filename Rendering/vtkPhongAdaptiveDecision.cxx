@@ -19,6 +19,8 @@ namespace
 {
 using glm::dvec3;
 using Refinement = AdaptiveRefinement;
+/// The whole triangle as a part: its corners' barycentric coordinates.
+const dvec3 Whole[3] = { dvec3(1, 0, 0), dvec3(0, 1, 0), dvec3(0, 0, 1) };
 
 /// What ADAPTIVE's bound reads of a draw: its triangles, their points and normals, and the
 /// maps to the lighting frame in double (converted once, not per triangle).
@@ -217,13 +219,12 @@ struct TriangleDecision
       within = 1;
       return AdaptiveInterpolated; // the unlit colour is constant
     }
-    const dvec3 e[3] = { dvec3(1, 0, 0), dvec3(0, 1, 0), dvec3(0, 0, 1) };
-    const double area = this->ScreenArea(e);
+    const double area = this->ScreenArea(Whole);
     if ((this->D.Raster.CullBackFaces && area <= 0) || (this->D.Raster.CullFrontFaces && area >= 0))
     {
       return AdaptiveNotDrawn;
     }
-    if (this->Within(e))
+    if (this->Within(Whole))
     {
       within = 1;
       return AdaptiveInterpolated;
@@ -232,7 +233,7 @@ struct TriangleDecision
     {
       return AdaptivePerPixel;
     }
-    const std::uint32_t entry = this->Split(e, a, within);
+    const std::uint32_t entry = this->Split(Whole, a, within);
     if (entry >> Refinement::KindShift != Refinement::Node)
     {
       return AdaptivePerPixel;
@@ -272,8 +273,7 @@ ActorDraw::AdaptiveSample ActorDraw::SampleDecision(double tolerance) const
     }
     ++candidates;
     decision.Load(t);
-    const dvec3 e[3] = { dvec3(1, 0, 0), dvec3(0, 1, 0), dvec3(0, 0, 1) };
-    const double signedArea = decision.ScreenArea(e);
+    const double signedArea = decision.ScreenArea(Whole);
     const double area = this->Raster.CullBackFaces ? signedArea : std::fabs(signedArea);
     if (!(area > 0) || !std::isfinite(area))
     {

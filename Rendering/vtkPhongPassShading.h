@@ -283,11 +283,6 @@ struct PassShader
     std::size_t skipped = 0;
     for (int j = 0; j < count; ++j)
     {
-      Vec3 interpolated;
-      if (this->Mode == ADAPTIVE && this->AdaptiveColor(f[j], interpolated))
-      {
-        continue; // interpolated colours: no evaluation here
-      }
       const phong::Material<float>& side =
         f[j].Front ? this->Lighting->Front : this->Lighting->Back;
       if (side.Specular == 0.f)
@@ -305,14 +300,15 @@ struct PassShader
   /// A batch: the mode's branch once; VTK's headlight then four fragments at a time.
   void shade(const Fragment* f, int count, Vec3* colors) const
   {
+    if (this->Mode == ADAPTIVE && !this->AlphaOnly && !this->Edges)
+    {
+      // Its per-pixel fragments through PHONG's path, which counts their specular skips.
+      this->ShadeAdaptive(f, count, colors);
+      return;
+    }
     if (this->SkippedSpecular && !this->AlphaOnly) // (set only for lit draws)
     {
       this->CountSkippedSpecular(f, count);
-    }
-    if (this->Mode == ADAPTIVE && !this->AlphaOnly && !this->Edges)
-    {
-      this->ShadeAdaptive(f, count, colors); // (its per-pixel fragments through PHONG's path)
-      return;
     }
     if (this->AlphaOnly || this->Edges || this->SceneOfBlock)
     {
@@ -370,7 +366,6 @@ struct PassShader
     {
       PassShader phong = *this;
       phong.Mode = PHONG;
-      phong.SkippedSpecular = nullptr; // counted above
       Vec3 shaded[batch];
       phong.shade(perPixel, n, shaded);
       for (int k = 0; k < n; ++k)
