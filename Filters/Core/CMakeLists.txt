@@ -11,5 +11,7 @@ target_compile_features(PhongShadingCore PUBLIC cxx_std_17)
 # OpenMesh's headers use M_PI and friends; its CMake package sets no definitions.
 target_compile_definitions(PhongShadingCore PUBLIC _USE_MATH_DEFINES)
 target_link_libraries(PhongShadingCore PUBLIC glm::glm PRIVATE OpenMeshCore TBB::tbb)
-install(FILES PhongLighting.h Lanes.h MeshNormals.h BoundaryFans.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/PhongShading)
+install(FILES PhongLighting.h Lanes.h MeshNormals.h BoundaryFans.h LightShapes.h
+  LightShapeGeometry.h LightShapeQuadrature.h LightShapeBound.h LightShapeRegions.h
+  LightShapeMoments.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/PhongShading)
 install(TARGETS PhongShadingCore EXPORT PhongShading ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

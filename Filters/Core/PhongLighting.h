@@ -40,6 +40,28 @@ enum class SpecularModel
   BlinnPhong ///< max(N·H,0)^n with H = normalize(L + V)
 };
 
+/// A light's shape about its Position (LightShapes.h evaluates the shaped ones; numbered as
+/// vtkPhongLightShape numbers them: 0 point, 1 sphere, 2 rectangle).
+enum class LightShapeKind
+{
+  Point = 0,
+  Sphere = 1,
+  Rectangle = 2
+};
+
+/// The emitting surface of a positional light, in the frame of Light::Position (world, once
+/// vtkPhongScene has resolved headlights and camera lights). A point shape is the light as the
+/// point equation sees it; shade() evaluates only that: callers with shaped lights use
+/// shapeTerms() (LightShapes.h) for them.
+template <typename T>
+struct LightShape
+{
+  LightShapeKind Kind = LightShapeKind::Point;
+  T Radius = 0;                  ///< sphere: r > 0
+  Vec3<T> AxisU{ T(0.5), 0, 0 }; ///< rectangle: half-edge u (corners Position ± u ± v)
+  Vec3<T> AxisV{ 0, T(0.5), 0 }; ///< rectangle: half-edge v; emits towards u × v only
+};
+
 /// A light as the equation sees it, in world coordinates.
 template <typename T>
 struct Light
@@ -51,6 +73,7 @@ struct Light
   Vec3<T> Attenuation{ 1, 0, 0 }; ///< (a0,a1,a2): att = 1/(a0 + a1·d + a2·d²); (0,0,1) is 1/R²
   T ConeAngle = 180;              ///< spot half-angle in degrees; ≥ 90 means no cone (VTK)
   T Exponent = 1;                 ///< spot fall-off: pow(cos θ, Exponent) inside the cone
+  LightShape<T> Shape;            ///< a point unless set (then Attenuation and cone are unused)
 };
 
 /// Surface coefficients: ka kd ks, shininess n and the three colours.
