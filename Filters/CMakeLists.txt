@@ -1,21 +1,28 @@
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
   vtkOpenMeshNormals
-  vtkPhongIntensityFilter)
+  vtkPhongIntensityFilter
+  vtkPhongLightShape)
 # Plain C++ helpers shared with Rendering (and the MPI boundary exchange): installed, not wrapped.
+# vtkPhongLightingParameters: the material and light parameters both Phong filters declare
+# (its macros, which the wrappers expand where the filters' headers use them).
 set(nowrap_classes
   vtkPhongBoundaryExchange
   vtkPhongFaceSet
+  vtkPhongLightingParameters
   vtkPhongLightSelection
   vtkPhongScene)
-# The intensity filter's kernel: not installed.
+# The intensity filter's geometry cache and kernel: not installed.
 set(private_classes
+  vtkPhongIntensityGeometry
   vtkPhongIntensityKernel)
 
+# vtkPhongIntensityShapes.cxx: the kernel's shaped lights, apart from its point-only loop.
 vtk_module_add_module(PhongShading::Filters
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes}
-  PRIVATE_CLASSES ${private_classes})
+  PRIVATE_CLASSES ${private_classes}
+  SOURCES vtkPhongIntensityShapes.cxx)
 vtk_module_link(PhongShading::Filters PUBLIC PhongShading::Core PRIVATE TBB::tbb)
 
 # vtkAlgorithm::SetContainerAlgorithm and CheckAbort came after VTK 9.2.0 (ParaView 5.11's VTK

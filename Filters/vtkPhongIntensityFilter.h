@@ -22,6 +22,19 @@
  * Elements without a normal (vertices and lines in Flat mode, points used by no face, zero-area
  * faces) get the ambient term only.
  *
+ * Distributed lights: a light given a shape (vtkPhongLightShape on it, or SetLightShape /
+ * SetLightRadius / SetLightAxes by number) is a sphere or a rectangle light, evaluated by
+ * phong::shapeTerms() (LightShapes.h; docs/distributed-lights.md): the exact integral over the
+ * source's visible part, falling off as its solid angle does (its attenuation values and cone
+ * are not used: a warning says so once per light when they are set). Per element and shaped
+ * light, where the bound phong::shapePointBound() (LightShapeBound.h) at the element, with its
+ * normal, keeps the point approximation within LightShapeTolerance in every channel, the shape
+ * is evaluated as that point light (phong::shapePointFactors()): far from a small source, or a
+ * sphere wholly above the horizon with ks = 0 (exactly a point). The statistics count both
+ * paths. VTKCompatible treats shapes as VTK's shader treats point lights (normal flipped
+ * towards the eye on back faces, Phong's lobe against the per-point eye vector, no Ia), without
+ * VTK's 1e-5 floor on R·V. A scene without a shaped light costs what it did before shapes.
+ *
  * Changing only lighting parameters (material, lights, camera, viewer, model) reuses the normals
  * and topology of the previous execution; GetNumberOfNormalComputations() counts the
  * executions that had to compute them.
@@ -52,7 +65,8 @@
 #ifndef vtkPhongIntensityFilter_h
 #define vtkPhongIntensityFilter_h
 
-#include "phongshadingFiltersModule.h" // for export macro
+#include "phongshadingFiltersModule.h"  // for export macro
+#include "vtkPhongLightingParameters.h" // for the shared material and light parameters
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
@@ -61,7 +75,6 @@
 class vtkCamera;
 class vtkLight;
 class vtkLightCollection;
-class vtkOpenMeshNormals;
 class vtkPhongIntensityKernel;
 
 class PHONGSHADINGFILTERS_EXPORT vtkPhongIntensityFilter : public vtkPolyDataAlgorithm
@@ -76,11 +89,6 @@ public:
     FLAT = 0,
     GOURAUD = 1
   };
-  enum SpecularModels
-  {
-    PHONG = 0,
-    BLINN_PHONG = 1
-  };
 
   ///@{
   /// Flat (per face) or Gouraud (per vertex). The default value is FLAT.
@@ -90,33 +98,11 @@ public:
   void SetShadingModeToGouraud() { this->SetShadingMode(GOURAUD); }
   ///@}
 
-  ///@{
-  /// ka, kd, ks (≥ 0) and the shininess n (≥ 0). The default values are 0.1, 0.7, 0.2 and 32.
-  vtkSetMacro(Ambient, double);
-  vtkGetMacro(Ambient, double);
-  vtkSetMacro(Diffuse, double);
-  vtkGetMacro(Diffuse, double);
-  vtkSetMacro(Specular, double);
-  vtkGetMacro(Specular, double);
-  vtkSetMacro(SpecularPower, double);
-  vtkGetMacro(SpecularPower, double);
-  ///@}
-
-  ///@{
-  /// Surface colours Ca, Cd, Cs (RGB, ≥ 0). The default values are white.
-  vtkSetVector3Macro(AmbientColor, double);
-  vtkGetVector3Macro(AmbientColor, double);
-  vtkSetVector3Macro(DiffuseColor, double);
-  vtkGetVector3Macro(DiffuseColor, double);
-  vtkSetVector3Macro(SpecularColor, double);
-  vtkGetVector3Macro(SpecularColor, double);
-  ///@}
-
-  ///@{
-  /// The ambient light Ia (RGB, ≥ 0; ignored in VTKCompatible mode). The default value is (1,1,1).
-  vtkSetVector3Macro(AmbientLightColor, double);
-  vtkGetVector3Macro(AmbientLightColor, double);
-  ///@}
+  /// The material (ka, kd, ks, n, Ca, Cd, Cs, Ia), SpecularModel, VTKCompatible and the lights
+  /// by number (SetLightSwitch … SetLightExponent, SetLightShape, SetLightRadius, SetLightAxes,
+  /// GetLight, GetLights): declared once for both Phong filters, documented with their defaults
+  /// in vtkPhongLightingParameters.h.
+  vtkPhongLightingParametersMacro();
 
   ///@{
   /// Lights, with vtkLight semantics. Switched-off lights are ignored. Modifying an added light
@@ -124,26 +110,15 @@ public:
   void AddLight(vtkLight* light);
   void RemoveLight(vtkLight* light);
   void RemoveAllLights();
-  vtkLightCollection* GetLights();
   ///@}
 
   ///@{
-  /// Lights by index, for ParaView and scripts that set numbers rather than vtkLight objects:
-  /// light i of GetLights() (created on first use as a default vtkLight, a switched-on scene
-  /// light at (0,0,1) shining at the origin; 0 <= i < 16). Type follows vtkLight:
-  /// 1 headlight, 2 camera light, 3 scene light. Colour sets the light's diffuse colour.
-  void SetLightSwitch(int i, int on);
-  void SetLightType(int i, int type);
-  void SetLightPositional(int i, int positional);
-  void SetLightPosition(int i, double x, double y, double z);
-  void SetLightFocalPoint(int i, double x, double y, double z);
-  void SetLightColor(int i, double r, double g, double b);
-  void SetLightIntensity(int i, double intensity);
-  void SetLightAttenuation(int i, double a0, double a1, double a2);
-  void SetLightConeAngle(int i, double degrees);
-  void SetLightExponent(int i, double exponent);
-  /// Light i, created (with those before it) if needed; nullptr for an index out of range.
-  vtkLight* GetLight(int i);
+  /// Shaped lights (spheres, rectangles): the largest error per channel, in the unclamped
+  /// intensity's units, that evaluating one as a point light may add at an element (decided per
+  /// element and light by a derived bound); <= 0 evaluates every shape exactly. Must be finite.
+  /// The default value is 0.5/255.
+  vtkSetMacro(LightShapeTolerance, double);
+  vtkGetMacro(LightShapeTolerance, double);
   ///@}
 
   ///@{
@@ -162,21 +137,6 @@ public:
   vtkSetMacro(LocalViewer, vtkTypeBool);
   vtkGetMacro(LocalViewer, vtkTypeBool);
   vtkBooleanMacro(LocalViewer, vtkTypeBool);
-  ///@}
-
-  ///@{
-  /// Phong (R·V) or Blinn-Phong (N·H) specular. The default value is PHONG.
-  vtkSetClampMacro(SpecularModel, int, PHONG, BLINN_PHONG);
-  vtkGetMacro(SpecularModel, int);
-  void SetSpecularModelToPhong() { this->SetSpecularModel(PHONG); }
-  void SetSpecularModelToBlinnPhong() { this->SetSpecularModel(BLINN_PHONG); }
-  ///@}
-
-  ///@{
-  /// Evaluate VTK 9.2 OpenGL2's equation instead of the textbook one. The default value is Off.
-  vtkSetMacro(VTKCompatible, vtkTypeBool);
-  vtkGetMacro(VTKCompatible, vtkTypeBool);
-  vtkBooleanMacro(VTKCompatible, vtkTypeBool);
   ///@}
 
   ///@{
@@ -218,7 +178,9 @@ public:
   /// per slice only (spot cone against a slice's bounds), switched-on lights left out for the
   /// whole input, specular terms not computed because ks = 0, attenuations not computed because
   /// the light is directional, whether normals were needed at all and whether the normals and
-  /// topology were reused (a lighting-only change). GetLastStatistics() says it in one line.
+  /// topology were reused (a lighting-only change); of the light evaluations, those of shaped
+  /// lights evaluated as a point light (the bound within LightShapeTolerance) and exactly.
+  /// GetLastStatistics() says it in one line.
   vtkGetMacro(LastNumberOfShadedElements, vtkIdType);
   vtkGetMacro(LastNumberOfLightEvaluations, vtkIdType);
   vtkGetMacro(LastNumberOfCulledLightEvaluations, vtkIdType);
@@ -226,6 +188,8 @@ public:
   vtkGetMacro(LastNumberOfSkippedLights, vtkIdType);
   vtkGetMacro(LastNumberOfSkippedSpecularTerms, vtkIdType);
   vtkGetMacro(LastNumberOfSkippedAttenuations, vtkIdType);
+  vtkGetMacro(LastNumberOfPointPathEvaluations, vtkIdType);
+  vtkGetMacro(LastNumberOfExactShapeEvaluations, vtkIdType);
   vtkGetMacro(LastNormalsReused, bool);
   vtkGetMacro(LastNormalsNeeded, bool);
   std::string GetLastStatistics() const;
@@ -244,20 +208,18 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int ShadingMode;
-  double Ambient, Diffuse, Specular, SpecularPower;
-  double AmbientColor[3], DiffuseColor[3], SpecularColor[3], AmbientLightColor[3];
   vtkTypeBool LocalViewer;
-  int SpecularModel;
-  vtkTypeBool VTKCompatible;
   int VertexNormalWeighting;
   vtkTypeBool Splitting;
   double FeatureAngle;
   vtkTypeBool LightCulling;
+  double LightShapeTolerance = 0.5 / 255.0;
   vtkIdType NumberOfNormalComputations = 0;
   vtkIdType LastNumberOfShadedElements = 0, LastNumberOfLightEvaluations = 0;
   vtkIdType LastNumberOfSkippedSpecularTerms = 0, LastNumberOfSkippedAttenuations = 0;
   vtkIdType LastNumberOfCulledLightEvaluations = 0, LastNumberOfCulledInSlices = 0;
   vtkIdType LastNumberOfSkippedLights = 0;
+  vtkIdType LastNumberOfPointPathEvaluations = 0, LastNumberOfExactShapeEvaluations = 0;
   bool LastNormalsReused = false, LastNormalsNeeded = true;
 
 private:
@@ -266,12 +228,13 @@ private:
 
   bool ValidateParameters();
   bool UpdateGeometryCache(vtkPolyData* input, int ghostLevels, bool needNormals);
-  bool BuildFlatGeometry(vtkPolyData* input);
-  bool BuildGouraudGeometry(vtkPolyData* input, int ghostLevels);
-  bool PassStructure(vtkPolyData* input);
   bool NeedsNormals(vtkPolyData* input);
+  /// Warns once per light about what its shape does not use (vtkPhongScene::ShapeIgnores).
+  void WarnShapeIgnores();
   void ShadeNothing(vtkPolyData* input, int ghostLevels);
   void RecordStatistics(const vtkPhongIntensityKernel& kernel, bool needNormals, bool noneComputed);
+  /// False, with an error, when the kernel wrote a non-finite value or could not evaluate a shape.
+  bool CheckResult(const vtkPhongIntensityKernel& kernel);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

@@ -21,6 +21,7 @@ inline Vec3 Load(const double* a, vtkIdType i)
 }
 }
 
+// (Facing() written out: this is the point-only scenes' loop, kept as it was before shapes.)
 Vec3 vtkPhongShadingSetup::Evaluate(const Vec3& p, Vec3 n) const
 {
   if (n.x == 0.0 && n.y == 0.0 && n.z == 0.0)
@@ -64,9 +65,14 @@ void vtkPhongIntensityKernel::Slice(vtkIdType b, vtkIdType e)
   this->DirectionalEvaluations += (e - b) *
     std::count_if(local.Lights.begin(), local.Lights.end(),
       [](const phong::Light<double>& l) { return !l.Positional; });
-  if (local.Lights.empty())
+  if (local.Lights.empty() && local.ShapedLights.empty())
   {
     this->Fill(this->First + b, this->First + e); // ambient + 0: the same bits, P and N unread
+    return;
+  }
+  if (!local.ShapedLights.empty())
+  {
+    this->ShapedSlice(local, b, e);
     return;
   }
   tbb::parallel_for(tbb::blocked_range<vtkIdType>(b, e, 1024),
@@ -100,6 +106,7 @@ void vtkPhongIntensityKernel::Fill(vtkIdType b, vtkIdType e) const
 bool vtkPhongIntensityKernel::Run(vtkAlgorithm* self)
 {
   this->Evaluations = this->DirectionalEvaluations = this->CulledInSlices = 0;
+  this->PointPathEvaluations = this->ExactShapeEvaluations = this->FailedShapeEvaluations = 0;
   this->Fill(0, this->First);
   const vtkIdType n = this->Count, slices = n > 100000 ? 10 : 1;
   for (vtkIdType s = 0; s < slices; ++s)

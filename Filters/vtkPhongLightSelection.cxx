@@ -45,8 +45,9 @@ vtkPhongLightSelection::Lights vtkPhongLightSelection::Reaching(
   Lights kept;
   for (const phong::Light<double>& light : from)
   {
+    const bool spot = light.Shape.Kind == phong::LightShapeKind::Point; // shapes have no cone
     const bool misses = phong::isDark(light) ||
-      (bounds &&
+      (bounds && spot &&
         phong::spotMissesBox(light, phong::Vec3<double>(bounds[0], bounds[2], bounds[4]),
           phong::Vec3<double>(bounds[1], bounds[3], bounds[5])));
     if (!misses)
@@ -60,7 +61,8 @@ vtkPhongLightSelection::Lights vtkPhongLightSelection::Reaching(
 bool vtkPhongLightSelection::HasSpot(const Lights& lights)
 {
   return std::any_of(lights.begin(), lights.end(),
-    [](const phong::Light<double>& l) { return l.Positional && l.ConeAngle < 90.0; });
+    [](const phong::Light<double>& l)
+    { return l.Positional && l.ConeAngle < 90.0 && l.Shape.Kind == phong::LightShapeKind::Point; });
 }
 
 void vtkPhongLightSelection::ComputeBounds(

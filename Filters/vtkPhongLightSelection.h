@@ -8,7 +8,9 @@
  * of points, before any per-element work, for the whole input and again per slice of elements:
  * a light is left out when it is black (colour × intensity = 0) or a spot light whose cone
  * misses the box's bounding sphere (phong::spotMissesBox in LightReach.h). Its every term is
- * then exactly 0, so the intensities are the same bits as with every light evaluated.
+ * then exactly 0, so the intensities are the same bits as with every light evaluated. A shaped
+ * light (sphere, rectangle) has no cone, whatever its vtkLight's ConeAngle: only its colour
+ * can leave it out.
  */
 #ifndef vtkPhongLightSelection_h
 #define vtkPhongLightSelection_h

@@ -6,6 +6,7 @@
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkPhongLightShape.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +25,31 @@ phong::Vec3<double> TransformPoint(vtkMatrix4x4* m, const double p[3])
   m->MultiplyPoint(in, out);
   const double w = out[3] != 0.0 ? out[3] : 1.0;
   return { out[0] / w, out[1] / w, out[2] / w };
+}
+
+// The camera's rotation (camera frame to world): its view-up, right and backward axes, so that
+// a camera light's or headlight's shape turns with the camera without its distance's scale.
+phong::Vec3<double> CameraRotate(vtkCamera* camera, const double a[3])
+{
+  const phong::Vec3<double> up = phong::safeNormalize(ToVec(camera->GetViewUp()));
+  const phong::Vec3<double> back = -phong::safeNormalize(ToVec(camera->GetDirectionOfProjection()));
+  const phong::Vec3<double> right = phong::safeNormalize(glm::cross(up, back));
+  const phong::Vec3<double> trueUp = glm::cross(back, right);
+  return a[0] * right + a[1] * trueUp + a[2] * back;
+}
+
+// The light's shape (vtkPhongLightShape), its axes in world coordinates.
+phong::LightShape<double> ConvertShape(vtkLight* light, vtkCamera* camera)
+{
+  phong::LightShape<double> shape;
+  shape.Kind = static_cast<phong::LightShapeKind>(vtkPhongLightShape::GetShape(light));
+  shape.Radius = vtkPhongLightShape::GetRadius(light);
+  double u[3], v[3];
+  vtkPhongLightShape::GetAxes(light, u, v);
+  const bool cameraFrame = light->LightTypeIsHeadlight() || light->LightTypeIsCameraLight();
+  shape.AxisU = cameraFrame ? CameraRotate(camera, u) : ToVec(u);
+  shape.AxisV = cameraFrame ? CameraRotate(camera, v) : ToVec(v);
+  return shape;
 }
 }
 
@@ -57,6 +83,15 @@ phong::Light<double> vtkPhongScene::ConvertLight(vtkLight* light, vtkCamera* cam
   out.Attenuation = ToVec(light->GetAttenuationValues());
   out.ConeAngle = light->GetConeAngle();
   out.Exponent = light->GetExponent();
+  out.Shape = ConvertShape(light, camera);
+  if (out.Shape.Kind != phong::LightShapeKind::Point)
+  {
+    // What a shaped light is: no cone (so no spot culling leaves it out) and the 1/R^2 its
+    // solid angle falls off as; shapeTerms() reads neither, the point approximation is this.
+    out.Attenuation = phong::Vec3<double>(0, 0, 1);
+    out.ConeAngle = 180;
+    out.Exponent = 1;
+  }
   return out;
 }
 
@@ -100,9 +135,15 @@ bool vtkPhongScene::Validate(vtkLight* light, std::string& error)
     return false;
   }
   const double* a = light->GetAttenuationValues();
-  if (light->GetPositional() && a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0)
+  if (light->GetPositional() && a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0 &&
+    vtkPhongLightShape::GetShape(light) == vtkPhongLightShape::POINT) // (a shape does not use it)
   {
     error = "a positional light needs a non-zero attenuation (a0, a1, a2); (0, 0, 1) is 1/R^2";
+    return false;
+  }
+  error = vtkPhongLightShape::Check(light);
+  if (!error.empty())
+  {
     return false;
   }
   const double* p = light->GetPosition();
@@ -192,4 +233,28 @@ vtkMTimeType vtkPhongScene::LightsMTime(vtkLightCollection* lights)
     t = std::max(t, light->GetMTime());
   }
   return t;
+}
+
+std::string vtkPhongScene::ShapeIgnores(vtkLight* light)
+{
+  if (vtkPhongLightShape::GetShape(light) == vtkPhongLightShape::POINT)
+  {
+    return std::string();
+  }
+  // vtkLight's defaults (attenuation (1, 0, 0), a 30 degree cone) say nothing, nor does the
+  // textbook 1/R^2 (0, 0, 1), which is what a shape falls off as.
+  const double* a = light->GetAttenuationValues();
+  const bool attenuation =
+    !(a[0] == 1.0 && a[1] == 0.0 && a[2] == 0.0) && !(a[0] == 0.0 && a[1] == 0.0 && a[2] == 1.0);
+  const double angle = light->GetConeAngle();
+  const bool cone = angle < 90.0 && angle != 30.0;
+  if (!attenuation && !cone)
+  {
+    return std::string();
+  }
+  return std::string("a ") + vtkPhongLightShape::GetShapeName(vtkPhongLightShape::GetShape(light)) +
+    " light falls off as its solid angle does (1/R^2 far away) and emits in every direction of "
+    "its emitting side: its " +
+    (attenuation ? "attenuation values" : "") + (attenuation && cone ? " and " : "") +
+    (cone ? "spot cone" : "") + (attenuation ? " are" : " is") + " not used";
 }

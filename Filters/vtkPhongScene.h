@@ -10,7 +10,8 @@
  *   GetCameraLightTransformMatrix();
  * - SceneLight: world coordinates (GetTransformedPosition / GetTransformedFocalPoint).
  * The light's colour is DiffuseColor × Intensity; a positional light with ConeAngle < 90 is a
- * spot light (VTK semantics: hard cone, pow(cos, Exponent) inside).
+ * spot light (VTK semantics: hard cone, pow(cos, Exponent) inside). A light's shape
+ * (vtkPhongLightShape) comes with it, its axes in world coordinates.
  */
 #ifndef vtkPhongScene_h
 #define vtkPhongScene_h
@@ -29,7 +30,10 @@ class vtkObject;
 class PHONGSHADINGFILTERS_EXPORT vtkPhongScene
 {
 public:
-  /// World-space light as the renderer would place it for `camera`.
+  /// World-space light as the renderer would place it for `camera`. A shaped light (sphere,
+  /// rectangle) comes with no cone (ConeAngle 180) and attenuation (0, 0, 1), whatever its
+  /// vtkLight says: the shape uses neither (ShapeIgnores), and so no spot culling leaves it out
+  /// and the point approximation of a sphere is this point light.
   static phong::Light<double> ConvertLight(vtkLight* light, vtkCamera* camera);
 
   /// Eye at the camera position; Direction = towards the viewer (−direction of projection).
@@ -40,8 +44,15 @@ public:
 
   /// False (with a reason) for parameters the equation cannot use: negative or non-finite
   /// intensity, colour, attenuation, cone exponent; all-zero attenuation of a positional light;
-  /// position equal to focal point.
+  /// position equal to focal point; a shape (vtkPhongLightShape::Check) that cannot be used.
   static bool Validate(vtkLight* light, std::string& error);
+
+  /// What a shaped light (vtkPhongLightShape) does not use but has set: its attenuation values
+  /// when neither vtkLight's default (1, 0, 0) nor the 1/R^2 (0, 0, 1) it falls off as, its
+  /// spot cone when below 90 degrees and not vtkLight's default 30 (a positional vtkLight is a
+  /// 30 degree spot light unless told otherwise); empty otherwise. Filters and the pass warn
+  /// with it once per light.
+  static std::string ShapeIgnores(vtkLight* light);
 
   /// Light i of `lights`, appending default scene lights up to it; nullptr, with an error
   /// reported by `owner`, outside [0, 16). Lets filters set lights by index (ParaView, scripts).
@@ -61,28 +72,5 @@ public:
   /// True when all n values are finite and >= 0 (coefficients, colours, attenuation).
   static bool IsFiniteNonNegative(const double* values, int n);
 };
-
-/// Defines the indexed light setters (SetLightSwitch … SetLightExponent) of a filter class that
-/// has GetLight(int); each changes the light, whose MTime the filter's GetMTime() includes.
-#define vtkPhongLightSetter(Class, Name, Call, Args, Values)                                       \
-  void Class::SetLight##Name Args                                                                  \
-  {                                                                                                \
-    if (vtkLight* light = this->GetLight(i))                                                       \
-    {                                                                                              \
-      light->Call Values;                                                                          \
-    }                                                                                              \
-  }
-#define vtkPhongLightSettersMacro(Class)                                                           \
-  vtkPhongLightSetter(Class, Switch, SetSwitch, (int i, int on), (on)) vtkPhongLightSetter(        \
-    Class, Type, SetLightType, (int i, int type), (type)) vtkPhongLightSetter(Class, Positional,   \
-    SetPositional, (int i, int positional), (positional)) vtkPhongLightSetter(Class, Position,     \
-    SetPosition, (int i, double x, double y, double z), (x, y, z)) vtkPhongLightSetter(Class,      \
-    FocalPoint, SetFocalPoint, (int i, double x, double y, double z), (x, y, z))                   \
-    vtkPhongLightSetter(Class, Color, SetDiffuseColor, (int i, double r, double g, double b),      \
-      (r, g, b)) vtkPhongLightSetter(Class, Intensity, SetIntensity, (int i, double intensity),    \
-      (intensity)) vtkPhongLightSetter(Class, Attenuation, SetAttenuationValues,                   \
-      (int i, double a0, double a1, double a2), (a0, a1, a2))                                      \
-      vtkPhongLightSetter(Class, ConeAngle, SetConeAngle, (int i, double degrees), (degrees))      \
-        vtkPhongLightSetter(Class, Exponent, SetExponent, (int i, double exponent), (exponent))
 
 #endif

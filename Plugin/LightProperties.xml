@@ -51,3 +51,18 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Spot fall-off exponent of lights 1-4: pow(cos, exponent) inside the cone. Default: 1.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="LightShape" label="Light Shape" command="SetLightShape" number_of_elements="4" repeat_command="1" use_index="1" number_of_elements_per_command="1"
+        default_values="0 0 0 0">
+        <IntRangeDomain name="range" min="0" max="2"/>
+        <Documentation>Shape of lights 1-4 (vtkPhongLightShape): 0 point, 1 sphere (radius Light Radius about the position, emitting in every direction), 2 rectangle (corners position +- u +- v with the half-edges u, v of Light Axes, emitting towards u x v only). A shaped light must be positional; it falls off as its solid angle does (1/R^2 far away), so Light Attenuation and Light Cone Angle are not used (a warning says so when set). Far away it equals the point light of the same colour and intensity seen along its axis (a rectangle sends pi Ip in all, a sphere or a point 4 pi Ip). VTK's own rendering ignores shapes. Default: 0 (point) for every light.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LightRadius" label="Light Radius" command="SetLightRadius" number_of_elements="4" repeat_command="1" use_index="1" number_of_elements_per_command="1"
+        default_values="0.5 0.5 0.5 0.5">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Radius of sphere lights 1-4 (Light Shape 1; must be > 0). Kept while a light has another shape. Default: 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LightAxes" label="Light Axes" command="SetLightAxes" number_of_elements="24" repeat_command="1" use_index="1" number_of_elements_per_command="6"
+        default_values="0.5 0 0 0 0.5 0 0.5 0 0 0 0.5 0 0.5 0 0 0 0.5 0 0.5 0 0 0 0.5 0">
+        <DoubleRangeDomain name="range"/>
+        <Documentation>Half-edges u then v (ux uy uz vx vy vz) of rectangle lights 1-4 (Light Shape 2; finite, not parallel). World vectors for scene lights; for headlights and camera lights, in the viewer's frame (x right, y up, z towards the viewer), turning with it. Kept while a light has another shape. Default: u = (0.5, 0, 0), v = (0, 0.5, 0): a 1 x 1 square facing +z.</Documentation>
+      </DoubleVectorProperty>

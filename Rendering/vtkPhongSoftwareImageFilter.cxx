@@ -5,6 +5,7 @@
 #include "Rasterizer.h"
 #include "vtkPhongBoundaryExchange.h"
 #include "vtkPhongImageCompositing.h"
+#include "vtkPhongLightShape.h"
 #include "vtkPhongScene.h"
 #include "vtkPhongSoftwareRenderer.h"
 
@@ -35,7 +36,6 @@ vtkStandardNewMacro(vtkPhongSoftwareImageFilter);
 
 struct vtkPhongSoftwareImageFilter::vtkInternals
 {
-  vtkNew<vtkLightCollection> Lights;
   vtkPhongSoftwareRenderer Software;
   /// The input as drawn (a shallow copy), kept while the input lives unchanged: a render after
   /// a camera, light or material change then reuses its mesh cache. A new input (or one at a
@@ -67,16 +67,6 @@ vtkPhongSoftwareImageFilter::vtkPhongSoftwareImageFilter()
   , ParallelProjection(0)
   , ParallelScale(1.0)
   , ShadingMode(2)
-  , SpecularModel(0)
-  , VTKCompatible(0)
-  , Ambient(0.1)
-  , Diffuse(0.7)
-  , Specular(0.2)
-  , SpecularPower(32.0)
-  , AmbientColor{ 1, 1, 1 }
-  , DiffuseColor{ 1, 1, 1 }
-  , SpecularColor{ 1, 1, 1 }
-  , AmbientLightColor{ 1, 1, 1 }
   , Background{ 0, 0, 0 }
   , Internals(new vtkInternals)
 {
@@ -91,22 +81,11 @@ int vtkPhongSoftwareImageFilter::FillInputPortInformation(int, vtkInformation* i
   return 1;
 }
 
-vtkLightCollection* vtkPhongSoftwareImageFilter::GetLights()
-{
-  return this->Internals->Lights;
-}
+vtkPhongLightingParametersImplementationMacro(vtkPhongSoftwareImageFilter);
 
-vtkLight* vtkPhongSoftwareImageFilter::GetLight(int i)
+vtkMTimeType vtkPhongSoftwareImageFilter::GetMTime()
 {
-  return vtkPhongScene::LightAt(this->Internals->Lights, i, this);
-}
-
-vtkPhongLightSettersMacro(vtkPhongSoftwareImageFilter)
-
-  vtkMTimeType vtkPhongSoftwareImageFilter::GetMTime()
-{
-  return std::max(
-    this->Superclass::GetMTime(), vtkPhongScene::LightsMTime(this->Internals->Lights));
+  return std::max(this->Superclass::GetMTime(), vtkPhongScene::LightsMTime(this->GetLights()));
 }
 
 int vtkPhongSoftwareImageFilter::RequestInformation(
@@ -182,17 +161,12 @@ void FillOutput(vtkImageData* output, const phong::raster::Framebuffer& fb)
 
 bool vtkPhongSoftwareImageFilter::ValidateParameters()
 {
-  const double coefficients[4] = { this->Ambient, this->Diffuse, this->Specular,
-    this->SpecularPower };
-  const double* const colors[4] = { this->AmbientColor, this->DiffuseColor, this->SpecularColor,
-    this->AmbientLightColor };
   std::string error;
   if (!std::isfinite(this->AdaptiveTolerance))
   {
     error = "AdaptiveTolerance must be finite";
   }
-  if (!error.empty() || !vtkPhongScene::ValidateMaterial(coefficients, colors, error) ||
-    !vtkPhongScene::ValidateLights(this->Internals->Lights, error))
+  if (!error.empty() || !this->ValidateLightingParameters(error))
   {
     vtkErrorMacro("Invalid parameters: " << error << ".");
     return false;
@@ -215,12 +189,13 @@ void vtkPhongSoftwareImageFilter::SetUpRenderer(
   camera->SetParallelScale(this->ParallelScale);
   camera->SetClippingRange(0.01 * this->ParallelScale, 1e6); // refined below from the bounds
   vtkCollectionSimpleIterator it;
-  this->Internals->Lights->InitTraversal(it);
-  while (vtkLight* light = this->Internals->Lights->GetNextLight(it))
+  vtkLightCollection* lights = this->GetLights();
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
   {
     renderer->AddLight(light);
   }
-  if (this->Internals->Lights->GetNumberOfItems() == 0)
+  if (lights->GetNumberOfItems() == 0)
   {
     vtkNew<vtkLight> head; // no light set: one headlight, like vtkRenderer's automatic light
     head->SetLightTypeToHeadlight();
@@ -336,17 +311,7 @@ void vtkPhongSoftwareImageFilter::PrintSelf(ostream& os, vtkIndent indent)
   static const char* modes[] = { "Flat", "Gouraud", "Phong", "Adaptive" };
   os << indent << "ShadingMode: " << modes[this->ShadingMode] << "\n";
   os << indent << "AdaptiveTolerance: " << this->AdaptiveTolerance << "\n";
-  os << indent << "SpecularModel: " << (this->SpecularModel ? "BlinnPhong" : "Phong") << "\n";
-  os << indent << "VTKCompatible: " << (this->VTKCompatible ? "On" : "Off") << "\n";
-  os << indent << "Ambient: " << this->Ambient << "\n"
-     << indent << "Diffuse: " << this->Diffuse << "\n";
-  os << indent << "Specular: " << this->Specular << "\n";
-  os << indent << "SpecularPower: " << this->SpecularPower << "\n";
-  v3("AmbientColor", this->AmbientColor);
-  v3("DiffuseColor", this->DiffuseColor);
-  v3("SpecularColor", this->SpecularColor);
-  v3("AmbientLightColor", this->AmbientLightColor);
+  this->PrintLightingParameters(os, indent);
   v3("Background", this->Background);
-  os << indent << "Lights: " << this->Internals->Lights->GetNumberOfItems() << "\n";
   os << indent << "LastNumberOfTriangles: " << this->LastNumberOfTriangles << "\n";
 }

@@ -10,9 +10,11 @@
  *   scalars, so the image shows as is with Map Scalars off);
  * - "PhongIntensity": float RGB, unclamped (HDR);
  * - "Depth": window depth in [0, 1], 1 where nothing was drawn.
- * No OpenGL context is used. Lights follow vtkPhongIntensityFilter's indexed API (vtkLight
- * semantics; no light set means one headlight). The input's own point normals are used when it
- * has them (else face normals); scalar colouring is not used: the material colours apply.
+ * No OpenGL context is used. Material and lights are vtkPhongIntensityFilter's
+ * (vtkPhongLightingParameters.h; vtkLight semantics, no light set means one headlight; sphere
+ * and rectangle lights by vtkPhongLightShape or SetLightShape / SetLightRadius / SetLightAxes). The
+ * input's own point normals are used when it has them (else face normals); scalar colouring is not
+ * used: the material colours apply.
  *
  * Under MPI (ParaView's parallel pipeline, one piece per rank) each rank draws its own piece,
  * without its ghost cells, with a clipping range from the bounds of all pieces, and the ranks'
@@ -32,6 +34,7 @@
 
 #include "phongshadingRenderingModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
+#include "vtkPhongLightingParameters.h" // for the shared material and light parameters
 
 #include <memory> // for std::unique_ptr
 
@@ -89,60 +92,18 @@ public:
   vtkGetMacro(AdaptiveTolerance, double);
   ///@}
 
-  ///@{
-  /// Phong (0, R·V) or Blinn-Phong (1, N·H) specular, textbook equation. The default value is 0.
-  vtkSetClampMacro(SpecularModel, int, 0, 1);
-  vtkGetMacro(SpecularModel, int);
-  ///@}
-
-  ///@{
-  /// VTK 9.2's OpenGL2 equation instead of the textbook one. The default value is Off.
-  vtkSetMacro(VTKCompatible, vtkTypeBool);
-  vtkGetMacro(VTKCompatible, vtkTypeBool);
-  vtkBooleanMacro(VTKCompatible, vtkTypeBool);
-  ///@}
-
-  ///@{
-  /// Material, as vtkPhongIntensityFilter's. The defaults are 0.1, 0.7, 0.2, 32 and white.
-  vtkSetMacro(Ambient, double);
-  vtkGetMacro(Ambient, double);
-  vtkSetMacro(Diffuse, double);
-  vtkGetMacro(Diffuse, double);
-  vtkSetMacro(Specular, double);
-  vtkGetMacro(Specular, double);
-  vtkSetMacro(SpecularPower, double);
-  vtkGetMacro(SpecularPower, double);
-  vtkSetVector3Macro(AmbientColor, double);
-  vtkGetVector3Macro(AmbientColor, double);
-  vtkSetVector3Macro(DiffuseColor, double);
-  vtkGetVector3Macro(DiffuseColor, double);
-  vtkSetVector3Macro(SpecularColor, double);
-  vtkGetVector3Macro(SpecularColor, double);
-  /// Ia (textbook equation only). The default value is (1,1,1).
-  vtkSetVector3Macro(AmbientLightColor, double);
-  vtkGetVector3Macro(AmbientLightColor, double);
-  ///@}
+  /// The material (ka, kd, ks, n, Ca, Cd, Cs, Ia), SpecularModel (textbook equation),
+  /// VTKCompatible and the lights by number (SetLightSwitch … SetLightExponent, SetLightShape,
+  /// SetLightRadius, SetLightAxes, GetLight, GetLights), as in vtkPhongIntensityFilter: declared
+  /// once for both, documented with their defaults in vtkPhongLightingParameters.h. Shaped lights
+  /// are drawn by the pass, which takes a shape as a point light where its bound is within
+  /// AdaptiveTolerance.
+  vtkPhongLightingParametersMacro();
 
   ///@{
   /// Background colour of the image. The default value is (0,0,0).
   vtkSetVector3Macro(Background, double);
   vtkGetVector3Macro(Background, double);
-  ///@}
-
-  ///@{
-  /// Lights by index, as in vtkPhongIntensityFilter (type 1 headlight, 2 camera light, 3 scene).
-  void SetLightSwitch(int i, int on);
-  void SetLightType(int i, int type);
-  void SetLightPositional(int i, int positional);
-  void SetLightPosition(int i, double x, double y, double z);
-  void SetLightFocalPoint(int i, double x, double y, double z);
-  void SetLightColor(int i, double r, double g, double b);
-  void SetLightIntensity(int i, double intensity);
-  void SetLightAttenuation(int i, double a0, double a1, double a2);
-  void SetLightConeAngle(int i, double degrees);
-  void SetLightExponent(int i, double exponent);
-  vtkLight* GetLight(int i);
-  vtkLightCollection* GetLights();
   ///@}
 
   /// Triangles this process drew in the last update (its piece, under MPI).
@@ -167,10 +128,6 @@ protected:
   double ParallelScale;
   int ShadingMode;
   double AdaptiveTolerance = 0.5 / 255.0;
-  int SpecularModel;
-  vtkTypeBool VTKCompatible;
-  double Ambient, Diffuse, Specular, SpecularPower;
-  double AmbientColor[3], DiffuseColor[3], SpecularColor[3], AmbientLightColor[3];
   double Background[3];
 
 private:

@@ -97,6 +97,42 @@ shade.UpdatePropertyInformation()
 check(shade.GetProperty("NumberOfNormalComputations").GetElement(0) == before,
       "relight did not recompute normals (%d computations)" % before)
 
+# Sphere and rectangle lights: Light Shape / Radius / Axes on the proxy, as the direct filter
+# computes them (light 1 a rectangle facing the sphere, light 2 a sphere whose cone is not used).
+point_lit = relit.GetPointData().GetArray("PhongIntensity")
+shade.LightPositional = [1, 1, 0, 0]
+shade.LightShape = [2, 1, 0, 0]
+shade.LightRadius = [0.5, 0.3, 0.5, 0.5]
+shade.LightAxes = [-0.4, 0, 0.3, 0, 0.6, 0] + [0.5, 0, 0, 0, 0.5, 0] * 3
+vf.SetLightPositional(0, 1)
+vf.SetLightShape(0, 2)
+vf.SetLightAxes(0, -0.4, 0, 0.3, 0, 0.6, 0)
+vf.SetLightShape(1, 1)
+vf.SetLightRadius(1, 0.3)
+vf.Update()
+shaped = sm.Fetch(shade)
+d = max_difference(shaped.GetPointData().GetArray("PhongIntensity"),
+                   vf.GetOutput().GetPointData().GetArray("PhongIntensity"))
+check(d <= 1e-12, "shaped lights: PhongIntensity equals the wrapped filter's (max difference %g)" % d)
+d = max_difference(shaped.GetPointData().GetArray("PhongIntensity"), point_lit)
+check(d > 1e-3, "shaped lights change the output (max difference to the point lights %g)" % d)
+shade.UpdatePropertyInformation()
+exact = shade.GetProperty("LastNumberOfExactShapeEvaluations").GetElement(0)
+point = shade.GetProperty("LastNumberOfPointPathEvaluations").GetElement(0)
+check(exact + point == 2 * vf.GetOutput().GetNumberOfPoints()
+      and (exact, point) == (vf.GetLastNumberOfExactShapeEvaluations(),
+                             vf.GetLastNumberOfPointPathEvaluations()),
+      "shaped light evaluations counted as the direct filter does (%d exact, %d point path)"
+      % (exact, point))
+shade.LightShapeTolerance = 0
+vf.SetLightShapeTolerance(0)
+vf.Update()
+d = max_difference(sm.Fetch(shade).GetPointData().GetArray("PhongIntensity"),
+                   vf.GetOutput().GetPointData().GetArray("PhongIntensity"))
+check(d <= 1e-12, "Light Shape Tolerance 0: the exact shapes, as the direct filter (max difference %g)" % d)
+shade.LightShape = [0, 0, 0, 0]
+shade.LightPositional = [0, 1, 0, 0]
+
 # Flat: values on cells.
 shade.ShadingMode = "Flat"
 flat = sm.Fetch(shade)

@@ -15,7 +15,7 @@ from vtkmodules.vtkRenderingCore import vtkCamera, vtkLight
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 
-from phongshading import vtkOpenMeshNormals, vtkPhongIntensityFilter
+from phongshading import vtkOpenMeshNormals, vtkPhongIntensityFilter, vtkPhongLightShape
 
 DATA = os.environ.get("PHONGSHADING_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 
@@ -143,6 +143,67 @@ class FilterTests(unittest.TestCase):
         self.assertEqual(colors.GetDataTypeAsString(), "unsigned char")
         # North pole under the default headlight: ka + kd + ks*Cs = (0.8, 1.0, 0.8)
         self.assertEqual(colors.GetTuple3(0), (204.0, 255.0, 204.0))
+
+    def test_light_shape_on_a_vtklight_equals_the_by_number_api(self):
+        """vtkPhongLightShape on a vtkLight and SetLightShape/Radius/Axes give the same output."""
+        def shaded(configure):
+            f = vtkPhongIntensityFilter()
+            f.SetInputData(sphere(32, 16))
+            f.SetShadingModeToGouraud()
+            f.SetViewerPosition(0, -1, 4)
+            configure(f)
+            f.Update()
+            a = f.GetOutput().GetPointData().GetArray("PhongIntensity")
+            values = [a.GetValue(i) for i in range(a.GetNumberOfValues())]
+            return f, values
+
+        def on_a_light(shape):
+            def configure(f):
+                light = vtkLight()
+                light.SetPositional(True)
+                light.SetPosition(1.2, 0.8, 1.5)
+                light.SetDiffuseColor(1.0, 0.8, 0.5)
+                light.SetIntensity(2.0)
+                if shape == 1:
+                    vtkPhongLightShape.SetSphere(light, 0.5)
+                elif shape == 2:
+                    vtkPhongLightShape.SetRectangle(light, (0.0, 0.5, -0.3), (0.6, 0.0, 0.0))
+                f.AddLight(light)
+                f._light = light  # keep it alive with the filter
+            return configure
+
+        def by_number(shape):
+            def configure(f):
+                # Shape first, axes and radius after: the order does not matter.
+                f.SetLightShape(0, shape)
+                f.SetLightType(0, 3)
+                f.SetLightPositional(0, 1)
+                f.SetLightPosition(0, 1.2, 0.8, 1.5)
+                f.SetLightColor(0, 1.0, 0.8, 0.5)
+                f.SetLightIntensity(0, 2.0)
+                f.SetLightAxes(0, 0.0, 0.5, -0.3, 0.6, 0.0, 0.0)
+                f.SetLightRadius(0, 0.5)
+            return configure
+
+        _, point = shaded(on_a_light(0))
+        for shape in (1, 2):
+            f, light = shaded(on_a_light(shape))
+            g, number = shaded(by_number(shape))
+            self.assertEqual(light, number)
+            self.assertGreater(max(abs(x - y) for x, y in zip(light, point)), 1e-3)
+            n = f.GetOutput().GetNumberOfPoints()
+            evaluations = (f.GetLastNumberOfPointPathEvaluations()
+                           + f.GetLastNumberOfExactShapeEvaluations())
+            self.assertEqual(evaluations, n)
+            self.assertEqual(vtkPhongLightShape.GetShape(g.GetLight(0)), shape)
+        # A shaped light must be positional: an error with the reason.
+        f = vtkPhongIntensityFilter()
+        errors = ErrorCatcher(f)
+        f.SetInputData(sphere(8, 4))
+        f.SetLightShape(0, 1)
+        f.Update()
+        self.assertEqual(len(errors.messages), 1)
+        self.assertIn("must be positional", errors.messages[0])
 
     def test_shipped_mesh(self):
         reader = vtkXMLPolyDataReader()
