@@ -14,10 +14,12 @@ set(private_headers
   vtkPhongAdaptiveBound.h
   vtkPhongAdaptiveRefinement.h
   vtkPhongDrawList.h
+  vtkPhongFrameLights.h
   vtkPhongImageCompositing.h
   vtkPhongBlockLights.h
   vtkPhongMeshCache.h
   vtkPhongObjectCache.h
+  vtkPhongPassLightShapes.h
   vtkPhongPassShading.h
   vtkPhongPrimitiveDraw.h
   vtkPhongSceneCaches.h
@@ -31,6 +33,7 @@ vtk_module_add_module(PhongShading::Rendering
   SOURCES vtkPhongActorDraw.cxx vtkPhongAdaptiveDecision.cxx vtkPhongDrawList.cxx vtkPhongMeshCache.cxx
     vtkPhongPrimitiveDraw.cxx vtkPhongTranslucency.cxx vtkPhongBlockLights.cxx
     vtkPhongSurfaceEdges.cxx vtkPhongSurfaceSetup.cxx vtkPhongImageCompositing.cxx vtkPhongSceneCaches.cxx
+    vtkPhongFrameLights.cxx vtkPhongPassLightShapes.cxx vtkSoftwarePhongPassPrint.cxx
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(PhongShading::Rendering PUBLIC PhongShading::Raster PRIVATE TBB::tbb)
 # Installed next to libphongshadingFilters, which it needs: VTK >= 9.2 gives module libraries the

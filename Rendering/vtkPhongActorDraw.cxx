@@ -95,15 +95,15 @@ void ActorDraw::Cull(
     this->Shared && this->Raster.SkipBlocks ? this->Mesh.BlockVertices.data() : nullptr;
 }
 
-void ActorDraw::CullLights(vtkDataArray* pointNormals)
+void ActorDraw::CullLights(vtkDataArray* pointNormals, bool cull)
 {
   // The shortcut of VTK's lone headlight lights every point; one light per block changes
   // nothing in any case.
   const phong::Scene<float>& scene = *this->Lighting.Scene;
   this->LightsCulled = (this->Mode == PHONG || this->Mode == ADAPTIVE) && this->Lighting.Lighting &&
-    !phong::usesVTKHeadlight(scene) && scene.NumberOfLights > 0 &&
-    this->In.Lights.Build(this->Mesh.ShadingCones(pointNormals != nullptr), scene,
-      this->T.ToLighting, this->Lighting.TwoSided, this->Raster.SkipBlocks);
+    !phong::usesVTKHeadlight(scene) && (scene.NumberOfLights > 0 || this->Lighting.Shapes) &&
+    this->In.Lights.Build(this->Mesh.ShadingCones(pointNormals != nullptr), this->Lighting,
+      this->T.ToLighting, this->T.Normal, this->Raster.SkipBlocks, cull, this->BackFaces());
 }
 
 /// Blocks whose bounds lie wholly beyond one plane of the view frustum draw no pixel: skipped
@@ -412,6 +412,8 @@ PassShader ActorDraw::Shader() const
     {
       shader.BlockScenes = this->In.Lights.Scenes.data();
       shader.SceneOfBlock = this->In.Lights.SceneOf.data();
+      shader.BlockCulled = this->In.Lights.Culled.data();
+      shader.BlockPaths = this->In.Lights.Paths.empty() ? nullptr : this->In.Lights.Paths.data();
     }
   }
   return shader;

@@ -163,7 +163,7 @@ struct ActorDraw
   /// Phong with shared vertices and no point normals: the mesh's per-triangle normals (the
   /// draw's triangles are then Mesh.SharedByTriangle(): a fragment's Face is its triangle).
   const Vec3* TriangleNormals = nullptr;
-  /// PHONG with lights left out per block (In.Lights), when some can be.
+  /// PHONG with lights per block (In.Lights): some left out, or shaped lights' paths decided.
   bool LightsCulled = false;
   /// The draw's triangles carry their own index as face id (Mesh.SharedByTriangle(), or the
   /// corners' triangles): per-triangle normals and per-block lights are looked up by it.
@@ -182,8 +182,9 @@ struct ActorDraw
     return this->TriangleNormals || this->LightsCulled || this->EdgesOn ||
       this->Mode == ADAPTIVE; // ADAPTIVE decides per triangle
   }
-  /// Leaves out of each block the lights that cannot reach it (call after Cull()).
-  void CullLights(vtkDataArray* pointNormals);
+  /// Leaves out of each block the lights that cannot reach it (`cull`: CullLights) and decides
+  /// the shaped lights' paths per block (call after Cull()).
+  void CullLights(vtkDataArray* pointNormals, bool cull);
 
   /// Back faces the surface hides (and the property's culling): culled, and blocks of them
   /// facing away not even read.
@@ -220,7 +221,7 @@ struct ActorDraw
     {
       return 0;
     }
-    const std::size_t lights = this->Lighting.Scene->NumberOfLights;
+    const std::size_t lights = this->Lighting.LightsEvaluated(*this->Lighting.Scene, nullptr);
     const std::size_t perElement = (this->Lighting.Front.Specular == 0.f ? lights : 0) +
       (this->BackFaces() && this->Lighting.Back.Specular == 0.f ? lights : 0);
     const std::vector<std::uint8_t>& needed = this->In.Needed;

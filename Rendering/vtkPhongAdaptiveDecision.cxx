@@ -85,9 +85,29 @@ struct TriangleDecision
     return e;
   }
 
+  /// Whether a shaped light reaches a side of the triangle's block: ADAPTIVE's bound does not
+  /// cover shapes (nor the vertex colours their per-point paths give), so such triangles are
+  /// drawn per pixel (PHONG's path, with the block's paths of the shapes).
+  bool ShapesReach(int side) const
+  {
+    if (!this->D.Lighting.Shapes)
+    {
+      return false;
+    }
+    const BlockLights& lights = this->D.In.Lights;
+    return !this->D.LightsCulled || lights.Paths.empty() ||
+      this->D.Lighting.Shapes->Size() > ShapeLights::MaxPerBlock ||
+      lights.Paths[lights.SceneOf[2 * (this->Index >> Options::BlockShift) + std::size_t(side)]]
+        .Reaches();
+  }
+
   /// The bound within the tolerance on each side that can be seen.
   bool Within(const dvec3 b[3]) const
   {
+    if (this->ShapesReach(0) || (this->D.BackFaces() && this->ShapesReach(1)))
+    {
+      return false;
+    }
     dvec3 p[3], m[3];
     for (int k = 0; k < 3; ++k)
     {

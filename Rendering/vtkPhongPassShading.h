@@ -15,6 +15,7 @@
 #include "PhongLighting.h"
 #include "Rasterizer.h"
 #include "vtkPhongAdaptiveRefinement.h"
+#include "vtkPhongPassLightShapes.h"
 #include "vtkPhongSurfaceEdges.h"
 
 #include <tbb/enumerable_thread_specific.h>
@@ -50,7 +51,9 @@ enum Mode
 struct ActorLighting
 {
   phong::Material<float> Front, Back;
-  const phong::Scene<float>* Scene = nullptr;
+  const phong::Scene<float>* Scene = nullptr; ///< the point lights
+  /// The frame's shaped lights, added to the point equation's colour; null when there are none.
+  const ShapeLights* Shapes = nullptr;
   bool Lighting = true, VTKCompatible = true, TwoSided = true, ScalarColors = false;
 
   /// Whether Shade() reads its point (else any point will do).
@@ -91,9 +94,10 @@ struct ActorLighting
   {
     return this->Shade(p, n, front, color, *this->Scene);
   }
-  /// The same with a subset of the lights (vtkPhongBlockLights.h: those that reach the point).
-  Vec3 Shade(
-    const Vec3& p, Vec3 n, bool front, const Vec3& color, const phong::Scene<float>& scene) const
+  /// The same with a subset of the lights (vtkPhongBlockLights.h: those that reach the point)
+  /// and the block's paths of the shaped lights (null: decided per evaluation).
+  Vec3 Shade(const Vec3& p, Vec3 n, bool front, const Vec3& color, const phong::Scene<float>& scene,
+    const ShapePaths* paths = nullptr) const
   {
     if (this->FrontHeadlight) // what Evaluate() computes then, without rebuilding the light
     {
@@ -102,17 +106,18 @@ struct ActorLighting
     const phong::Material<float>& side = front ? this->Front : this->Back;
     if (!this->ScalarColors)
     {
-      return this->Evaluate(side, p, n, front, scene);
+      return this->Evaluate(side, p, n, front, scene, paths);
     }
     phong::Material<float> m = side;
     m.AmbientColor = m.DiffuseColor = color;
-    return this->Evaluate(m, p, n, front, scene);
+    return this->Evaluate(m, p, n, front, scene, paths);
   }
 
   /// A surface with edges (vtkPhongSurfaceEdges.h): VTK's mix towards the edge colour by emix,
   /// ambient colour → edge colour, diffuse colour → 0, specular kept (emix 0: Shade()'s bits).
   Vec3 ShadeEdged(const Vec3& p, const Vec3& n, bool front, const Vec3& color,
-    const phong::Scene<float>& scene, float emix, const Vec3& edgeColor) const
+    const phong::Scene<float>& scene, float emix, const Vec3& edgeColor,
+    const ShapePaths* paths = nullptr) const
   {
     phong::Material<float> m = front ? this->Front : this->Back;
     if (this->ScalarColors)
@@ -122,7 +127,7 @@ struct ActorLighting
     m.AmbientColor = (1.f - emix) * (m.Ambient * m.AmbientColor) + emix * edgeColor;
     m.DiffuseColor = (1.f - emix) * (m.Diffuse * m.DiffuseColor);
     m.Ambient = m.Diffuse = 1.f;
-    return this->Evaluate(m, p, n, front, scene);
+    return this->Evaluate(m, p, n, front, scene, paths);
   }
 
   Vec3 Evaluate(const phong::Material<float>& m, const Vec3& p, Vec3 n, bool front) const
@@ -130,7 +135,7 @@ struct ActorLighting
     return this->Evaluate(m, p, n, front, *this->Scene);
   }
   Vec3 Evaluate(const phong::Material<float>& m, const Vec3& p, Vec3 n, bool front,
-    const phong::Scene<float>& scene) const
+    const phong::Scene<float>& scene, const ShapePaths* paths = nullptr) const
   {
     if (!this->Lighting)
     {
@@ -140,7 +145,26 @@ struct ActorLighting
     {
       n = -n; // gl_FrontFacing == false
     }
-    return phong::evaluate(this->VTKCompatible, m, scene, p, n);
+    if (!this->Shapes)
+    {
+      return phong::evaluate(this->VTKCompatible, m, scene, p, n);
+    }
+    // The point lights (with the block's folded shapes), then the shapes evaluated here.
+    const Vec3 c = phong::evaluate(this->VTKCompatible, m, scene, p, n);
+    const bool none =
+      paths && !paths->Evaluated && this->Shapes->Size() <= ShapeLights::MaxPerBlock;
+    return none ? c : c + this->Shapes->Terms(m, p, n, paths);
+  }
+
+  /// Light evaluations at a point lit with `scene` and `paths` (a point light, a shape).
+  std::size_t LightsEvaluated(const phong::Scene<float>& scene, const ShapePaths* paths) const
+  {
+    std::size_t shapes = this->Shapes ? this->Shapes->Size() : 0;
+    if (paths) // the block's, and those beyond its masks (decided per evaluation)
+    {
+      shapes = paths->Evaluated + shapes - std::min(shapes, ShapeLights::MaxPerBlock);
+    }
+    return scene.NumberOfLights + shapes;
   }
 };
 
@@ -227,6 +251,8 @@ struct PassShader
   const SurfaceEdges* Edges = nullptr;
   const phong::Scene<float>* BlockScenes = nullptr;
   const std::uint16_t* SceneOfBlock = nullptr;
+  const std::uint32_t* BlockCulled = nullptr; ///< of each block scene: the lights it leaves out
+  const ShapePaths* BlockPaths = nullptr;     ///< of each block scene, with shaped lights
   using Counts = tbb::enumerable_thread_specific<std::size_t>;
   Counts* CulledLightEvaluations = nullptr;
   /// Per-pixel light evaluations whose specular term is not computed (the fragment's side has
@@ -287,8 +313,9 @@ struct PassShader
         f[j].Front ? this->Lighting->Front : this->Lighting->Back;
       if (side.Specular == 0.f)
       {
-        skipped += this->SceneOfBlock ? this->SceneAt(f[j]).NumberOfLights
-                                      : this->Lighting->Scene->NumberOfLights;
+        skipped += this->SceneOfBlock
+          ? this->Lighting->LightsEvaluated(this->SceneAt(f[j]), this->PathsAt(f[j]))
+          : this->Lighting->LightsEvaluated(*this->Lighting->Scene, nullptr);
       }
     }
     if (skipped)
@@ -313,18 +340,26 @@ struct PassShader
     if (this->AlphaOnly || this->Edges || this->SceneOfBlock)
     {
       // One fragment at a time through operator() (opacities, edges, the block's lights, in
-      // that order), counting the light evaluations left out.
-      std::size_t culled = 0;
+      // that order), counting the light evaluations left out and the shapes' paths.
+      std::size_t culled = 0, point = 0, exact = 0;
       for (int j = 0; j < count; ++j)
       {
         colors[j] = (*this)(f[j]);
-        culled += this->SceneOfBlock && !this->AlphaOnly
-          ? this->Lighting->Scene->NumberOfLights - this->SceneAt(f[j]).NumberOfLights
-          : 0;
+        if (this->SceneOfBlock && !this->AlphaOnly)
+        {
+          const std::size_t s = this->SceneIndex(f[j]);
+          culled += this->BlockCulled[s];
+          point += this->BlockPaths ? this->BlockPaths[s].PointCount : 0;
+          exact += this->BlockPaths ? this->BlockPaths[s].ExactCount : 0;
+        }
       }
       if (culled)
       {
         this->CulledLightEvaluations->local() += culled;
+      }
+      if (point + exact)
+      {
+        this->Lighting->Shapes->Count(point, exact);
       }
       return;
     }
@@ -484,13 +519,24 @@ struct PassShader
   {
     return this->Lighting->ShadeEdged(this->WorldPoint(f), this->WorldNormal(f), f.Front,
       this->ScalarColor(f), this->SceneOfBlock ? this->SceneAt(f) : *this->Lighting->Scene,
-      this->Edges->Mix(f), this->Edges->Color);
+      this->Edges->Mix(f), this->Edges->Color, this->PathsAt(f));
   }
 
-  const phong::Scene<float>& SceneAt(const Fragment& f) const
+  /// The block scene of the fragment's block and side (with SceneOfBlock).
+  std::size_t SceneIndex(const Fragment& f) const
   {
     const std::size_t block = static_cast<std::size_t>(f.Face) >> raster::Options::BlockShift;
-    return this->BlockScenes[this->SceneOfBlock[2 * block + (f.Front ? 0 : 1)]];
+    return this->SceneOfBlock[2 * block + (f.Front ? 0 : 1)];
+  }
+  const phong::Scene<float>& SceneAt(const Fragment& f) const
+  {
+    return this->BlockScenes[this->SceneIndex(f)];
+  }
+  /// The shaped lights' paths for the fragment (null: decided per evaluation).
+  const ShapePaths* PathsAt(const Fragment& f) const
+  {
+    return this->BlockPaths && this->SceneOfBlock ? &this->BlockPaths[this->SceneIndex(f)]
+                                                  : nullptr;
   }
 
   Vec3 operator()(const Fragment& f) const
@@ -520,7 +566,8 @@ struct PassShader
           return this->EdgedColor(f);
         }
         return this->Lighting->Shade(this->WorldPoint(f), this->WorldNormal(f), f.Front,
-          this->ScalarColor(f), this->SceneOfBlock ? this->SceneAt(f) : *this->Lighting->Scene);
+          this->ScalarColor(f), this->SceneOfBlock ? this->SceneAt(f) : *this->Lighting->Scene,
+          this->PathsAt(f));
     }
   }
 };

@@ -4,10 +4,10 @@
 #include "PhongLighting.h"
 #include "vtkPhongActorDraw.h"
 #include "vtkPhongDrawList.h"
+#include "vtkPhongFrameLights.h"
 #include "vtkPhongMeshCache.h"
 #include "vtkPhongPassShading.h"
 #include "vtkPhongPrimitiveDraw.h"
-#include "vtkPhongScene.h"
 #include "vtkPhongSceneCaches.h"
 #include "vtkPhongSurfaceSetup.h"
 #include "vtkPhongTranslucency.h"
@@ -15,8 +15,6 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
-#include "vtkLight.h"
-#include "vtkLightCollection.h"
 #include "vtkMapper.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
@@ -63,24 +61,6 @@ std::string JoinReasons(const std::vector<std::string>& reasons)
   }
   return joined;
 }
-/// Values whose float products can overflow to ∞ (and ∞·0 give NaN): beyond ~1e12, the cube
-/// root of float's range. Only then are the frame's pixels checked for NaN.
-constexpr double OverflowScale = 1e12;
-bool Overflows(const phong::Light<double>& l)
-{
-  const double c = std::max({ std::abs(l.Color.x), std::abs(l.Color.y), std::abs(l.Color.z) });
-  return !(c < OverflowScale) || (l.Positional && !(l.Attenuation.x > 1.0 / OverflowScale));
-}
-bool Overflows(const phong::Material<float>& m)
-{
-  auto big = [](float k, const Vec3& c)
-  {
-    const float v = std::abs(k) * std::max({ std::abs(c.x), std::abs(c.y), std::abs(c.z) });
-    return !(v < float(OverflowScale));
-  };
-  return big(m.Ambient, m.AmbientColor) || big(m.Diffuse, m.DiffuseColor) ||
-    big(m.Specular, m.SpecularColor);
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -92,6 +72,7 @@ struct vtkPhongSoftwareRenderer::Internals
   SceneCaches Caches;
   DrawList Draws;
   TranslucentLayers Layers;
+  FrameLights Lights;       ///< the frame's point lights and shaped lights
   bool MayOverflow = false; ///< a light or material of this frame can overflow float
   std::size_t CountNaNPixels() const
   {
@@ -121,11 +102,6 @@ struct vtkPhongSoftwareRenderer::Internals
     Settings settings, bool sorted, Report& report);
   std::vector<vtkIdType> PointCells; ///< cell of each segment end, drawn as points
 
-  /// The frame's lights (into `lights`) and eye, as vtkRenderer places them, relative to the
-  /// frame's origin (in double, before float): a light 1e9 away or a scene 1e8 from the world
-  /// origin keep float's relative precision.
-  phong::Scene<float> SceneOf(vtkRenderer* renderer, const Frame& frame, const Settings& settings,
-    std::vector<phong::Light<float>>& lights);
   void DrawActor(const DrawItem& item, const Frame& frame, const phong::Scene<float>& scene,
     bool twoSided, const Settings& settings, Report& report);
   bool AdaptiveFallsBack(
@@ -171,7 +147,7 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   vtkProperty* property = item.Property;
   ScalarColors colors(item.Mapper, pd);
   const ActorLighting lighting = LightingOf(property, item.Actor->GetBackfaceProperty(),
-    colors.Any(), scene, twoSided, settings.VTKCompatible);
+    colors.Any(), scene, &this->Lights.Shapes, twoSided, settings.VTKCompatible);
   this->MayOverflow = this->MayOverflow || Overflows(lighting.Front);
   const Transforms transforms(item.Model, mesh, frame);
   // VTK's order: vertex cells, line cells, then the faces (as surface, lines or points).
@@ -208,9 +184,9 @@ void vtkPhongSoftwareRenderer::Internals::DrawActor(const DrawItem& item, const 
   {
     draw.Mode = PHONG;
   }
-  if (settings.CullLights) // (after ADAPTIVE's choice: PHONG and ADAPTIVE cull)
+  if (settings.CullLights || lighting.Shapes) // (after ADAPTIVE's choice: PHONG and ADAPTIVE)
   {
-    draw.CullLights(choice.PointNormals);
+    draw.CullLights(choice.PointNormals, settings.CullLights);
   }
   this->ShadeAndRasterize(draw, choice, property, settings, t0, report);
 }
@@ -479,51 +455,6 @@ void vtkPhongSoftwareRenderer::Internals::DrawTranslucent(const std::vector<cons
 }
 
 //------------------------------------------------------------------------------
-phong::Scene<float> vtkPhongSoftwareRenderer::Internals::SceneOf(vtkRenderer* renderer,
-  const Frame& frame, const Settings& settings, std::vector<phong::Light<float>>& lights)
-{
-  vtkCamera* camera = renderer->GetActiveCamera();
-  std::vector<vtkLight*> on;
-  vtkCollectionSimpleIterator lit;
-  renderer->GetLights()->InitTraversal(lit);
-  while (vtkLight* light = renderer->GetLights()->GetNextLight(lit))
-  {
-    if (light->GetSwitch())
-    {
-      on.push_back(light);
-    }
-  }
-  lights.clear();
-  for (vtkLight* light : on)
-  {
-    const phong::Light<double> l = vtkPhongScene::ConvertLight(light, camera);
-    phong::Light<float> f;
-    f.Positional = l.Positional;
-    f.Position = Vec3(l.Position - frame.Origin);
-    f.Direction = Vec3(l.Direction);
-    f.Color = Vec3(l.Color);
-    f.Attenuation = Vec3(l.Attenuation);
-    f.ConeAngle = float(l.ConeAngle);
-    f.Exponent = float(l.Exponent);
-    lights.push_back(f);
-    this->MayOverflow = this->MayOverflow || Overflows(l);
-  }
-  phong::Scene<float> scene;
-  scene.Lights = lights.data();
-  scene.NumberOfLights = lights.size();
-  scene.AmbientLight = ToVec(renderer->GetAmbient());
-  const phong::Viewer<double> eye = vtkPhongScene::ConvertCamera(camera, true);
-  scene.Eye.Local = true;
-  scene.Eye.Position = Vec3(eye.Position - frame.Origin);
-  scene.Eye.Direction = Vec3(eye.Direction);
-  scene.Model =
-    settings.BlinnPhong ? phong::SpecularModel::BlinnPhong : phong::SpecularModel::Phong;
-  scene.VTKHeadlightOnly =
-    settings.VTKCompatible && vtkPhongScene::IsHeadlightOnly(on.data(), int(on.size()));
-  return scene;
-}
-
-//------------------------------------------------------------------------------
 vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   vtkRenderer* renderer, int width, int height, const Settings& settings)
 {
@@ -547,8 +478,8 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   frame.Direction = glm::dvec3(dop[0], dop[1], dop[2]);
   frame.ViewRotation = glm::dmat3(ToGlm(camera->GetViewTransformMatrix()));
 
-  std::vector<phong::Light<float>> lights;
-  const phong::Scene<float> scene = in.SceneOf(renderer, frame, settings, lights);
+  const phong::Scene<float> scene = in.Lights.Gather(renderer, frame.Origin, settings);
+  in.MayOverflow = in.Lights.MayOverflow;
 
   in.Caches.BeginFrame(in.Draws);
   in.Draws.Gather(renderer, in.Caches.Frame());
@@ -587,5 +518,12 @@ vtkPhongSoftwareRenderer::Report vtkPhongSoftwareRenderer::Render(
   {
     report.NaNPixels = in.CountNaNPixels();
   }
+  const std::array<std::size_t, 3> shapes = in.Lights.Shapes.Evaluations();
+  report.ShapedLights = in.Lights.Shapes.Size();
+  report.ShapePointEvaluations = shapes[0];
+  report.ShapeExactEvaluations = shapes[1];
+  report.ShapeSpecularPointEvaluations = shapes[2];
+  report.ShapeErrors = in.Lights.Shapes.Errors();
+  report.ShapesIgnore = in.Lights.Shapes.Ignored();
   return report;
 }

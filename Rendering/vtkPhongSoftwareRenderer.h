@@ -30,6 +30,11 @@
  * points converted from double there. A scene 1e8 from the origin, or scaled by 1e-6…1e6,
  * draws as it does at the origin. Faces touching a non-finite point are left out
  * (Report::SkippedFaces), the rest of the actor is drawn.
+ * Lights with a sphere or rectangle shape (vtkPhongLightShape) are drawn as that shape in every
+ * mode, exactly or, where a derived bound keeps the difference within AdaptiveTolerance, as
+ * their point light (vtkPhongPassLightShapes.h; Report::ShapePointEvaluations and
+ * ShapeExactEvaluations count each path); a shape that cannot be used is named in
+ * Report::ShapeErrors and its light drawn as VTK draws it.
  * With the renderer's TwoSidedLighting (VTK's default) back faces are lit with the flipped
  * normal. Translucent draws (opacity < 1) are composited as VTK's default order-independent
  * pass does (vtkPhongTranslucency.h); gradient backgrounds are drawn flat.
@@ -149,6 +154,14 @@ public:
     /// The caches after the frame: polydata with a mesh cache, the bytes kept (meshes and
     /// surfaces), entries freed with their object and entries evicted for the limit.
     std::size_t CachedMeshes = 0, CacheBytes = 0, CacheEntriesPruned = 0, CacheEntriesEvicted = 0;
+    /// Shaped lights (vtkPhongLightShape) drawn by their shape, and their evaluations (per
+    /// pixel, vertex or face) by the point approximation (within AdaptiveTolerance) and exact
+    /// (the diffuse term at least; of those, the ones whose specular term was the point's).
+    std::size_t ShapedLights = 0, ShapePointEvaluations = 0, ShapeExactEvaluations = 0;
+    std::size_t ShapeSpecularPointEvaluations = 0;
+    /// Shapes that cannot be used (their lights drawn as VTK draws them), and what shaped lights
+    /// do not use (attenuation, cone): "light i (shape): why", joined by "; "; empty if none.
+    std::string ShapeErrors, ShapesIgnore;
   };
 
   vtkPhongSoftwareRenderer();

@@ -46,14 +46,15 @@ SurfaceChoice ChooseSurface(vtkProperty* property, vtkPolyData* pd, ScalarColors
 }
 
 ActorLighting LightingOf(vtkProperty* property, vtkProperty* backProperty, bool scalarColors,
-  const phong::Scene<float>& scene, bool twoSided, bool vtkCompatible)
+  const phong::Scene<float>& scene, const ShapeLights* shapes, bool twoSided, bool vtkCompatible)
 {
   ActorLighting lighting;
   lighting.Front = MaterialOf(property);
   lighting.Back = backProperty ? MaterialOf(backProperty) : lighting.Front;
   lighting.Scene = &scene;
+  lighting.Shapes = shapes && !shapes->Empty() ? shapes : nullptr;
   // No light switched on: VTK's light complexity 0, the unlit colour (ka·Ca + kd·Cd).
-  lighting.Lighting = property->GetLighting() && scene.NumberOfLights > 0;
+  lighting.Lighting = property->GetLighting() && (scene.NumberOfLights > 0 || lighting.Shapes);
   lighting.VTKCompatible = vtkCompatible;
   lighting.TwoSided = twoSided;
   lighting.ScalarColors = scalarColors;

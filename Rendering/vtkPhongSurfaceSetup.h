@@ -38,9 +38,10 @@ struct SurfaceChoice
 SurfaceChoice ChooseSurface(vtkProperty* property, vtkPolyData* pd, ScalarColors& colors,
   const vtkPhongSoftwareRenderer::Settings& settings);
 
-/// The lighting of an actor: front and back materials, lit or unlit, the frame's scene.
+/// The lighting of an actor: front and back materials, lit or unlit, the frame's scene and its
+/// shaped lights (null or empty: none).
 ActorLighting LightingOf(vtkProperty* property, vtkProperty* backProperty, bool scalarColors,
-  const phong::Scene<float>& scene, bool twoSided, bool vtkCompatible);
+  const phong::Scene<float>& scene, const ShapeLights* shapes, bool twoSided, bool vtkCompatible);
 } // namespace pass
 } // namespace phong
 

@@ -94,9 +94,11 @@ struct vtkSoftwarePhongPass::vtkInternals
   std::string WarnedForVTK;           ///< the list the last drawn-by-VTK warning gave
   std::size_t WarnedSkippedFaces = 0; ///< the count the last warning gave
   std::size_t WarnedNaNPixels = 0;
+  std::string WarnedShapeErrors, WarnedShapesIgnore; ///< what the last shape messages said
 
   void KeepStatistics(vtkSoftwarePhongPass& pass, const vtkPhongSoftwareRenderer::Report& report);
   void WarnOnce(vtkSoftwarePhongPass& pass, const vtkPhongSoftwareRenderer::Report& report);
+  void WarnShapes(vtkSoftwarePhongPass& pass, const vtkPhongSoftwareRenderer::Report& report);
   bool Present(vtkSoftwarePhongPass& pass, vtkRenderer* ren, int x, int y, int width, int height);
   int RenderWithVTK(const vtkRenderState* s, const std::vector<vtkProp*>& props);
   void ApplyFXAA(vtkRenderer* ren);
@@ -244,6 +246,11 @@ void vtkSoftwarePhongPass::vtkInternals::KeepStatistics(
   pass.LastNumberOfTranslucentLayers = report.TranslucentLayers;
   pass.LastNumberOfCulledLightEvaluations = static_cast<vtkIdType>(report.LightEvaluationsCulled);
   pass.LastNumberOfSkippedSpecularTerms = static_cast<vtkIdType>(report.SpecularTermsSkipped);
+  pass.LastNumberOfShapedLights = static_cast<int>(report.ShapedLights);
+  pass.LastNumberOfShapePointEvaluations = static_cast<vtkIdType>(report.ShapePointEvaluations);
+  pass.LastNumberOfShapeExactEvaluations = static_cast<vtkIdType>(report.ShapeExactEvaluations);
+  pass.LastNumberOfShapeSpecularPointEvaluations =
+    static_cast<vtkIdType>(report.ShapeSpecularPointEvaluations);
   pass.LastNumberOfAdaptiveGouraudTriangles =
     static_cast<vtkIdType>(report.AdaptiveGouraudTriangles);
   pass.LastNumberOfAdaptivePhongTriangles = static_cast<vtkIdType>(report.AdaptivePhongTriangles);
@@ -325,7 +332,10 @@ void vtkSoftwarePhongPass::vtkInternals::WarnOnce(
     vtkWarningWithObjectMacro(&pass,
       "Drawn by VTK's own passes into the pass's frame (depth-tested against it), not by the "
       "pass: "
-        << report.ForVTKReason << ".");
+        << report.ForVTKReason
+        << (report.ShapedLights ? " (VTK lights them with point lights: it draws no light shape)"
+                                : "")
+        << ".");
   }
   in.WarnedForVTK = report.ForVTKReason;
   if (report.SkippedFaces != in.WarnedSkippedFaces && report.SkippedFaces)
@@ -343,6 +353,25 @@ void vtkSoftwarePhongPass::vtkInternals::WarnOnce(
              << "material's coefficient × colour, beyond ~1e12); use smaller values.");
   }
   in.WarnedNaNPixels = report.NaNPixels;
+  in.WarnShapes(pass, report);
+}
+
+/// Shapes the pass cannot use (an error: the light is drawn without its shape) and what shaped
+/// lights do not use, each again only when what it says changes.
+void vtkSoftwarePhongPass::vtkInternals::WarnShapes(
+  vtkSoftwarePhongPass& pass, const vtkPhongSoftwareRenderer::Report& report)
+{
+  if (!report.ShapeErrors.empty() && report.ShapeErrors != this->WarnedShapeErrors)
+  {
+    vtkErrorWithObjectMacro(
+      &pass, "Light shape(s) the pass cannot use: " << report.ShapeErrors << ".");
+  }
+  this->WarnedShapeErrors = report.ShapeErrors;
+  if (!report.ShapesIgnore.empty() && report.ShapesIgnore != this->WarnedShapesIgnore)
+  {
+    vtkWarningWithObjectMacro(&pass, "Shaped light(s): " << report.ShapesIgnore << ".");
+  }
+  this->WarnedShapesIgnore = report.ShapesIgnore;
 }
 
 /// Upload: the colour bytes (rounded as an 8-bit framebuffer stores them, so the window holds
@@ -480,38 +509,6 @@ void vtkSoftwarePhongPass::ReleaseGraphicsResources(vtkWindow* w)
   in.DepthTexture->ReleaseGraphicsResources(w);
 }
 
-std::string vtkSoftwarePhongPass::GetLastStatistics() const
-{
-  std::ostringstream s;
-  s << this->LastNumberOfTriangles << " triangles: " << this->LastNumberOfTrianglesInSkippedBlocks
-    << " in blocks not read (" << this->LastNumberOfBlocksFacingAway << " blocks facing away, "
-    << this->LastNumberOfBlocksOutsideTheView << " outside the view), "
-    << this->LastNumberOfTriangles - this->LastNumberOfTrianglesInSkippedBlocks -
-      this->LastNumberOfRasterizedTriangles
-    << " culled (back-facing, outside the view or between pixel centres), "
-    << this->LastNumberOfRasterizedTriangles << " rasterised; " << this->LastNumberOfFragments
-    << " fragments shaded, " << this->LastNumberOfCulledLightEvaluations
-    << " light evaluations left out (lights that cannot reach a block), "
-    << this->LastNumberOfSkippedSpecularTerms << " specular terms (ks = 0)";
-  if (this->LastNumberOfAdaptiveGouraudTriangles + this->LastNumberOfAdaptivePhongTriangles +
-      this->LastNumberOfAdaptiveRefinedTriangles >
-    0)
-  {
-    s << " (adaptive: " << this->LastNumberOfAdaptiveGouraudPixels << " interpolated, "
-      << this->LastNumberOfAdaptivePhongPixels << " per pixel; "
-      << this->LastNumberOfAdaptiveGouraudTriangles << " triangles within the tolerance, "
-      << this->LastNumberOfAdaptiveRefinedTriangles << " split into parts ("
-      << this->LastNumberOfAdaptiveInterpolatedParts << " parts within it), "
-      << this->LastNumberOfAdaptivePhongTriangles << " not)";
-  }
-  s << "; " << this->LastNumberOfSegments << " segments, " << this->LastNumberOfPoints
-    << " points, " << this->LastNumberOfTranslucentLayers
-    << " translucent layers; cache: " << this->LastNumberOfCachedMeshes << " meshes, "
-    << this->LastCacheMemory << " MiB (" << this->LastNumberOfCacheEntriesFreed
-    << " entries freed with their data, " << this->LastNumberOfCacheEntriesEvicted << " evicted)";
-  return s.str();
-}
-
 bool vtkSoftwarePhongPass::GetUsesAVX2()
 {
   return phong::raster::Rasterizer::UsesAVX2();
@@ -520,41 +517,4 @@ bool vtkSoftwarePhongPass::GetUsesAVX2()
 void vtkSoftwarePhongPass::SetAllowAVX2(bool allow)
 {
   phong::raster::Rasterizer::AllowAVX2(allow);
-}
-
-void vtkSoftwarePhongPass::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  static const char* modes[] = { "FromProperty", "Flat", "Gouraud", "Phong", "Adaptive" };
-  os << indent << "VTKCompatible: " << (this->VTKCompatible ? "On" : "Off") << "\n";
-  os << indent << "CullBackFaces: " << (this->CullBackFaces ? "On" : "Off") << "\n";
-  os << indent << "SkipHiddenBackFaces: " << (this->SkipHiddenBackFaces ? "On" : "Off") << "\n";
-  os << indent << "CullLights: " << (this->CullLights ? "On" : "Off") << "\n";
-  os << indent << "UsesAVX2: " << (GetUsesAVX2() ? "Yes" : "No (SSE2 lanes)") << "\n";
-  os << indent << "ShadingOverride: " << modes[this->ShadingOverride + 1] << "\n";
-  os << indent << "LastCPUTime: " << this->LastCPUTime << " ms\n";
-  os << indent << "LastUploadTime: " << this->LastUploadTime << " ms\n";
-  os << indent << "LastPreparationTime: " << this->LastPreparationTime << " ms\n";
-  os << indent << "LastNumberOfTriangles: " << this->LastNumberOfTriangles << "\n";
-  os << indent << "LastNumberOfPropsDrawnByVTK: " << this->LastNumberOfPropsDrawnByVTK << "\n";
-  os << indent << "LastVTKDrawTime: " << this->LastVTKDrawTime << " ms\n";
-  os << indent << "AdaptiveTolerance: " << this->AdaptiveTolerance << "\n";
-  os << indent << "AdaptiveMinPartPixels: " << this->AdaptiveMinPartPixels << "\n";
-  os << indent << "AdaptiveMinSavingOverCost: " << this->AdaptiveMinSavingOverCost << "\n";
-  os << indent << "CacheMemoryLimit: " << this->CacheMemoryLimit << " MiB\n";
-  os << indent
-     << "LastNumberOfAdaptiveGouraudTriangles: " << this->LastNumberOfAdaptiveGouraudTriangles
-     << "\n";
-  os << indent << "LastNumberOfAdaptivePhongTriangles: " << this->LastNumberOfAdaptivePhongTriangles
-     << "\n";
-  os << indent
-     << "LastNumberOfAdaptiveRefinedTriangles: " << this->LastNumberOfAdaptiveRefinedTriangles
-     << "\n";
-  os << indent
-     << "LastNumberOfAdaptiveInterpolatedParts: " << this->LastNumberOfAdaptiveInterpolatedParts
-     << "\n";
-  os << indent << "LastNumberOfAdaptiveGouraudPixels: " << this->LastNumberOfAdaptiveGouraudPixels
-     << "\n";
-  os << indent << "LastNumberOfAdaptivePhongPixels: " << this->LastNumberOfAdaptivePhongPixels
-     << "\n";
 }

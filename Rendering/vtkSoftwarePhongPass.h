@@ -31,6 +31,17 @@
  * Faces that touch a non-finite (NaN, Inf) point are skipped and the rest of the actor drawn,
  * as VTK does; one warning gives the count (again only when the count changes).
  *
+ * Distributed lights: a light with a sphere or rectangle shape (vtkPhongLightShape) is drawn as
+ * that shape, per pixel, per vertex and per face (docs/distributed-lights.md), by this pass
+ * only: VTK's own OpenGL lighting, and the props VTK's passes draw into the pass's frame, see it
+ * as a point light. Where LightShapeBound.h bounds |shape − point light| within
+ * AdaptiveTolerance (shared among the shaped lights) over a 64-triangle block, or at a vertex or
+ * face, the shape is evaluated as its point light; elsewhere exactly. ADAPTIVE interpolates no
+ * triangle a shaped light reaches (its bound does not cover shapes): those are per pixel. A shape
+ * that cannot be used (on a directional light, radius ≤ 0, parallel axes) gives an error and
+ * its light is drawn as VTK draws it; a shaped light's attenuation and cone, not used, a warning
+ * (each again only when what it says changes).
+ *
  * @sa vtkPhongSoftwareRenderer vtkOSPRayPass vtkRenderPass
  */
 #ifndef vtkSoftwarePhongPass_h
@@ -122,7 +133,8 @@ public:
   ///@{
   /// ADAPTIVE's tolerance on |Gouraud − Phong| per channel, in the unclamped intensity's units
   /// (the HDR image's). ≤ 0 draws every face per pixel: the image is PHONG's, bit for bit.
-  /// The default value is 0.5/255.
+  /// Also the shaped lights' leave-out: their point approximation is taken where it is within
+  /// this of the exact shape (shared among them); ≤ 0: always exact. The default value is 0.5/255.
   vtkSetMacro(AdaptiveTolerance, double);
   vtkGetMacro(AdaptiveTolerance, double);
   ///@}
@@ -223,6 +235,13 @@ public:
   /// Light evaluations (per pixel, per vertex or per face) whose specular term was not computed
   /// because the side's material has ks = 0 (as vtkPhongIntensityFilter counts them).
   vtkGetMacro(LastNumberOfSkippedSpecularTerms, vtkIdType);
+  /// Shaped lights (vtkPhongLightShape) drawn, and their evaluations (per pixel, vertex or face)
+  /// as the point light (within AdaptiveTolerance: the leave-out) and exact (the diffuse term
+  /// at least: of those, the ones whose specular term was the point light's are counted too).
+  vtkGetMacro(LastNumberOfShapedLights, int);
+  vtkGetMacro(LastNumberOfShapePointEvaluations, vtkIdType);
+  vtkGetMacro(LastNumberOfShapeExactEvaluations, vtkIdType);
+  vtkGetMacro(LastNumberOfShapeSpecularPointEvaluations, vtkIdType);
   std::string GetLastStatistics() const;
   ///@}
 
@@ -252,6 +271,9 @@ protected:
   vtkIdType LastNumberOfFragments = 0, LastNumberOfSegments = 0, LastNumberOfPoints = 0;
   int LastNumberOfTranslucentLayers = 0;
   vtkIdType LastNumberOfCulledLightEvaluations = 0, LastNumberOfSkippedSpecularTerms = 0;
+  int LastNumberOfShapedLights = 0;
+  vtkIdType LastNumberOfShapePointEvaluations = 0, LastNumberOfShapeExactEvaluations = 0;
+  vtkIdType LastNumberOfShapeSpecularPointEvaluations = 0;
   double AdaptiveTolerance = 0.5 / 255.0;
   double AdaptiveMinPartPixels = 32;
   double AdaptiveMinSavingOverCost = 1.5;

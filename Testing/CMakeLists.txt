@@ -9,8 +9,14 @@ add_executable(TestCore Cxx/TestPhongLighting.cxx Cxx/TestMeshNormals.cxx Cxx/Te
 target_link_libraries(TestCore PRIVATE PhongShading::Core PhongShading::Raster OpenMeshCore TBB::tbb GTest::gtest_main)
 gtest_discover_tests(TestCore TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
+# Distributed lights (sphere, rectangle) against a long-double quadrature of their own.
+add_executable(TestLightShapes Cxx/TestLightShapes.cxx Cxx/TestLightShapeLimits.cxx
+  Cxx/TestLightShapeBound.cxx)
+target_link_libraries(TestLightShapes PRIVATE PhongShading::Core GTest::gtest_main)
+gtest_discover_tests(TestLightShapes TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
+
 add_executable(TestFilters Cxx/TestFilters.cxx Cxx/TestFiltersPipeline.cxx
-  Cxx/TestFiltersCulling.cxx)
+  Cxx/TestFiltersCulling.cxx Cxx/TestFilterLightShapes.cxx)
 target_link_libraries(TestFilters PRIVATE PhongShading::Filters PhongShading::Core
   VTK::FiltersSources VTK::FiltersCore VTK::FiltersGeneral VTK::CommonComputationalGeometry
   GTest::gtest_main)
@@ -27,6 +33,13 @@ target_compile_definitions(TestSoftwarePass PRIVATE
 vtk_module_autoinit(TARGETS TestSoftwarePass MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
   VTK::InteractionStyle)
 gtest_discover_tests(TestSoftwarePass TEST_PREFIX "pass." DISCOVERY_TIMEOUT 60)
+
+# Distributed lights in the pass: per pixel against the core's reference and the filter.
+add_executable(TestPassLightShapes Cxx/TestPassLightShapes.cxx)
+target_link_libraries(TestPassLightShapes PRIVATE PhongShading::Rendering PhongShading::Filters
+  VTK::RenderingOpenGL2 VTK::FiltersSources VTK::FiltersCore TBB::tbb GTest::gtest_main)
+vtk_module_autoinit(TARGETS TestPassLightShapes MODULES VTK::RenderingOpenGL2)
+gtest_discover_tests(TestPassLightShapes TEST_PREFIX "pass.shapes." DISCOVERY_TIMEOUT 60)
 
 # What VTK draws for the pass (volumes, image slices, splats, glyphs), against VTK's own image.
 add_executable(TestPassVTKProps Cxx/TestPassVTKProps.cxx)
@@ -131,7 +144,8 @@ set_tests_properties(app.report PROPERTIES TIMEOUT 600 ENVIRONMENT
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/Testing/Temporary/report)
 
 # The report's VTK-free parts: the ray-cast truth and the image metrics.
-add_executable(TestReport Cxx/TestAnalyticTruth.cxx Cxx/TestAnalyticTorus.cxx Cxx/TestImageMetrics.cxx)
+add_executable(TestReport Cxx/TestAnalyticTruth.cxx Cxx/TestAnalyticTorus.cxx Cxx/TestImageMetrics.cxx
+  Cxx/TestAreaTruth.cxx)
 target_link_libraries(TestReport PRIVATE phongshade_truth GTest::gtest_main)
 gtest_discover_tests(TestReport TEST_PREFIX "report." DISCOVERY_TIMEOUT 60)
 

@@ -43,6 +43,11 @@ struct Prepared
   glm::dvec3 SpotAxis{ 0.0 }; ///< unit, lighting frame
   double SpotLength = 0;      ///< |Direction|
   double CosCone = 1;         ///< as spotFactor() computes it
+  /// A shaped light (LightShapes.h): every emitting point within Reach of Position (lighting
+  /// frame) and, for a rectangle, emitting only to the side of its unit normal Emits.
+  double Reach = 0;
+  bool OneSided = false;
+  glm::dvec3 Emits{ 0.0 };
 };
 } // namespace
 
@@ -122,7 +127,29 @@ Prepared PrepareLight(const Light<float>& l, const glm::dmat3& inverse, const gl
   p.SpotAxis = p.Spot ? glm::normalize(glm::dvec3(l.Direction)) : glm::dvec3(0.0);
   p.SpotLength = glm::length(glm::dvec3(l.Direction));
   p.CosCone = std::cos(double(l.ConeAngle) * HalfPi / 90);
+  if (l.Positional && l.Shape.Kind != LightShapeKind::Point)
+  {
+    const glm::dvec3 u(l.Shape.AxisU), v(l.Shape.AxisV);
+    p.Spot = false; // a shaped light has no cone
+    p.Reach = l.Shape.Kind == LightShapeKind::Sphere
+      ? double(l.Shape.Radius)
+      : std::max(glm::length(u + v), glm::length(u - v)); // the farthest corner
+    p.OneSided = l.Shape.Kind == LightShapeKind::Rectangle;
+    const glm::dvec3 normal = glm::cross(u, v);
+    p.Emits = glm::length(normal) > 0 ? glm::normalize(normal) : glm::dvec3(0.0);
+  }
   return p;
+}
+
+/// Whether a rectangle light sends nothing to the sphere (centre, radius in the lighting frame):
+/// the sphere lies wholly in its plane or behind it (LightShapes.h lights only the points with
+/// Emits·(p − Position) > 0). The margin covers float's rounding of the points and the axes.
+bool Behind(const Prepared& l, const glm::dvec3& centre, double radius)
+{
+  const glm::dvec3 w = centre - l.Position;
+  const double margin =
+    1e-4 * (radius + glm::length(w)) + 1e-6 * (glm::length(centre) + glm::length(l.Position));
+  return l.OneSided && glm::dot(l.Emits, w) + radius + margin <= 0;
 }
 
 /// Whether the spot cone misses the sphere (centre, radius in the lighting frame): spotFactor()
@@ -139,7 +166,10 @@ bool SpotMisses(const Prepared& l, const glm::dvec3& centre, double radius, doub
 
 /// Whether every normal of the cone faces away from the light at every point of its sphere
 /// (object space), for the cone's axis `axis` (−Axis: back fragments under two-sided lighting).
-bool FacesAway(const Prepared& l, const ShadingCone& c, const glm::dvec3& axis, double margin)
+/// A shaped light's emitting points lie within `reach` (object space) of l.Object: the directions
+/// from the block's sphere to them are within asin((Radius + reach)/d) of the centre's.
+bool FacesAway(
+  const Prepared& l, const ShadingCone& c, const glm::dvec3& axis, double margin, double reach)
 {
   glm::dvec3 toLight = l.Object;
   double beta = 0;
@@ -147,12 +177,12 @@ bool FacesAway(const Prepared& l, const ShadingCone& c, const glm::dvec3& axis, 
   {
     const glm::dvec3 v = l.Object - c.Center;
     const double d = glm::length(v);
-    if (!(d > c.Radius))
+    if (!(d > c.Radius + reach))
     {
       return false; // the light is in the block's sphere
     }
     toLight = v / d;
-    beta = std::asin(c.Radius / d);
+    beta = std::asin((c.Radius + reach) / d);
   }
   return angle(axis, toLight) > HalfPi + c.HalfAngle + beta + margin;
 }
@@ -169,8 +199,9 @@ bool cullLights(const std::vector<ShadingCone>& cones, const LightCullingInput& 
     return false;
   }
   const glm::dmat3 inverse = glm::inverse(a);
-  const double stretch = frobenius(a); // ≥ the largest singular value
-  if (!(stretch * frobenius(inverse) <= 100))
+  const double stretch = frobenius(a);      // ≥ the largest singular value
+  const double shrink = frobenius(inverse); // of lighting-frame lengths into object space
+  if (!(stretch * shrink <= 100))
   {
     return false; // the object-space margins would not cover float rounding in the shader
   }
@@ -197,10 +228,13 @@ bool cullLights(const std::vector<ShadingCone>& cones, const LightCullingInput& 
         for (std::size_t i = 0; i < n; ++i)
         {
           const Prepared& l = lights[i];
-          const bool both = l.Dark || (l.Spot && SpotMisses(l, centre, c.Radius * stretch, margin));
-          front |= std::uint32_t(both || (bounded && FacesAway(l, c, c.Axis, margin))) << i;
-          back |= std::uint32_t(
-                    both || (bounded && FacesAway(l, c, in.TwoSided ? -c.Axis : c.Axis, margin)))
+          const bool both = l.Dark ||
+            (l.Spot && SpotMisses(l, centre, c.Radius * stretch, margin)) ||
+            Behind(l, centre, c.Radius * stretch);
+          const double reach = l.Reach * shrink;
+          front |= std::uint32_t(both || (bounded && FacesAway(l, c, c.Axis, margin, reach))) << i;
+          back |= std::uint32_t(both ||
+                    (bounded && FacesAway(l, c, in.TwoSided ? -c.Axis : c.Axis, margin, reach)))
             << i;
         }
         masks[2 * b] = front;

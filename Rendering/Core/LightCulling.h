@@ -16,6 +16,11 @@
  *   lighting the normal is −n.
  * - a spot cone missing the block's sphere, in the lighting frame (where the cone is round):
  *   angle(spot axis, light → centre) > cone angle + β.
+ * Shaped lights (Light::Shape, LightShapes.h: no cone) add nothing where every normal faces away
+ * from every emitting point — the test above with the source's reach added to the block's
+ * radius in β (its points lie within r, or the farthest corner |u ± v|, of Position; in object
+ * space within that times ‖A⁻¹‖) — and a rectangle nothing to a block wholly in its plane or
+ * behind it. Their terms are then exactly 0 too (the clipped polygon or cap is empty).
  * Interpolated normals stay in the cone of the vertex normals while it is narrower than 90°
  * (convex combinations); interpolated points stay in the vertices' bounding sphere.
  */
