@@ -4,8 +4,9 @@
 #   ./run.sh demo [phongshade args]  the main job on the built-in scene (or a mesh you name)
 #   ./run.sh test                    every test (C++, Python, render, standalone-VTK configure)
 #   ./run.sh test-standalone         every test against Debian 12's own VTK 9.1, in a cached root
-#   ./run.sh bench                   the benchmark tables (normals; whole-frame rendering; adaptive)
+#   ./run.sh bench                   the benchmark tables (normals; frames; adaptive; light shapes)
 #   ./run.sh bench-memory            peak bytes per triangle, 1M–10M triangles (~10 min)
+#   ./run.sh fuzz [seconds]          the long fuzz campaign: each libFuzzer target N s (1800)
 #   ./run.sh soak [frames]           the memory soaks, 10,000 frames each (pass and filters, the
 #                                    view in pvbatch and client-server; ~2.5 h, for a night)
 #   ./run.sh vtk-scripts             VTK 9.2's own Python test scripts, by VTK and by the pass
@@ -18,11 +19,27 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build="${PHONGSHADING_BUILD:-$here/build}"
 jobs=$(nproc 2>/dev/null || echo 2)
+fuzz_targets="FuzzShade FuzzLightShapes FuzzRasterizer FuzzPolyData"
 
 packages=(cmake g++ make pkg-config
   paraview paraview-dev python3-paraview libopenmpi-dev libglew-dev
   libopenmesh-dev libglm-dev libtbb-dev googletest libgtest-dev openmpi-bin
   python3-numpy xvfb xauth dpkg-dev lintian)
+
+# The libFuzzer targets (Testing/Fuzz/README.md) in $build-fuzz: clang-14, ASan and UBSan on
+# the project's own code, linked to the main build's VTK as it is.
+build_fuzz() {
+  packages=(clang-14 libclang-rt-14-dev)
+  install_missing
+  local vtk_dir
+  vtk_dir=$(sed -n 's/^VTK_DIR:PATH=//p' "$build/CMakeCache.txt")
+  cmake -S "$here" -B "$build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DCMAKE_C_COMPILER=clang-14 -DPHONGSHADING_USE_PARAVIEW=OFF -DVTK_DIR="$vtk_dir" \
+    -DPHONGSHADING_WRAP_PYTHON=OFF -DPHONGSHADING_FUZZ=ON \
+    -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
+    >/dev/null
+  cmake --build "$build-fuzz" -j "$jobs" --target $fuzz_targets >/dev/null
+}
 
 install_missing() {
   local missing=()
@@ -163,22 +180,15 @@ case "$cmd" in
     # ASan and UBSan (VTK's libraries as they are). The test command replays each seed corpus,
     # input by input, then fuzzes each target briefly from it with a fixed seed (in a scratch
     # copy: the repository's corpus is not written). Long campaigns: Testing/Fuzz/README.md.
-    packages=(clang-14 libclang-rt-14-dev)
-    install_missing
-    cmake -S "$here" -B "$build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
-      -DCMAKE_C_COMPILER=clang-14 -DPHONGSHADING_USE_PARAVIEW=OFF -DVTK_DIR="$vtk_dir" \
-      -DPHONGSHADING_WRAP_PYTHON=OFF -DPHONGSHADING_FUZZ=ON \
-      -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
-      >/dev/null
-    cmake --build "$build-fuzz" -j "$jobs" --target FuzzShade FuzzRasterizer FuzzPolyData >/dev/null
-    for t in FuzzShade FuzzRasterizer FuzzPolyData; do
+    build_fuzz
+    for t in $fuzz_targets; do
       echo "fuzz corpus replay: $t"
       if ! "$build-fuzz/bin/$t" "$here/Testing/Fuzz/corpus/$t"/* >"$build-fuzz/$t.log" 2>&1; then
         cat "$build-fuzz/$t.log"
         exit 1
       fi
       grep -c '^Executed ' "$build-fuzz/$t.log"
-      case $t in FuzzShade) runs=200000 ;; FuzzRasterizer) runs=3000 ;; *) runs=2000 ;; esac
+      case $t in FuzzShade) runs=200000 ;; FuzzLightShapes) runs=20000 ;; FuzzRasterizer) runs=3000 ;; *) runs=2000 ;; esac
       scratch=$(mktemp -d)
       cp "$here/Testing/Fuzz/corpus/$t"/* "$scratch/"
       echo "short fuzz run: $t, -seed=1 -runs=$runs (at most 20 s)"
@@ -237,6 +247,7 @@ case "$cmd" in
     "$build/bin/BenchNormals"
     with_x "$build/bin/BenchRender"
     with_x "$build/bin/BenchAdaptive"
+    with_x "$build/bin/BenchLightShapes"
     # ParaView: Render View against the Software Phong view (serial, 2 and 3 ranks), and rank
     # 0's peak memory for a 6M-triangle sphere, serial against 3 ranks (view and filter).
     plugin="$build/lib/paraview-plugins/PhongShading/PhongShading.so"
@@ -248,6 +259,27 @@ case "$cmd" in
     done
     with_x /usr/bin/python3 "$here/Testing/Benchmark/bench_view_memory.py" "$(command -v pvbatch)" \
       "$(command -v mpirun)" "$plugin"
+    ;;
+  fuzz)
+    # The long fuzz campaign, for a night: each target for N seconds (default 1800) from a
+    # scratch copy of its seed corpus; a finding stops it, its input kept in $build-fuzz/findings.
+    install_missing
+    configure_and_build
+    build_fuzz
+    seconds="${1:-1800}"
+    mkdir -p "$build-fuzz/findings"
+    for t in $fuzz_targets; do
+      scratch=$(mktemp -d)
+      cp "$here/Testing/Fuzz/corpus/$t"/* "$scratch/"
+      echo "fuzz campaign: $t, $seconds s"
+      "$build-fuzz/bin/$t" -max_total_time="$seconds" -print_final_stats=1 \
+        -artifact_prefix="$build-fuzz/findings/$t-" "$scratch" 2>&1 | grep -E '^(stat::|#[0-9]+ *DONE)' || true
+      rm -rf "$scratch"
+      if compgen -G "$build-fuzz/findings/$t-*" >/dev/null; then
+        echo "FAILED: $t found an input: $(ls "$build-fuzz/findings/$t-"*)"
+        exit 1
+      fi
+    done
     ;;
   soak)
     # Testing/Soak/README.md: a new dataset per frame, resident memory after the warm-up (10%)

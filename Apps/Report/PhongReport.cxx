@@ -18,12 +18,30 @@ const char* CsvHeader()
          "coverage_mismatch,max_abs_to_phong";
 }
 
+namespace
+{
+/// "levels 8,16,32,64,128, 800x500, 3 repetitions".
+std::string AreaSummary()
+{
+  const Options a = AreaDefaults();
+  std::ostringstream os;
+  os << "levels ";
+  for (std::size_t i = 0; i < a.Segments.size(); ++i)
+  {
+    os << (i ? "," : "") << a.Segments[i];
+  }
+  os << ", " << a.Width << "x" << a.Height << ", " << a.Repetitions << " repetitions";
+  return os.str();
+}
+}
+
 std::string Usage()
 {
   std::ostringstream os;
   os
-    << "usage: phongshade [mesh] [--segments 8,16,...] [--methods m1,m2,...] [--size WxH]\n"
-       "                  [--textbook] [--repetitions N] [-o folder]\n"
+    << "usage: phongshade [mesh] [--scene default|area] [--segments 8,16,...]\n"
+       "                  [--methods m1,m2,...] [--size WxH] [--textbook] [--repetitions N]\n"
+       "                  [-o folder]\n"
        "\n"
        "Renders the scene with every method over a sweep of tessellation levels, compares each\n"
        "image pixel by pixel with the exact surfaces ray-cast through the same camera, and writes\n"
@@ -35,14 +53,22 @@ std::string Usage()
        "                  there is no analytic truth, so the reference is the software pass's\n"
        "                  per-pixel Phong of the full mesh, and the levels are decimations\n"
        "                  (--segments then gives the % of triangles kept; default 5,10,25,50,100)\n"
-       "  --segments L    tessellation levels (default 8,16,32,64,128,256): the sphere has 2L x L\n"
+       "  --scene S       the built-in scene's lights: default (a directional key light and a\n"
+       "                  positional fill light) or area (one 1.0 x 0.6 rectangle light close to\n"
+       "                  the sphere and the torus; the truth integrates it in long double, and\n"
+       "                  every method runs twice: NAME with the rectangle, NAME_point with its\n"
+       "                  point approximation; VTK's own rows see a point light either way;\n"
+       "                  its defaults: "
+    << AreaSummary() << ")\n"
+    << "  --segments L    tessellation levels (default 8,16,32,64,128,256): the sphere has 2L x L\n"
        "                  quads, the torus 2L around the ring and L around the tube\n"
        "  --methods M     any of:";
   for (const MethodSpec& m : AllMethods())
   {
     os << " " << m.Name;
   }
-  os << "\n                  (default: all; with --textbook all but the vtk_ ones);\n"
+  os << "\n                  and with --scene area each as NAME_point too\n"
+        "                  (default: all; with --textbook all but the vtk_ ones);\n"
         "                  pass_adaptive's tolerance is 0.5/255, pass_adaptive_4's 4/255\n"
         "  --size WxH      window size (default 800x500)\n"
         "  --textbook      the textbook equation (ambient light, no VTK floors) for our methods "
@@ -71,12 +97,76 @@ bool ParseList(const std::string& text, std::vector<int>& out)
   }
   return !out.empty();
 }
+
+/// Which options the command line set (the others take the scene's defaults).
+struct Given
+{
+  bool Segments = false, Size = false, Repetitions = false;
+};
+
+/// The defaults that depend on the others, and the checks across options.
+bool Finish(Options& o, const Given& given, std::string& error)
+{
+  if (!o.Mesh.empty() && !given.Segments)
+  {
+    o.Segments = { 5, 10, 25, 50, 100 };
+  }
+  if (o.Scene == SceneKind::Area)
+  {
+    const Options area = AreaDefaults();
+    o.Segments = given.Segments ? o.Segments : area.Segments;
+    o.Width = given.Size ? o.Width : area.Width;
+    o.Height = given.Size ? o.Height : area.Height;
+    o.Repetitions = given.Repetitions ? o.Repetitions : area.Repetitions;
+  }
+  if (!o.Mesh.empty())
+  {
+    for (int p : o.Segments)
+    {
+      if (p > 100)
+      {
+        error = "with a mesh, --segments are percentages of its triangles (1..100)";
+        return false;
+      }
+    }
+  }
+  if (o.Scene == SceneKind::Area && !o.Mesh.empty())
+  {
+    error = "--scene area lights the built-in sphere and torus (its truth is analytic): it "
+            "takes no mesh file";
+    return false;
+  }
+  for (const std::string& m : o.Methods)
+  {
+    if (FindMethod(m)->Point && o.Scene != SceneKind::Area)
+    {
+      error = "'" + m + "' is the area light's point approximation: only with --scene area";
+      return false;
+    }
+    if (o.Textbook && FindMethod(m)->NeedsVTKEquation())
+    {
+      error = "--textbook leaves out VTK's rows (VTK computes its own equation); drop '" + m + "'";
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+Options AreaDefaults()
+{
+  Options o;
+  o.Segments = { 8, 16, 32, 64 };
+  o.Width = 800;
+  o.Height = 500;
+  o.Repetitions = 5;
+  return o;
 }
 
 bool ParseArguments(int argc, char* argv[], Options& o, std::string& error, bool& help)
 {
   help = false;
-  bool segmentsGiven = false;
+  Given given;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -87,7 +177,7 @@ bool ParseArguments(int argc, char* argv[], Options& o, std::string& error, bool
       return true;
     }
     if ((a == "-o" || a == "--segments" || a == "--methods" || a == "--size" ||
-          a == "--repetitions") &&
+          a == "--repetitions" || a == "--scene") &&
       !hasValue)
     {
       error = a + " needs a value";
@@ -99,7 +189,7 @@ bool ParseArguments(int argc, char* argv[], Options& o, std::string& error, bool
     }
     else if (a == "--segments")
     {
-      segmentsGiven = true;
+      given.Segments = true;
       if (!ParseList(argv[++i], o.Segments))
       {
         error = "--segments wants a comma-separated list of whole numbers in [1, 4096], got '" +
@@ -133,6 +223,7 @@ bool ParseArguments(int argc, char* argv[], Options& o, std::string& error, bool
       }
       o.Width = w;
       o.Height = h;
+      given.Size = true;
     }
     else if (a == "--repetitions")
     {
@@ -144,10 +235,21 @@ bool ParseArguments(int argc, char* argv[], Options& o, std::string& error, bool
         return false;
       }
       o.Repetitions = static_cast<int>(n);
+      given.Repetitions = true;
     }
     else if (a == "--textbook")
     {
       o.Textbook = true;
+    }
+    else if (a == "--scene")
+    {
+      const std::string scene = argv[++i];
+      if (scene != "default" && scene != "area")
+      {
+        error = "--scene wants default or area, got '" + scene + "'";
+        return false;
+      }
+      o.Scene = scene == "area" ? SceneKind::Area : SceneKind::Default;
     }
     else if (!a.empty() && a[0] == '-')
     {
@@ -164,34 +266,7 @@ bool ParseArguments(int argc, char* argv[], Options& o, std::string& error, bool
       return false;
     }
   }
-  if (!o.Mesh.empty() && !segmentsGiven)
-  {
-    o.Segments = { 5, 10, 25, 50, 100 };
-  }
-  if (!o.Mesh.empty())
-  {
-    for (int p : o.Segments)
-    {
-      if (p > 100)
-      {
-        error = "with a mesh, --segments are percentages of its triangles (1..100)";
-        return false;
-      }
-    }
-  }
-  if (o.Textbook)
-  {
-    for (const std::string& m : o.Methods)
-    {
-      if (FindMethod(m)->NeedsVTKEquation())
-      {
-        error =
-          "--textbook leaves out VTK's rows (VTK computes its own equation); drop '" + m + "'";
-        return false;
-      }
-    }
-  }
-  return true;
+  return Finish(o, given, error);
 }
 
 } // namespace report

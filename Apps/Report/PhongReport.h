@@ -4,6 +4,7 @@
 #pragma once
 
 #include "ImageMetrics.h"
+#include "ReportScene.h" // SceneKind
 
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ struct Options
   int Repetitions = 5;   ///< timed frames (and preprocess runs) per row, after warm-up
   std::string Output = "out";
   std::string Mesh; ///< a mesh file: no analytic truth, decimation sweep
+  /// The built-in scene's lights: Default (key + fill) or Area (one rectangle light, each
+  /// method also as NAME_point under its point approximation; ReportAreaScene.h).
+  SceneKind Scene = SceneKind::Default;
 };
 
 /// One CSV row: a method at a level, its cost and its error against the truth.
@@ -50,6 +54,12 @@ struct ReportRow
       : NAN;
   }
 };
+
+/// The area scene's defaults for what the command line leaves unset: levels 8 to 64 (the
+/// default scene's size and repetitions). The filters' rectangle rows cost far more than point
+/// lights (83 s per execution of filter_flat at 256 segments, 6 s at 64): so the run stays under
+/// 3 minutes (about 1.5 on 2 cores; with the default scene's levels, 13).
+Options AreaDefaults();
 
 /// The exact CSV header.
 const char* CsvHeader();

@@ -57,6 +57,7 @@ struct Window
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkActor> Actor;
   vtkNew<vtkPolyDataMapper> Mapper;
+  bool PointLights = false; ///< lit by ReportScene::Lights(true)
 };
 }
 
@@ -78,9 +79,40 @@ const std::vector<MethodSpec>& AllMethods()
   return methods;
 }
 
+const std::vector<MethodSpec>& AreaMethods()
+{
+  static const std::vector<MethodSpec> methods = []
+  {
+    std::vector<MethodSpec> out;
+    for (const MethodSpec& m : AllMethods())
+    {
+      MethodSpec point = m;
+      point.Name += "_point";
+      point.Point = true;
+      out.push_back(m);
+      out.push_back(point);
+    }
+    return out;
+  }();
+  return methods;
+}
+
+const std::vector<MethodSpec>& MethodsOf(SceneKind kind)
+{
+  return kind == SceneKind::Area ? AreaMethods() : AllMethods();
+}
+
+std::string ExactName(const std::string& method)
+{
+  const std::string suffix = "_point";
+  const bool point = method.size() > suffix.size() &&
+    method.compare(method.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return point ? method.substr(0, method.size() - suffix.size()) : method;
+}
+
 const MethodSpec* FindMethod(const std::string& name)
 {
-  for (const MethodSpec& m : AllMethods())
+  for (const MethodSpec& m : AreaMethods())
   {
     if (m.Name == name)
     {
@@ -130,6 +162,22 @@ struct MethodRunner::Internals
       w->Renderer->AddActor(w->Actor);
     }
     return *w;
+  }
+
+  /// The window lit by the scene's lights or (`point`) their point approximation.
+  Window& WindowFor(int samples, bool point)
+  {
+    Window& w = this->WindowFor(samples);
+    if (w.PointLights != point)
+    {
+      w.Renderer->RemoveAllLights();
+      for (const auto& light : this->Scene.Lights(point))
+      {
+        w.Renderer->AddLight(light);
+      }
+      w.PointLights = point;
+    }
+    return w;
   }
 
   /// The actor lit with the report's material (VTK and pass rows).
@@ -266,7 +314,7 @@ void MethodRunner::Internals::RunFilter(const MethodSpec& method, vtkPolyData* m
   filter->SetVTKCompatible(this->VTKEquation);
   filter->SetVertexNormalWeightingToAngle();
   filter->SetCamera(this->Camera);
-  for (const auto& light : this->Scene.Lights())
+  for (const auto& light : this->Scene.Lights(method.Point))
   {
     filter->AddLight(light);
   }
@@ -282,7 +330,7 @@ void MethodRunner::Internals::RunFilter(const MethodSpec& method, vtkPolyData* m
   run.Statistics = filter->GetLastStatistics();
   vtkNew<vtkPolyData> shaded;
   shaded->ShallowCopy(filter->GetOutput());
-  Window& w = this->WindowFor(0);
+  Window& w = this->WindowFor(0, method.Point);
   w.Renderer->SetPass(nullptr);
   this->Unlit(w, shaded, method.Shading == 0);
   this->TimeFrames(w, run);
@@ -291,7 +339,7 @@ void MethodRunner::Internals::RunFilter(const MethodSpec& method, vtkPolyData* m
 
 void MethodRunner::Internals::RunPass(const MethodSpec& method, vtkPolyData* mesh, MethodRun& run)
 {
-  Window& w = this->WindowFor(0);
+  Window& w = this->WindowFor(0, method.Point);
   vtkNew<vtkSoftwarePhongPass> pass;
   pass->SetVTKCompatible(this->VTKEquation);
   pass->SetShadingOverride(method.Shading);
@@ -347,7 +395,7 @@ MethodRun MethodRunner::Run(const MethodSpec& method, vtkPolyData* mesh, int seg
       break;
     case MethodSpec::VTK:
     {
-      Window& w = this->I->WindowFor(method.MultiSamples);
+      Window& w = this->I->WindowFor(method.MultiSamples, method.Point);
       w.Renderer->SetPass(nullptr);
       this->I->Lit(w, mesh, method.Shading == 0 ? VTK_FLAT : VTK_PHONG);
       this->I->TimeFrames(w, run); // VTK's own upload happens in the warm-up frame
@@ -360,7 +408,7 @@ MethodRun MethodRunner::Run(const MethodSpec& method, vtkPolyData* mesh, int seg
 
 MethodRunner::PassImage MethodRunner::RenderPhong(vtkPolyData* mesh, bool specularOnly)
 {
-  Window& w = this->I->WindowFor(0);
+  Window& w = this->I->WindowFor(0, false);
   vtkNew<vtkSoftwarePhongPass> pass;
   pass->SetVTKCompatible(this->I->VTKEquation);
   pass->SetShadingOverride(vtkSoftwarePhongPass::PHONG);

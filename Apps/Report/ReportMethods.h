@@ -20,7 +20,8 @@ namespace report
 {
 
 /// A method by its CSV name: filter_flat filter_gouraud pass_flat pass_gouraud pass_phong
-/// pass_adaptive pass_adaptive_4 vtk_flat vtk_phong vtk_phong_msaa8.
+/// pass_adaptive pass_adaptive_4 vtk_flat vtk_phong vtk_phong_msaa8; in the area scene each
+/// also as NAME_point, lit by the rectangle's point approximation instead of the rectangle.
 struct MethodSpec
 {
   enum Kind
@@ -36,12 +37,20 @@ struct MethodSpec
   /// Adaptive's tolerance on |Gouraud − Phong| (vtkSoftwarePhongPass::SetAdaptiveTolerance,
   /// HDR units): 0.5/255 for pass_adaptive, 4/255 for pass_adaptive_4; 0 for other methods.
   double Tolerance = 0;
+  /// Lit by ReportScene::Lights(true): the area light's point approximation (NAME_point).
+  bool Point = false;
   bool NeedsVTKEquation() const { return this->Type == VTK; }
 };
 
 /// Every method, in the report's order.
 const std::vector<MethodSpec>& AllMethods();
-/// The method named `name`, or nullptr.
+/// The area scene's methods: each of AllMethods() followed by its NAME_point twin.
+const std::vector<MethodSpec>& AreaMethods();
+/// AllMethods() for the default scene (and mesh files), AreaMethods() for the area scene.
+const std::vector<MethodSpec>& MethodsOf(SceneKind kind);
+/// "pass_phong_point" → "pass_phong"; other names unchanged.
+std::string ExactName(const std::string& method);
+/// The method named `name` (either list), or nullptr.
 const MethodSpec* FindMethod(const std::string& name);
 
 /// One method at one level: the image and what it cost (milliseconds).

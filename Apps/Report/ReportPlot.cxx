@@ -44,6 +44,52 @@ const unsigned char Palette[10][3] = { { 31, 119, 180 }, { 255, 127, 14 }, { 44,
 const int Markers[5] = { vtkPlotPoints::CIRCLE, vtkPlotPoints::SQUARE, vtkPlotPoints::DIAMOND,
   vtkPlotPoints::CROSS, vtkPlotPoints::PLUS };
 
+/// A curve's colour (Palette), marker (vtkPlotPoints) and line.
+struct CurveStyle
+{
+  size_t Colour = 0;
+  int Marker = vtkPlotPoints::CIRCLE;
+  bool Dashed = false;
+};
+
+/// The method a legend entry names ("pass_adaptive_4_point (4/255)" → "pass_adaptive_4") and
+/// whether it is a NAME_point curve (the area scene's point approximation).
+std::pair<std::string, bool> Family(const std::string& name)
+{
+  const std::string method = name.substr(0, name.find(' ')), suffix = "_point";
+  const bool point = method.size() > suffix.size() &&
+    method.compare(method.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return { point ? method.substr(0, method.size() - suffix.size()) : method, point };
+}
+
+/// Colour and marker by position, as ever; when NAME_point curves are present, each pairs with
+/// its NAME: the same colour, NAME with a solid line and a circle, square or diamond, NAME_point
+/// dashed with a cross or a plus.
+std::vector<CurveStyle> Styles(const std::vector<Curve>& curves)
+{
+  std::vector<CurveStyle> styles(curves.size());
+  const bool paired =
+    std::any_of(curves.begin(), curves.end(), [](const Curve& c) { return Family(c.Name).second; });
+  std::vector<std::string> families;
+  for (size_t c = 0; c < curves.size(); ++c)
+  {
+    if (!paired)
+    {
+      styles[c] = { c % 10, Markers[c % 5], false };
+      continue;
+    }
+    const std::pair<std::string, bool> f = Family(curves[c].Name);
+    auto it = std::find(families.begin(), families.end(), f.first);
+    const size_t k = static_cast<size_t>(it - families.begin());
+    if (it == families.end())
+    {
+      families.push_back(f.first);
+    }
+    styles[c] = { k % 10, f.second ? Markers[3 + k % 2] : Markers[k % 3], f.second };
+  }
+  return styles;
+}
+
 /// The points a log-log plot can show; curves left without any are dropped.
 std::vector<Curve> Drawable(const std::vector<Curve>& curves)
 {
@@ -87,6 +133,7 @@ public:
   bool Paint(vtkContext2D* painter) override;
 
   std::vector<Curve> Curves;
+  std::vector<CurveStyle> Style; // per curve
   vtkAxis* XAxis = nullptr;
   vtkAxis* YAxis = nullptr;
   vtkNew<vtkTextProperty> Text;
@@ -157,7 +204,7 @@ bool vtkPointLabelsItem::Paint(vtkContext2D* painter)
   painter->ApplyTextProp(this->Text);
   for (size_t c = 0; c < this->Curves.size(); ++c)
   {
-    const unsigned char* rgb = Palette[c % 10];
+    const unsigned char* rgb = Palette[this->Style[c].Colour % 10];
     painter->GetTextProp()->SetColor(rgb[0] * 0.8 / 255, rgb[1] * 0.8 / 255, rgb[2] * 0.8 / 255);
     for (size_t i = 0; i < this->Points[c].size(); ++i)
     {
@@ -192,7 +239,7 @@ bool vtkPointLabelsItem::Paint(vtkContext2D* painter)
   return true;
 }
 
-void AddCurve(vtkChartXY* chart, const Curve& curve, size_t index)
+void AddCurve(vtkChartXY* chart, const Curve& curve, const CurveStyle& style)
 {
   vtkNew<vtkTable> table;
   vtkNew<vtkDoubleArray> x, y;
@@ -210,10 +257,14 @@ void AddCurve(vtkChartXY* chart, const Curve& curve, size_t index)
     chart->AddPlot(curve.X.size() > 1 ? vtkChart::LINE : vtkChart::POINTS));
   plot->SetInputData(table, 0, 1);
   plot->SetLabel(curve.Name);
-  const unsigned char* rgb = Palette[index % 10];
+  const unsigned char* rgb = Palette[style.Colour % 10];
   plot->SetColor(rgb[0], rgb[1], rgb[2], 255);
   plot->SetWidth(2.0);
-  plot->SetMarkerStyle(Markers[index % 5]);
+  if (style.Dashed)
+  {
+    plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
+  }
+  plot->SetMarkerStyle(style.Marker);
   plot->SetMarkerSize(9);
 }
 
@@ -315,9 +366,10 @@ bool writeLogLogPlot(const std::vector<Curve>& curves, const std::string& title,
   StyleText(chart->GetTitleProperties(), 22, true);
   StyleAxis(chart->GetAxis(vtkAxis::BOTTOM), xTitle);
   StyleAxis(chart->GetAxis(vtkAxis::LEFT), yTitle);
+  const std::vector<CurveStyle> styles = Styles(kept);
   for (size_t c = 0; c < kept.size(); ++c)
   {
-    AddCurve(chart, kept[c], c);
+    AddCurve(chart, kept[c], styles[c]);
   }
   // As many labels as the axes have room for, beside the legend and the titles.
   SetLogAxis(chart->GetAxis(vtkAxis::BOTTOM), kept, true, (width - 300) / 45);
@@ -333,6 +385,7 @@ bool writeLogLogPlot(const std::vector<Curve>& curves, const std::string& title,
 
   vtkNew<vtkPointLabelsItem> labels;
   labels->Curves = kept;
+  labels->Style = styles;
   labels->XAxis = chart->GetAxis(vtkAxis::BOTTOM);
   labels->YAxis = chart->GetAxis(vtkAxis::LEFT);
   StyleText(labels->Text, 13);

@@ -3,11 +3,13 @@
 #include "PhongReport.h"
 
 #include "AnalyticTruth.h"
+#include "ReportAreaScene.h"
 #include "ReportEdges.h"
 #include "ReportFigures.h"
 #include "ReportMesh.h"
 #include "ReportMethods.h"
 #include "ReportOrders.h"
+#include "ReportReference.h"
 #include "ReportScene.h"
 #include "ReportWriter.h"
 
@@ -43,86 +45,6 @@ using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point t0)
 {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-/// What every row is compared with.
-struct Reference
-{
-  Image Picture;
-  TruthInfo Info;
-  std::vector<unsigned char> Rgb8;
-  double Ms = 0;
-};
-
-std::vector<unsigned char> ToBytes(const Image& im)
-{
-  std::vector<unsigned char> out(im.Rgb.size());
-  for (std::size_t i = 0; i < out.size(); ++i)
-  {
-    out[i] = static_cast<unsigned char>(std::lround(255.0 * std::clamp(im.Rgb[i], 0.0f, 1.0f)));
-  }
-  return out;
-}
-
-Reference AnalyticReference(const ReportScene& scene, const Options& o)
-{
-  const auto t0 = Clock::now();
-  vtkNew<vtkCamera> camera;
-  scene.SetupCamera(camera);
-  std::vector<phong::Light<double>> lights;
-  const truth::TruthImage t =
-    truth::renderTruth(scene.Exact(), scene.TruthCamera(camera, o.Width, o.Height),
-      scene.EquationMaterial(), scene.EquationScene(camera, lights), !o.Textbook);
-  Reference ref;
-  ref.Ms = 1e3 * Seconds(t0);
-  ref.Picture.Width = o.Width;
-  ref.Picture.Height = o.Height;
-  ref.Picture.Rgb.resize(t.Color.size());
-  for (std::size_t i = 0; i < t.Color.size(); ++i)
-  {
-    ref.Picture.Rgb[i] = static_cast<float>(std::clamp(t.Color[i], 0.0, 1.0));
-  }
-  ref.Picture.Covered = t.Covered;
-  ref.Info.Contour = t.Contour;
-  ref.Info.Specular = t.Specular;
-  ref.Rgb8 = ToBytes(ref.Picture);
-  return ref;
-}
-
-/// No exact surface: the pass's per-pixel Phong of the full mesh, its specular-only render for
-/// the lobe, and contours where the drawn depth jumps.
-Reference MeshReference(MethodRunner& runner, vtkPolyData* full, const Options& o)
-{
-  const auto t0 = Clock::now();
-  MethodRunner::PassImage all = runner.RenderPhong(full, false);
-  MethodRunner::PassImage spec = runner.RenderPhong(full, true);
-  Reference ref;
-  ref.Picture = all.Picture;
-  const std::size_t n = static_cast<std::size_t>(o.Width) * o.Height;
-  ref.Info.Specular.resize(n);
-  ref.Info.Contour.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    ref.Info.Specular[i] =
-      (spec.Picture.Rgb[3 * i] + spec.Picture.Rgb[3 * i + 1] + spec.Picture.Rgb[3 * i + 2]) / 3.0;
-  }
-  for (int j = 0; j + 1 < o.Height; ++j)
-  {
-    for (int i = 0; i + 1 < o.Width; ++i)
-    {
-      const std::size_t p = static_cast<std::size_t>(j) * o.Width + i;
-      for (std::size_t q : { p + 1, p + static_cast<std::size_t>(o.Width) })
-      {
-        if (all.Depth[p] < 1 && all.Depth[q] < 1 && std::abs(all.Depth[p] - all.Depth[q]) > 1e-3f)
-        {
-          ref.Info.Contour[p] = ref.Info.Contour[q] = 1;
-        }
-      }
-    }
-  }
-  ref.Rgb8 = ToBytes(ref.Picture);
-  ref.Ms = 1e3 * Seconds(t0);
-  return ref;
 }
 
 /// "step k of N", the row, elapsed and an estimate of what is left (weighted by triangles).
@@ -177,7 +99,7 @@ std::string CpuModel()
 std::vector<MethodSpec> Selected(const Options& o)
 {
   std::vector<MethodSpec> out;
-  for (const MethodSpec& m : AllMethods())
+  for (const MethodSpec& m : MethodsOf(o.Scene))
   {
     const bool named = std::find(o.Methods.begin(), o.Methods.end(), m.Name) != o.Methods.end();
     if (o.Methods.empty() ? !(o.Textbook && m.NeedsVTKEquation()) : named)
@@ -225,6 +147,7 @@ struct Run
 
   explicit Run(const Options& o)
     : O(o)
+    , Scene(o.Scene)
   {
   }
 
@@ -335,7 +258,7 @@ struct Run
       curve.Labels.push_back(std::to_string(r.Segments) + (this->O.Mesh.empty() ? "" : "%"));
     }
     std::vector<Curve> list;
-    for (const MethodSpec& m : AllMethods())
+    for (const MethodSpec& m : MethodsOf(this->O.Scene))
     {
       if (curves.count(m.Name))
       {
@@ -347,50 +270,73 @@ struct Run
           "total time per frame (ms)",
           std::string("RMSE against the ") + (this->O.Mesh.empty() ? "truth" : "reference") +
             " (display units)",
-          (this->Staging / "error_vs_time.png").string(), 1000, 700, this->Error))
+          (this->Staging / "error_vs_time.png").string(), 1000,
+          this->O.Scene == SceneKind::Area ? 900 : 700, this->Error))
     {
       return false;
     }
     c.Figures.push_back("error_vs_time.png");
     c.FigureCaptions.push_back("RMSE against total time (preprocess + render), log-log, one "
                                "curve per method, each point labelled with its " +
-      points);
+      points +
+      (this->O.Scene == SceneKind::Area
+          ? "; each NAME_point curve (the point approximation) in its NAME's colour, dashed, "
+            "with a cross or a plus for a marker (NAME: solid, a circle, square or diamond)"
+          : ""));
 
+    return this->Comparison(c);
+  }
+
+  /// truth | flat | Gouraud | Phong | VTK at the figure's level (the area scene: truth |
+  /// Gouraud | Phong with the rectangle | Phong with its point approximation | VTK), and the
+  /// same enlarged about the sphere's highlight.
+  bool Comparison(ReportContext& c)
+  {
+    const bool area = this->O.Scene == SceneKind::Area;
     std::vector<Panel> panels = { { this->O.Mesh.empty() ? "truth (ray-cast)"
                                                          : "reference (pass, full mesh)",
       this->O.Width, this->O.Height, this->Ref.Rgb8 } };
-    const std::pair<const char*, const char*> wanted[] = { { "pass_flat", "flat" },
-      { "pass_gouraud", "Gouraud" }, { "pass_phong", "Phong" }, { "vtk_phong", "VTK" } };
+    const std::vector<std::pair<std::string, std::string>> wanted = area
+      ? std::vector<std::pair<std::string, std::string>>{ { "pass_gouraud", "Gouraud" },
+          { "pass_phong", "Phong, rectangle" }, { "pass_phong_point", "Phong, point" },
+          { "vtk_phong", "VTK" } }
+      : std::vector<std::pair<std::string, std::string>>{ { "pass_flat", "flat" },
+          { "pass_gouraud", "Gouraud" }, { "pass_phong", "Phong" }, { "vtk_phong", "VTK" } };
+    std::string names;
     for (const auto& w : wanted)
     {
       if (this->Coarse.count(w.first))
       {
-        panels.push_back({ std::string(w.second) + " (" + w.first + ")", this->O.Width,
-          this->O.Height, this->Coarse[w.first] });
+        panels.push_back({ w.second + " (" + w.first + ")", this->O.Width, this->O.Height,
+          this->Coarse[w.first] });
+        names += " | " + w.second;
       }
     }
-    if (panels.size() > 1)
+    if (panels.size() < 2)
     {
-      const std::string lvl = this->Name(this->FigureLevel);
-      if (!writeSideBySide(panels, (this->Staging / "comparison.png").string(), this->Error))
-      {
-        return false;
-      }
-      c.Figures.push_back("comparison.png");
-      c.FigureCaptions.push_back("At " + lvl + ": " +
-        (this->O.Mesh.empty() ? "truth" : "reference") + " | flat | Gouraud | Phong | VTK");
-      const int crop[4] = { this->O.Width / 8, this->O.Height / 4, this->O.Width / 4,
-        this->O.Height / 2 };
-      if (!writeSideBySide(
-            panels, (this->Staging / "comparison_zoom.png").string(), this->Error, crop, 2))
-      {
-        return false;
-      }
-      c.Figures.push_back("comparison_zoom.png");
-      c.FigureCaptions.push_back(
-        "The same, the sphere's lit side enlarged 2x: flat's facets, Gouraud's bands "
-        "and lost highlight");
+      return true;
     }
+    const std::string lvl = this->Name(this->FigureLevel);
+    if (!writeSideBySide(panels, (this->Staging / "comparison.png").string(), this->Error))
+    {
+      return false;
+    }
+    c.Figures.push_back("comparison.png");
+    c.FigureCaptions.push_back(
+      "At " + lvl + ": " + (this->O.Mesh.empty() ? "truth" : "reference") + names);
+    const int W = this->O.Width, H = this->O.Height;
+    const int crop[4] = { area ? W / 5 : W / 8, area ? H / 3 : H / 4, W / 4, H / 2 };
+    if (!writeSideBySide(
+          panels, (this->Staging / "comparison_zoom.png").string(), this->Error, crop, 2))
+    {
+      return false;
+    }
+    c.Figures.push_back("comparison_zoom.png");
+    c.FigureCaptions.push_back(area
+        ? "The same, the sphere's highlight enlarged 2x: the rectangle's broad, dimmer highlight "
+          "against the point approximation's small bright one"
+        : "The same, the sphere's lit side enlarged 2x: flat's facets, Gouraud's bands "
+          "and lost highlight");
     return true;
   }
 };
@@ -404,13 +350,8 @@ ReportContext Describe(Run& run)
     : "the mesh " + run.O.Mesh + " (" + std::to_string(run.MeshFile->GetNumberOfPolys()) +
       " triangles), framed by its bounds, with the built-in "
       "scene's lights and material";
-  c.Truth = run.O.Mesh.empty()
-    ? "the exact sphere and torus ray-cast at every pixel centre through the same camera (first "
-      "hit, exact normal; the torus quartic's smallest positive root, isolated by its "
-      "derivative's roots and polished), lit by the same equation in double."
-    : "no analytic surface exists for a mesh file: the reference is the software pass's per-pixel"
-      " Phong of the full mesh (so `pass_phong` at 100 % is the reference itself), and occlusion "
-      "contours are where its depth jumps.";
+  c.Truth = DescribeTruth(run.Ref, run.O);
+  c.Shapes = run.O.Scene == SceneKind::Area ? DescribeAreaRows() : std::string();
   c.Equation = run.O.Textbook
     ? "the textbook equation (phong::shade: ambient light Ia, Phong R·V) for our methods and the "
       "truth. VTK's rows are left out: VTK computes its own equation, so their error would be "
@@ -479,10 +420,13 @@ int RunReport(const Options& o)
     ? 16
     : *std::min_element(levels.begin(), levels.end());
 
-  std::cout << "phongshade: "
-            << (o.Mesh.empty() ? "built-in scene (sphere + torus, 2 lights)" : o.Mesh) << ", "
-            << Selected(o).size() << " methods x " << levels.size() << " levels, " << o.Width << "x"
-            << o.Height << (o.Textbook ? ", textbook equation" : ", VTK's equation") << "\n";
+  const std::string what = o.Scene == SceneKind::Area
+    ? "area scene (sphere + torus, one rectangle light)"
+    : "built-in scene (sphere + torus, 2 lights)";
+  std::cout << "phongshade: " << (o.Mesh.empty() ? what : o.Mesh) << ", " << Selected(o).size()
+            << " methods x " << levels.size() << " levels, " << o.Width << "x" << o.Height
+            << (o.Textbook ? ", textbook equation" : ", VTK's equation") << "\n";
+  std::cout << "  " << TruthLine(run.Ref) << "\n";
   if (!run.Sweep())
   {
     return fail(run.Error);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ReportScene.h"
 
+#include "ReportAreaScene.h"
+
 #include "vtkPhongScene.h"
 
 #include "vtkAppendPolyData.h"
@@ -73,7 +75,8 @@ vtkSmartPointer<vtkPolyData> TessellateTorus(double R, double r, int nu, int nv)
   return torus;
 }
 
-ReportScene::ReportScene()
+ReportScene::ReportScene(SceneKind kind)
+  : Which(kind)
 {
   truth::Sphere sphere;
   sphere.Center = glm::dvec3(SphereCenter[0], SphereCenter[1], SphereCenter[2]);
@@ -105,6 +108,11 @@ ReportScene::ReportScene()
   fill->SetIntensity(0.7);
   fill->SetAttenuationValues(1.0, 0.1, 0.05);
   this->LightList = { vtkSmartPointer<vtkLight>(key), vtkSmartPointer<vtkLight>(fill) };
+  if (kind == SceneKind::Area)
+  {
+    this->LightList = { MakeAreaLight() };
+    this->PointLightList = { MakeAreaPointLight() };
+  }
 }
 
 vtkSmartPointer<vtkPolyData> ReportScene::Tessellate(int segments) const
@@ -168,10 +176,10 @@ phong::Material<double> ReportScene::EquationMaterial() const
 }
 
 phong::Scene<double> ReportScene::EquationScene(
-  vtkCamera* camera, std::vector<phong::Light<double>>& storage) const
+  vtkCamera* camera, std::vector<phong::Light<double>>& storage, bool point) const
 {
   storage.clear();
-  for (const auto& light : this->LightList)
+  for (const auto& light : this->Lights(point))
   {
     storage.push_back(vtkPhongScene::ConvertLight(light, camera));
   }
@@ -181,6 +189,21 @@ phong::Scene<double> ReportScene::EquationScene(
   s.Eye = vtkPhongScene::ConvertCamera(camera, true);
   s.AmbientLight = phong::Vec3<double>(1.0); // vtkRenderer's default ambient, the pass's Ia
   return s;
+}
+
+truth::RectangleLight ReportScene::AreaLight(vtkCamera* camera) const
+{
+  truth::RectangleLight out;
+  if (this->Which != SceneKind::Area)
+  {
+    return out;
+  }
+  const phong::Light<double> light = vtkPhongScene::ConvertLight(this->LightList[0], camera);
+  out.Position = light.Position;
+  out.U = light.Shape.AxisU;
+  out.V = light.Shape.AxisV;
+  out.Color = light.Color;
+  return out;
 }
 
 truth::Camera ReportScene::TruthCamera(vtkCamera* camera, int width, int height) const
@@ -206,11 +229,19 @@ std::string ReportScene::Describe() const
   std::ostringstream os;
   os << "a unit sphere at (" << SphereCenter[0] << ", 0, 0) and a torus (ring " << TorusRing
      << ", tube " << TorusTube << ") at (" << TorusCenter[0] << ", 0, 0) tilted " << TorusTilt
-     << "° about x; a directional key light from (-2, -3, 4), colour (1, 0.92, 0.8) × 0.9, and a "
-        "positional fill light at (3, -2, 1), colour (0.6, 0.7, 1) × 0.7, attenuation 1/(1 + "
-        "0.1·d + 0.05·d²); material ka "
-     << m.Ambient << ", kd " << m.Diffuse << ", ks " << m.Specular << ", n " << m.SpecularPower
-     << ", white; local viewer";
+     << "° about x; ";
+  if (this->Which == SceneKind::Area)
+  {
+    os << DescribeAreaLight();
+  }
+  else
+  {
+    os << "a directional key light from (-2, -3, 4), colour (1, 0.92, 0.8) × 0.9, and a "
+          "positional fill light at (3, -2, 1), colour (0.6, 0.7, 1) × 0.7, attenuation 1/(1 + "
+          "0.1·d + 0.05·d²)";
+  }
+  os << "; material ka " << m.Ambient << ", kd " << m.Diffuse << ", ks " << m.Specular << ", n "
+     << m.SpecularPower << ", white; local viewer";
   return os.str();
 }
 

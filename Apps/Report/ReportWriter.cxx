@@ -256,9 +256,51 @@ void AdaptiveBetween(
   }
 }
 
+/// The area scene: each method with the rectangle against its point approximation, at the
+/// coarsest and the finest level (RMSE and total time).
+void ShapeAgainstPoint(
+  const std::vector<ReportRow>& rows, bool percent, std::vector<std::string>& out)
+{
+  int coarsest = 1 << 30, finest = 0;
+  for (const ReportRow& r : rows)
+  {
+    coarsest = std::min(coarsest, r.Segments);
+    finest = std::max(finest, r.Segments);
+  }
+  std::ostringstream os;
+  int told = 0;
+  for (const MethodSpec& m : AllMethods())
+  {
+    const ReportRow *fine = Find(rows, m.Name, finest),
+                    *finePt = Find(rows, m.Name + "_point", finest);
+    if (!fine || !finePt)
+    {
+      continue;
+    }
+    const ReportRow *coarse = Find(rows, m.Name, coarsest),
+                    *coarsePt = Find(rows, m.Name + "_point", coarsest);
+    os << (told++ ? "; `" : "`") << m.Name << "` " << In255(fine->Error.Rmse) << " in "
+       << Ms(fine->TotalMs) << " against `" << m.Name << "_point` " << In255(finePt->Error.Rmse)
+       << " in " << Ms(finePt->TotalMs);
+    if (coarse && coarsePt && coarsest != finest)
+    {
+      os << " (at " << coarsest << ": " << In255(coarse->Error.Rmse) << " against "
+         << In255(coarsePt->Error.Rmse) << ")";
+    }
+  }
+  if (told)
+  {
+    out.push_back("The rectangle against its point approximation, RMSE and total time at " +
+      LevelName(finest, percent) + ": " + os.str() +
+      ". VTK's rows see point lights only (the rectangle's vtkLight without its emitter "
+      "cosine, or the point approximation).");
+  }
+}
+
 std::vector<std::string> ReadNumbers(const std::vector<ReportRow>& rows, bool percent)
 {
   std::vector<std::string> out;
+  ShapeAgainstPoint(rows, percent, out);
   CheapestFor(rows, percent, out);
   CoarsePhongAgainstFineGouraud(rows, percent, out);
   VTKAndHighlights(rows, percent, out);
@@ -422,6 +464,7 @@ bool WriteMarkdown(const std::vector<ReportRow>& rows, const ReportContext& c,
   md << "# Phong shading: error against run time\n\n"
      << "**Scene.** " << c.Scene << "\n\n"
      << "**Truth.** " << c.Truth << "\n\n"
+     << (c.Shapes.empty() ? std::string() : "**Light shapes.** " + c.Shapes + "\n\n")
      << "**Equation.** " << c.Equation << "\n\n"
      << "**Levels.** " << c.LevelsMeaning << "\n\n"
      << "**Machine.** " << c.Machine << "\n\n"

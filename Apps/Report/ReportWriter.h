@@ -17,6 +17,7 @@ struct ReportContext
 {
   std::string Scene;          ///< one paragraph
   std::string Truth;          ///< what the reference is
+  std::string Shapes;         ///< the area scene: what NAME and NAME_point rows are (else empty)
   std::string Machine;        ///< cores, CPU, OpenGL renderer, VTK version
   std::string Equation;       ///< which equation, and why VTK rows are (not) there
   std::string LevelsMeaning;  ///< what `segments` counts

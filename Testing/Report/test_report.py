@@ -184,6 +184,62 @@ class DefaultScene(unittest.TestCase):
                 self.assertEqual(float(r["preprocess_ms"]), 0.0)
 
 
+class AreaScene(unittest.TestCase):
+    """--scene area: one rectangle light, every method with the rectangle and as NAME_point with
+    its point approximation, against a truth that integrates the rectangle in long double."""
+    LEVELS = [8, 32]
+
+    @classmethod
+    def setUpClass(cls):
+        cls.out = os.path.join(TMP, "area")
+        shutil.rmtree(cls.out, ignore_errors=True)
+        cls.proc = run("--scene", "area", "--segments", ",".join(map(str, cls.LEVELS)), "--size", "200x125",
+                       "--repetitions", "1", "-o", cls.out)
+        print(cls.proc.stdout[-3000:], cls.proc.stderr[-3000:])
+
+    def setUp(self):
+        self.assertEqual(self.proc.returncode, 0, self.proc.stderr)
+        self.header, self.rows = rows_of(self.out)
+
+    def value(self, method, level, column):
+        return float(self.rows[(method, level)][column])
+
+    def test_every_row_exact_and_point(self):
+        self.assertEqual(self.header, HEADER)  # the same columns
+        methods = [n for m in METHODS for n in (m, m + "_point")]
+        self.assertEqual(set(self.rows), {(m, s) for m in methods for s in self.LEVELS})
+        self.assertEqual(list(orders_of(self.out)), methods)
+        for name in ("report.md", "error_vs_time.png", "comparison.png", "comparison_zoom.png"):
+            self.assertGreater(os.path.getsize(os.path.join(self.out, name)), 1000, name)
+        md = read(os.path.join(self.out, "report.md"))
+        self.assertIn("| pass_phong_point | 32 |", md)
+        self.assertIn("rectangle light", md)
+        self.assertIn("VTK sees point lights only", md)  # VTK's rows ignore the shape: said so
+        self.assertIn("shapePointFactors", md)           # which point approximation
+
+    def test_the_shape_matters_where_the_mesh_does_not(self):
+        # At the finest level per-pixel Phong with the rectangle is far closer to the truth than
+        # with its point approximation, whose error is the shape's and does not fall with h.
+        fine = self.LEVELS[-1]
+        exact, point = self.value("pass_phong", fine, "rmse"), self.value("pass_phong_point", fine, "rmse")
+        self.assertLess(exact, 0.5 * point)
+        self.assertLess(self.value("pass_phong", fine, "interior_rmse"),
+                        self.value("pass_phong_point", fine, "interior_rmse"))
+        self.assertLess(self.value("pass_phong", fine, "rmse"), self.value("pass_phong", self.LEVELS[0], "rmse"))
+
+    def test_truth_states_a_small_error(self):
+        md = read(os.path.join(self.out, "report.md"))
+        m = re.search(r"\*\*Its error\*\*, measured on (\d+) covered pixels.*?at most (\S+) \(display units", md)
+        self.assertIsNotNone(m, md[:3000])
+        self.assertGreater(int(m.group(1)), 8)
+        self.assertLess(float(m.group(2)), 1e-9)
+        self.assertIn("adaptive quadrature in long double", md)
+        line = re.search(r"truth: [\d.]+ s .*?: (\S+) from ref::rectangle, (\S+) from", self.proc.stdout)
+        self.assertIsNotNone(line, self.proc.stdout[:2000])
+        self.assertLess(float(line.group(1)), 1e-9)
+        self.assertLess(float(line.group(2)), 1e-9)
+
+
 class Options(unittest.TestCase):
     def test_textbook_leaves_out_vtk(self):
         out = os.path.join(TMP, "textbook")
@@ -244,6 +300,9 @@ class Options(unittest.TestCase):
             ([os.path.join(TMP, "mesh.xyz")], "unsupported"),
             (["--textbook", "--methods", "vtk_phong"], "--textbook"),
             (["--frobnicate"], "unknown option"),
+            (["--scene", "sideways"], "--scene"),
+            (["--methods", "pass_phong_point"], "--scene area"),
+            (["--scene", "area", os.path.join(TMP, "sphere.vtp")], "--scene area"),
         ]
         for args, text in cases:
             out = os.path.join(TMP, "bad")
@@ -264,7 +323,7 @@ class Options(unittest.TestCase):
     def test_help_names_every_option(self):
         p = run("--help")
         self.assertEqual(p.returncode, 0)
-        for word in ("--segments", "--methods", "--size", "--textbook", "-o", "mesh", *METHODS):
+        for word in ("--segments", "--methods", "--size", "--textbook", "--scene", "area", "-o", "mesh", *METHODS):
             self.assertIn(word, p.stdout)
 
 
