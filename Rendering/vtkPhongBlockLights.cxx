@@ -135,12 +135,7 @@ bool BlockLights::Build(const std::vector<raster::ShadingCone>& cones,
     }
     this->SceneOf[k] = found->second;
   }
-  this->Scenes.assign(this->Lights.size(), scene);
-  for (std::size_t s = 0; s < this->Scenes.size(); ++s)
-  {
-    this->Scenes[s].Lights = this->Lights[s].data();
-    this->Scenes[s].NumberOfLights = this->Lights[s].size();
-  }
+  this->PointScenesAtLights(scene);
   return true;
 }
 
@@ -248,13 +243,19 @@ bool BlockLights::BuildPoints(const std::vector<raster::ShadingCone>& cones,
     }
     this->SceneOf[k] = found->second;
   }
+  this->PointScenesAtLights(scene);
+  return true;
+}
+
+void BlockLights::PointScenesAtLights(const phong::Scene<float>& scene)
+{
   this->Scenes.assign(this->Lights.size(), scene);
   for (std::size_t s = 0; s < this->Scenes.size(); ++s)
   {
     this->Scenes[s].Lights = this->Lights[s].data();
     this->Scenes[s].NumberOfLights = this->Lights[s].size();
   }
-  return true;
 }
+
 } // namespace pass
 } // namespace phong

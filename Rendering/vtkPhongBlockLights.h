@@ -44,6 +44,8 @@ struct BlockLights
     bool backFaces);
 
 private:
+  /// One scene per distinct subset: the frame's scene pointed at that subset's lights.
+  void PointScenesAtLights(const phong::Scene<float>& scene);
   bool BuildPoints(const std::vector<raster::ShadingCone>& cones, const phong::Scene<float>& scene,
     const glm::mat4& toLighting, bool twoSided, const std::uint8_t* skip);
   void DecideShapes(const std::vector<raster::ShadingCone>& cones, const ActorLighting& lighting,
