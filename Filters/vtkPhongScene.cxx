@@ -84,10 +84,11 @@ phong::Light<double> vtkPhongScene::ConvertLight(vtkLight* light, vtkCamera* cam
   out.ConeAngle = light->GetConeAngle();
   out.Exponent = light->GetExponent();
   out.Shape = ConvertShape(light, camera);
-  if (out.Shape.Kind != phong::LightShapeKind::Point)
+  if (out.Shape.Kind != phong::LightShapeKind::Point && vtkPhongLightShape::Check(light).empty())
   {
-    // What a shaped light is: no cone (so no spot culling leaves it out) and the 1/R^2 its
-    // solid angle falls off as; shapeTerms() reads neither, the point approximation is this.
+    // What a usable shaped light is: no cone (so no spot culling leaves it out) and the 1/R^2
+    // its solid angle falls off as; shapeTerms() reads neither, the point approximation is
+    // this. A shape that cannot be used keeps the light as VTK draws it.
     out.Attenuation = phong::Vec3<double>(0, 0, 1);
     out.ConeAngle = 180;
     out.Exponent = 1;

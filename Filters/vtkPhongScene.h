@@ -33,7 +33,8 @@ public:
   /// World-space light as the renderer would place it for `camera`. A shaped light (sphere,
   /// rectangle) comes with no cone (ConeAngle 180) and attenuation (0, 0, 1), whatever its
   /// vtkLight says: the shape uses neither (ShapeIgnores), and so no spot culling leaves it out
-  /// and the point approximation of a sphere is this point light.
+  /// and the point approximation of a sphere is this point light. A shape that cannot be used
+  /// (vtkPhongLightShape::Check) keeps the vtkLight's attenuation and cone.
   static phong::Light<double> ConvertLight(vtkLight* light, vtkCamera* camera);
 
   /// Eye at the camera position; Direction = towards the viewer (−direction of projection).

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhongFrameLights.h"
 
-#include "vtkPhongLightShape.h"
 #include "vtkPhongScene.h"
 
 #include "vtkCamera.h"
@@ -80,18 +79,16 @@ phong::Scene<float> FrameLights::Gather(vtkRenderer* renderer, const glm::dvec3&
       continue;
     }
     this->MayOverflow = this->MayOverflow || Overflows(l);
-    // A shape that cannot be used: the light as VTK draws it, with the attenuation and cone
-    // vtkPhongScene::ConvertLight replaces for a shape.
-    vtkLight* vtk =
-      vtkPhongLightShape::GetShape(on[k]) != vtkPhongLightShape::POINT ? on[k] : nullptr;
+    // A shape that cannot be used comes converted as the light VTK draws (its own attenuation
+    // and cone).
     phong::Light<float> f;
     f.Positional = l.Positional;
     f.Position = Vec3f(l.Position - origin);
     f.Direction = Vec3f(l.Direction);
     f.Color = Vec3f(l.Color);
-    f.Attenuation = vtk ? ToVec(vtk->GetAttenuationValues()) : Vec3f(l.Attenuation);
-    f.ConeAngle = float(vtk ? vtk->GetConeAngle() : l.ConeAngle);
-    f.Exponent = float(vtk ? vtk->GetExponent() : l.Exponent);
+    f.Attenuation = Vec3f(l.Attenuation);
+    f.ConeAngle = float(l.ConeAngle);
+    f.Exponent = float(l.Exponent);
     this->Points.push_back(f);
   }
   phong::Scene<float> scene;
